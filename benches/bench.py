@@ -1,0 +1,104 @@
+"""Python benchmarks with their baselines measured in the same run.
+
+    python3 benches/bench.py [--quick] [--markdown FILE]
+
+Baselines: a vectorised NumPy central-difference implementation and an mpmath one at 50 digits
+(benches/baselines.py). Accuracy is stated against double-double det L and exact values.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import pathlib
+import platform
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import baselines  # noqa: E402
+import oddswim  # noqa: E402
+
+SIGMA_A = 1.053464935557326
+
+
+def best_of(fn, repeat=3):
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t)
+    return min(times), out
+
+
+def machine() -> str:
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, numpy {np.__version__}"
+
+
+def bench_det_l_grid(rows, quick):
+    s = oddswim.Swimmer(2.0, 1.0, 0.6)
+    n = 256 if quick else 1024
+    a = -np.pi + 2 * np.pi * np.arange(n) / n
+    t_eng, grid = best_of(lambda: s.det_l_grid(a, a))
+    m = 24 if quick else 64
+    b = -np.pi + 2 * np.pi * np.arange(m) / m
+    am, ap = np.meshgrid(b, b)
+    t_np, ref = best_of(lambda: baselines.det_l_numpy(2.0, 1.0, 0.6, am, ap, h=2e-3, order=6), repeat=1)
+    # accuracy against double-double jets at the baseline's points, away from Sigma
+    dd = np.array([sum(s.det_l_dd([x, y])) for x, y in zip(am.ravel(), ap.ravel())]).reshape(am.shape)
+    eng = s.det_l_grid(b, b)
+    mask = np.abs(dd) > 1e-2 * np.abs(dd).max()
+    err_eng = np.max(np.abs(eng - dd)[mask] / np.abs(dd)[mask])
+    err_np = np.max(np.abs(ref - dd)[mask] / np.abs(dd)[mask])
+    per_eng = t_eng / n**2
+    per_np = t_np / m**2
+    rows.append((f"det_l_grid {n}x{n}", f"{t_eng:.3f} s ({per_eng * 1e9:.0f} ns/point)",
+                 f"NumPy FD order 6, {m}x{m}: {t_np:.2f} s ({per_np * 1e6:.1f} us/point)",
+                 f"{per_np / per_eng:.0f}x", f"engine {err_eng:.1e}, NumPy {err_np:.1e} (max rel. vs double-double)"))
+
+
+def bench_singular_values(rows, quick):
+    s = oddswim.Swimmer(2.0, 1.0, 0.6)
+    alpha = np.array([SIGMA_A, -SIGMA_A])
+    reps = 2000
+    t0 = time.perf_counter()
+    for _ in range(reps):
+        sv = s.singular_values(alpha, 4)
+    t_eng = (time.perf_counter() - t0) / reps
+    dps = 25 if quick else 50
+    t_mp, sv_mp = best_of(lambda: baselines.singular_values_mpmath(2.0, 1.0, 0.6, SIGMA_A, -SIGMA_A, dps=dps), repeat=1)
+    rel = np.max(np.abs(sv - np.array(sv_mp)) / np.array(sv_mp))
+    rows.append(("degree-4 singular values at the Sigma point", f"{t_eng * 1e6:.1f} us (incl. Python call)",
+                 f"mpmath {dps} digits, nested central differences: {t_mp:.1f} s", f"{t_mp / t_eng:.0f}x",
+                 f"agree to {rel:.1e} relative"))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--quick", action="store_true", help="smaller sizes, for a smoke run")
+    ap.add_argument("--markdown", help="write the table to this file")
+    args = ap.parse_args()
+    rows = []
+    for fn in (bench_det_l_grid, bench_singular_values):
+        fn(rows, args.quick)
+        print(" | ".join(rows[-1]), flush=True)
+    table = ["| benchmark | oddswim | baseline | ratio | accuracy |", "|---|---|---|---|---|"]
+    table += ["| " + " | ".join(r) + " |" for r in rows]
+    text = f"Machine: {machine()}\n\n" + "\n".join(table) + "\n"
+    print(text)
+    if args.markdown:
+        pathlib.Path(args.markdown).write_text(text)
+
+
+if __name__ == "__main__":
+    main()

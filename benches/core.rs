@@ -1,0 +1,41 @@
+//! `cargo bench`: the engine's hot paths. Baselines (NumPy, mpmath) are in benches/bench.py.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use oddswim_core::Swimmer;
+use std::f64::consts::PI;
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let s = Swimmer::new(2.0, 1.0, 0.6).expect("valid parameters");
+    let a_sigma = [1.053_464_935_557_32, -1.053_464_935_557_32];
+    c.bench_function("det_l one point", |b| {
+        b.iter(|| s.det_l(black_box([0.4, -0.9])))
+    });
+    c.bench_function("singular_values degree 4 one point", |b| {
+        b.iter(|| s.singular_values(black_box(a_sigma), 4))
+    });
+    c.bench_function("bracket_matrix degree 4 fd order 8 one point", |b| {
+        b.iter(|| {
+            s.bracket_matrix(
+                black_box(a_sigma),
+                4,
+                oddswim_core::Method::FiniteDifference {
+                    order: 8,
+                    step: 3e-2,
+                },
+            )
+        })
+    });
+    let axis: Vec<f64> = (0..1024)
+        .map(|i| -PI + 2.0 * PI * i as f64 / 1024.0)
+        .collect();
+    let mut g = c.benchmark_group("grid");
+    g.sample_size(10);
+    g.bench_function("det_l_grid 1024x1024", |b| {
+        b.iter(|| s.det_l_grid(black_box(&axis), &axis))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

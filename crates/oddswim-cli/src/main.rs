@@ -1,0 +1,116 @@
+//! `oddswim`: the command-line front of oddswim-core. It parses, calls and writes; no mathematics.
+
+mod output;
+
+use clap::{Args, Parser, Subcommand};
+use num_rational::BigRational;
+use oddswim_core::Swimmer;
+use std::f64::consts::PI;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "oddswim",
+    version,
+    about = "Geometric control of the odd-elastic Purcell swimmer"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Args, Clone, Copy)]
+struct ModelArgs {
+    /// Drag ratio eta/xi (> 0).
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
+    nu: f64,
+    /// Joint stiffness (> 0).
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    k: f64,
+    /// Odd modulus.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    ko: f64,
+}
+
+impl ModelArgs {
+    fn swimmer(&self) -> Result<Swimmer, String> {
+        Swimmer::new(self.nu, self.k, self.ko).map_err(|e| e.to_string())
+    }
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// det L over the shape torus [-pi, pi)^2 on an N x N grid.
+    Detl {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Points per axis.
+        #[arg(long, default_value_t = 256)]
+        grid: usize,
+        /// Output file: .npy (float64, shape (N, N), rows alpha_p1) or .csv (alpha_m1,alpha_p1,det_l).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// The exact det L at the straight shape for rational parameters, e.g. --ko 3/5.
+    Exact {
+        #[arg(long, default_value = "2")]
+        nu: String,
+        #[arg(long, default_value = "1")]
+        k: String,
+        #[arg(long, default_value = "0", allow_hyphen_values = true)]
+        ko: String,
+    },
+}
+
+fn torus_axis(n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| -PI + 2.0 * PI * i as f64 / n as f64)
+        .collect()
+}
+
+fn rational(name: &str, s: &str) -> Result<BigRational, String> {
+    s.trim()
+        .parse()
+        .map_err(|_| format!("--{name} must be a rational like 3/5, got {s:?}"))
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Detl { model, grid, out } => {
+            if !(2..=8192).contains(&grid) {
+                return Err(format!("--grid must be between 2 and 8192, got {grid}"));
+            }
+            let s = model.swimmer()?;
+            let axis = torus_axis(grid);
+            let values = output::with_progress(grid as u64, "det L rows", |tick| {
+                output::grid_rows(&s, &axis, tick)
+            })?;
+            output::write_grid(&out, &axis, &values)?;
+            eprintln!("wrote {} ({grid} x {grid})", out.display());
+            Ok(())
+        }
+        Command::Exact { nu, k, ko } => {
+            let p = oddswim_core::ParamsS::rational(
+                rational("nu", &nu)?,
+                rational("k", &k)?,
+                rational("ko", &ko)?,
+            )
+            .map_err(|e| e.to_string())?;
+            let d = oddswim_core::detl::det_l_straight_exact(&p).map_err(|e| e.to_string())?;
+            println!("{d}");
+            Ok(())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(msg) => {
+            eprintln!("error: {msg}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,111 @@
+//! Lie brackets of equivariant fields from jets in the shape alone.
+//!
+//! With X = T(theta) X~(alpha) and d/dtheta T = T J on the (x, y) block, the bracket
+//! [X, Y] = DY X - DX Y is again equivariant, with
+//!   [X,Y]~ = X~_theta J Y~ - Y~_theta J X~ + sum_a (X~_a d_a Y~ - Y~_a d_a X~).
+//! Each bracket costs one degree of the jets: degree 3 needs the fields to order 2, degree 4 to 3.
+
+use crate::error::{Error, Result};
+use crate::fields::{field_jets, FieldJet};
+use crate::jet::Jet;
+use crate::params::ParamsS;
+use crate::scalar::Scalar;
+
+/// J v = (-v_y, v_x, 0, 0, 0): the generator of rotations acting on the (x, y) block.
+fn rotate<S: Scalar, const ORD: usize, const LEN: usize>(
+    v: &FieldJet<S, ORD, LEN>,
+) -> FieldJet<S, ORD, LEN> {
+    let z = Jet::zero();
+    [-v[1].clone(), v[0].clone(), z.clone(), z.clone(), z]
+}
+
+pub fn bracket<S: Scalar, const ORD: usize, const LEN: usize>(
+    x: &FieldJet<S, ORD, LEN>,
+    y: &FieldJet<S, ORD, LEN>,
+) -> FieldJet<S, ORD, LEN> {
+    let jx = rotate(x);
+    let jy = rotate(y);
+    let dy: [FieldJet<S, ORD, LEN>; 2] =
+        [y.clone().map(|c| c.deriv(0)), y.clone().map(|c| c.deriv(1))];
+    let dx: [FieldJet<S, ORD, LEN>; 2] =
+        [x.clone().map(|c| c.deriv(0)), x.clone().map(|c| c.deriv(1))];
+    std::array::from_fn(|c| {
+        let mut z = Jet::zero();
+        x[2].mul_add_into(&jy[c], &mut z);
+        (-y[2].clone()).mul_add_into(&jx[c], &mut z);
+        for a in 0..2 {
+            x[3 + a].mul_add_into(&dy[a][c], &mut z);
+            (-y[3 + a].clone()).mul_add_into(&dx[a][c], &mut z);
+        }
+        z
+    })
+}
+
+/// Column labels of the bracket matrix, in order.
+pub const COLUMN_NAMES: [&str; 9] = [
+    "f1",
+    "f2",
+    "[f1,f2]",
+    "[f1,[f1,f2]]",
+    "[f2,[f1,f2]]",
+    "[f1,[f1,[f1,f2]]]",
+    "[f1,[f2,[f1,f2]]]",
+    "[f2,[f1,[f1,f2]]]",
+    "[f2,[f2,[f1,f2]]]",
+];
+
+/// Number of columns of the family up to `degree` (2: 3 columns, 3: 5, 4: 9).
+pub fn family_size(degree: usize) -> Result<usize> {
+    match degree {
+        2 => Ok(3),
+        3 => Ok(5),
+        4 => Ok(9),
+        _ => Err(Error::InvalidParameter {
+            name: "degree",
+            requirement: "2, 3 or 4",
+            value: degree.to_string(),
+        }),
+    }
+}
+
+/// The bracket family at theta = 0 from jets of order ORD (needs ORD >= degree - 1):
+/// f1, f2, [f1,f2], [f1,[f1,f2]], [f2,[f1,f2]], then the four degree-4 brackets of COLUMN_NAMES.
+pub fn family_from_jets<S: Scalar, const ORD: usize, const LEN: usize>(
+    g: &[FieldJet<S, ORD, LEN>; 2],
+    degree: usize,
+) -> Result<Vec<[S; 5]>> {
+    let n = family_size(degree)?;
+    if ORD + 1 < degree {
+        return Err(Error::Numerical(format!(
+            "degree-{degree} brackets need jets of order {}, have {ORD}",
+            degree - 1
+        )));
+    }
+    let value =
+        |f: &FieldJet<S, ORD, LEN>| -> [S; 5] { std::array::from_fn(|c| f[c].c[0].clone()) };
+    let mut cols = vec![value(&g[0]), value(&g[1])];
+    let b12 = bracket(&g[0], &g[1]);
+    cols.push(value(&b12));
+    if n >= 5 {
+        let b112 = bracket(&g[0], &b12);
+        let b212 = bracket(&g[1], &b12);
+        cols.push(value(&b112));
+        cols.push(value(&b212));
+        if n == 9 {
+            cols.push(value(&bracket(&g[0], &b112)));
+            cols.push(value(&bracket(&g[0], &b212)));
+            cols.push(value(&bracket(&g[1], &b112)));
+            cols.push(value(&bracket(&g[1], &b212)));
+        }
+    }
+    Ok(cols)
+}
+
+/// The bracket family at theta = 0, from exact jets of the lowest order the degree needs.
+pub fn family<S: Scalar>(p: &ParamsS<S>, alpha: &[S; 2], degree: usize) -> Result<Vec<[S; 5]>> {
+    match family_size(degree)? {
+        3 => family_from_jets(&field_jets::<S, 1, 3>(p, alpha)?, degree),
+        5 => family_from_jets(&field_jets::<S, 2, 6>(p, alpha)?, degree),
+        _ => family_from_jets(&field_jets::<S, 3, 10>(p, alpha)?, degree),
+    }
+}

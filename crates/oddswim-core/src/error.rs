@@ -1,0 +1,42 @@
+//! Errors a user can reach: every one names the offending value.
+
+use thiserror::Error;
+
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum Error {
+    #[error("{name} must be {requirement}, got {value}")]
+    InvalidParameter {
+        name: &'static str,
+        requirement: &'static str,
+        value: String,
+    },
+    #[error("{what} has {got} entries, expected {expected}")]
+    BadLength {
+        what: &'static str,
+        got: usize,
+        expected: usize,
+    },
+    #[error("{0} is empty")]
+    Empty(&'static str),
+    #[error("the exact rational path only evaluates sine and cosine at 0, got {0}")]
+    NotExactlyRepresentable(String),
+    #[error("matrix is singular to working precision ({0})")]
+    Singular(&'static str),
+    #[error("{0}")]
+    Numerical(String),
+}
+
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Reject NaN and infinities, naming the value.
+pub fn check_finite(name: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            requirement: "a finite number",
+            value: value.to_string(),
+        })
+    }
+}

@@ -1,0 +1,394 @@
+//! Truncated multivariate Taylor polynomials ("jets").
+//!
+//! `Jet<S, NV, ORD, LEN>` holds the coefficients of every monomial in `NV` variables of total
+//! degree <= `ORD`, in graded order (all degree-0, then degree-1, ...), inline in `[S; LEN]`.
+//! `LEN` must equal binomial(NV + ORD, NV); this is checked at compile time, since stable Rust
+//! cannot yet compute an array length from two other const parameters.
+//!
+//! Derivatives lower the order by one: after `deriv` the top-degree coefficients are zero and
+//! no longer meaningful. Callers that nest brackets keep track of how many degrees stay valid.
+
+use crate::error::Result;
+use crate::scalar::Scalar;
+use std::ops::{Add, Mul, Neg, Sub};
+
+const NONE: u16 = u16::MAX;
+
+const fn binomial(n: usize, k: usize) -> usize {
+    let mut r = 1usize;
+    let mut i = 0usize;
+    while i < k {
+        r = r * (n - i) / (i + 1);
+        i += 1;
+    }
+    r
+}
+
+/// Exponent vectors in graded order: degree by degree, and within a degree in base-(ORD+1)
+/// counting order of the exponent vector.
+const fn exponents<const NV: usize, const LEN: usize>(ord: usize) -> [[u8; NV]; LEN] {
+    let mut out = [[0u8; NV]; LEN];
+    let mut idx = 0usize;
+    let base = ord + 1;
+    let mut total = 1usize;
+    let mut v = 0;
+    while v < NV {
+        total *= base;
+        v += 1;
+    }
+    let mut d = 0usize;
+    while d <= ord {
+        let mut code = 0usize;
+        while code < total {
+            let mut e = [0u8; NV];
+            let mut c = code;
+            let mut sum = 0usize;
+            let mut v = 0;
+            while v < NV {
+                e[v] = (c % base) as u8;
+                sum += c % base;
+                c /= base;
+                v += 1;
+            }
+            if sum == d {
+                out[idx] = e;
+                idx += 1;
+            }
+            code += 1;
+        }
+        d += 1;
+    }
+    out
+}
+
+const fn index_of<const NV: usize, const LEN: usize>(
+    table: &[[u8; NV]; LEN],
+    e: &[u16; NV],
+) -> u16 {
+    let mut i = 0;
+    while i < LEN {
+        let mut same = true;
+        let mut v = 0;
+        while v < NV {
+            if table[i][v] as u16 != e[v] {
+                same = false;
+            }
+            v += 1;
+        }
+        if same {
+            return i as u16;
+        }
+        i += 1;
+    }
+    NONE
+}
+
+const fn degrees<const NV: usize, const LEN: usize>(table: &[[u8; NV]; LEN]) -> [u8; LEN] {
+    let mut out = [0u8; LEN];
+    let mut i = 0;
+    while i < LEN {
+        let mut v = 0;
+        while v < NV {
+            out[i] += table[i][v];
+            v += 1;
+        }
+        i += 1;
+    }
+    out
+}
+
+const fn product_table<const NV: usize, const LEN: usize>(
+    table: &[[u8; NV]; LEN],
+) -> [[u16; LEN]; LEN] {
+    let mut out = [[NONE; LEN]; LEN];
+    let mut i = 0;
+    while i < LEN {
+        let mut j = 0;
+        while j < LEN {
+            let mut e = [0u16; NV];
+            let mut v = 0;
+            while v < NV {
+                e[v] = table[i][v] as u16 + table[j][v] as u16;
+                v += 1;
+            }
+            out[i][j] = index_of(table, &e);
+            j += 1;
+        }
+        i += 1;
+    }
+    out
+}
+
+/// For each variable v and monomial m: the index of m + e_v (or NONE) and the exponent factor.
+const fn derivative_table<const NV: usize, const LEN: usize>(
+    table: &[[u8; NV]; LEN],
+) -> [[(u16, u8); LEN]; NV] {
+    let mut out = [[(NONE, 0u8); LEN]; NV];
+    let mut v = 0;
+    while v < NV {
+        let mut m = 0;
+        while m < LEN {
+            let mut e = [0u16; NV];
+            let mut w = 0;
+            while w < NV {
+                e[w] = table[m][w] as u16;
+                w += 1;
+            }
+            e[v] += 1;
+            out[v][m] = (index_of(table, &e), table[m][v] + 1);
+            m += 1;
+        }
+        v += 1;
+    }
+    out
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Jet<S, const NV: usize, const ORD: usize, const LEN: usize> {
+    pub c: [S; LEN],
+}
+
+/// Jets in the two shape variables (alpha_-1, alpha_+1).
+pub type Jet2<S, const ORD: usize, const LEN: usize> = Jet<S, 2, ORD, LEN>;
+
+impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, ORD, LEN> {
+    const LEN_OK: () = assert!(
+        LEN == binomial(NV + ORD, NV),
+        "LEN must be binomial(NV+ORD, NV)"
+    );
+    pub const EXPONENTS: [[u8; NV]; LEN] = exponents::<NV, LEN>(ORD);
+    pub const DEGREE: [u8; LEN] = degrees(&Self::EXPONENTS);
+    const PRODUCT: [[u16; LEN]; LEN] = product_table(&Self::EXPONENTS);
+    const DERIV: [[(u16, u8); LEN]; NV] = derivative_table(&Self::EXPONENTS);
+
+    #[inline]
+    pub fn constant(value: S) -> Self {
+        #[allow(clippy::let_unit_value)]
+        let () = Self::LEN_OK;
+        let mut c: [S; LEN] = std::array::from_fn(|_| S::zero());
+        c[0] = value;
+        Jet { c }
+    }
+
+    #[inline]
+    pub fn zero() -> Self {
+        Self::constant(S::zero())
+    }
+
+    /// The variable x_v expanded about `at`: at + (x_v - at).
+    pub fn variable(v: usize, at: S) -> Self {
+        let mut j = Self::constant(at);
+        if ORD >= 1 && v < NV {
+            // Degree-1 monomials sit right after the constant, in base-counting order: e_0, e_1, ...
+            j.c[1 + v] = S::one();
+        }
+        j
+    }
+
+    #[inline]
+    pub fn value(&self) -> &S {
+        &self.c[0]
+    }
+
+    pub fn scale(&self, s: &S) -> Self {
+        Jet {
+            c: std::array::from_fn(|i| self.c[i].clone() * s.clone()),
+        }
+    }
+
+    /// Truncated Cauchy product.
+    pub fn mul_jet(&self, other: &Self) -> Self {
+        let mut out = Self::zero();
+        for i in 0..LEN {
+            if self.c[i].is_zero() {
+                continue;
+            }
+            let room = ORD - Self::DEGREE[i] as usize;
+            for j in 0..LEN {
+                if Self::DEGREE[j] as usize > room {
+                    break; // graded order: every later monomial is at least as high
+                }
+                let k = Self::PRODUCT[i][j] as usize;
+                out.c[k] = out.c[k].clone() + self.c[i].clone() * other.c[j].clone();
+            }
+        }
+        out
+    }
+
+    /// Add self * other into acc (saves the temporary of `acc + self * other`).
+    pub fn mul_add_into(&self, other: &Self, acc: &mut Self) {
+        for i in 0..LEN {
+            if self.c[i].is_zero() {
+                continue;
+            }
+            let room = ORD - Self::DEGREE[i] as usize;
+            for j in 0..LEN {
+                if Self::DEGREE[j] as usize > room {
+                    break;
+                }
+                let k = Self::PRODUCT[i][j] as usize;
+                acc.c[k] = acc.c[k].clone() + self.c[i].clone() * other.c[j].clone();
+            }
+        }
+    }
+
+    /// Partial derivative in variable v. The top-degree coefficients become zero.
+    pub fn deriv(&self, v: usize) -> Self {
+        let mut out = Self::zero();
+        for m in 0..LEN {
+            let (src, f) = Self::DERIV[v][m];
+            if src != NONE {
+                out.c[m] = self.c[src as usize].clone() * S::from_i64(f as i64);
+            }
+        }
+        out
+    }
+
+    /// sin and cos of this jet: with a = value and l = self - a,
+    /// sin(a + l) = sin a cos l + cos a sin l, and the series of sin l and cos l stop at l^ORD.
+    pub fn sin_cos(&self) -> Result<(Self, Self)> {
+        let (sa, ca) = self.c[0].sin_cos()?;
+        let mut l = self.clone();
+        l.c[0] = S::zero();
+        let mut sin_l = Self::zero();
+        let mut cos_l = Self::constant(S::one());
+        let mut power = Self::constant(S::one());
+        let mut factorial = 1i64;
+        for n in 1..=ORD {
+            power = power.mul_jet(&l);
+            factorial *= n as i64;
+            let term = power.scale(&(S::one() / S::from_i64(factorial)));
+            match n % 4 {
+                1 => sin_l = sin_l + term,
+                2 => cos_l = cos_l - term,
+                3 => sin_l = sin_l - term,
+                _ => cos_l = cos_l + term,
+            }
+        }
+        let sin = sin_l.scale(&ca) + cos_l.scale(&sa);
+        let cos = cos_l.scale(&ca) - sin_l.scale(&sa);
+        Ok((sin, cos))
+    }
+}
+
+impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Add for Jet<S, NV, ORD, LEN> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        let mut c = self.c;
+        for (a, b) in c.iter_mut().zip(o.c) {
+            *a = a.clone() + b;
+        }
+        Jet { c }
+    }
+}
+
+impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Sub for Jet<S, NV, ORD, LEN> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
+        let mut c = self.c;
+        for (a, b) in c.iter_mut().zip(o.c) {
+            *a = a.clone() - b;
+        }
+        Jet { c }
+    }
+}
+
+impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Neg for Jet<S, NV, ORD, LEN> {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        Jet {
+            c: self.c.map(|a| -a),
+        }
+    }
+}
+
+impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Mul for &Jet<S, NV, ORD, LEN> {
+    type Output = Jet<S, NV, ORD, LEN>;
+    #[inline]
+    fn mul(self, o: Self) -> Jet<S, NV, ORD, LEN> {
+        self.mul_jet(o)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_rational::BigRational;
+
+    type J23 = Jet<f64, 2, 3, 10>;
+    type J32 = Jet<f64, 3, 2, 10>;
+
+    #[test]
+    fn layout_is_graded() {
+        assert_eq!(J23::EXPONENTS[0], [0, 0]);
+        assert_eq!(J23::EXPONENTS[1], [1, 0]);
+        assert_eq!(J23::EXPONENTS[2], [0, 1]);
+        assert_eq!(J23::DEGREE, [0, 1, 1, 2, 2, 2, 3, 3, 3, 3]);
+        assert_eq!(J32::DEGREE, [0, 1, 1, 1, 2, 2, 2, 2, 2, 2]);
+    }
+
+    #[test]
+    fn product_of_polynomials_matches_hand_expansion() {
+        // (1 + x + 2y)(3 - y + x y) = 3 + 3x + 5y + x y... truncated at degree 3:
+        // 3 + 3x + 6y - y - xy + x y + x^2 y + 2 x y^2 - 2 y^2
+        let x = J23::variable(0, 0.0);
+        let y = J23::variable(1, 0.0);
+        let one = J23::constant(1.0);
+        let a = one.clone() + x.clone() + y.scale(&2.0);
+        let b = J23::constant(3.0) - y.clone() + &x * &y;
+        let p = &a * &b;
+        let get = |e: [u8; 2]| p.c[J23::EXPONENTS.iter().position(|&f| f == e).unwrap()];
+        assert_eq!(get([0, 0]), 3.0);
+        assert_eq!(get([1, 0]), 3.0);
+        assert_eq!(get([0, 1]), 5.0);
+        assert_eq!(get([1, 1]), 0.0);
+        assert_eq!(get([0, 2]), -2.0);
+        assert_eq!(get([2, 1]), 1.0);
+        assert_eq!(get([1, 2]), 2.0);
+    }
+
+    #[test]
+    fn sin_cos_are_exact_taylor_coefficients_in_rationals() {
+        type JQ = Jet<BigRational, 1, 5, 6>;
+        let two = <BigRational as Scalar>::from_i64(2);
+        let x = JQ::variable(0, <BigRational as Scalar>::zero()).scale(&two);
+        let (s, c) = x.sin_cos().unwrap();
+        // sin 2x = 2x - 8x^3/6 + 32x^5/120, cos 2x = 1 - 2x^2 + 16 x^4/24.
+        let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+        assert_eq!(
+            s.c.to_vec(),
+            vec![q(0, 1), q(2, 1), q(0, 1), q(-4, 3), q(0, 1), q(4, 15)]
+        );
+        assert_eq!(
+            c.c.to_vec(),
+            vec![q(1, 1), q(0, 1), q(-2, 1), q(0, 1), q(2, 3), q(0, 1)]
+        );
+    }
+
+    #[test]
+    fn sin_cos_jet_matches_finite_differences_off_zero() {
+        let a = 0.7;
+        let x = J23::variable(0, a) + J23::variable(1, 0.0).scale(&2.0);
+        let (s, _) = x.sin_cos().unwrap();
+        // d/dy sin(x + 2y) = 2 cos(a); d^2/dx dy = -2 sin(a): coefficient of xy is -2 sin a.
+        assert!((s.c[2] - 2.0 * a.cos()).abs() < 1e-15);
+        assert!((s.c[4] + 2.0 * a.sin()).abs() < 1e-15);
+        // x^3 coefficient of sin: -cos(a)/6
+        let i = J23::EXPONENTS.iter().position(|&f| f == [3, 0]).unwrap();
+        assert!((s.c[i] + a.cos() / 6.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn derivative_lowers_degree() {
+        let x = J23::variable(0, 0.0);
+        let y = J23::variable(1, 0.0);
+        let p = &(&x * &x) * &y; // x^2 y
+        let d = p.deriv(0); // 2 x y
+        let i = J23::EXPONENTS.iter().position(|&f| f == [1, 1]).unwrap();
+        assert_eq!(d.c[i], 2.0);
+        assert_eq!(d.c.iter().filter(|v| **v != 0.0).count(), 1);
+    }
+}

@@ -1,0 +1,25 @@
+//! oddswim-core: the geometric control of the odd-elastic Purcell three-link swimmer.
+//!
+//! Conventions (see README): Appendix A coordinates, non-dimensional units xi = L0 = L = 1;
+//! `resistance` is Appendix A's negative-definite R; the fields are in the physical sign,
+//! (f1 f2) = (-R)^{-1} B K, so that (-R) qdot = B K (u - alpha) relaxes the shape towards u.
+
+pub mod brackets;
+pub mod dd;
+pub mod detl;
+pub mod error;
+pub mod fd;
+pub mod fields;
+pub mod jet;
+pub mod linalg;
+pub mod model;
+pub mod params;
+pub mod resistance;
+pub mod scalar;
+pub mod svd;
+
+pub use dd::DD;
+pub use error::{Error, Result};
+pub use model::{Method, Swimmer};
+pub use params::{Params, ParamsS};
+pub use scalar::Scalar;

@@ -1,0 +1,123 @@
+//! Gaussian elimination on small dense matrices in any scalar type. The jets need a 5x5 solve in
+//! f64, double-double and exact rationals alike, which nalgebra's LU cannot give for rationals.
+
+use crate::error::{Error, Result};
+use crate::scalar::Scalar;
+
+/// LU factorisation with partial pivoting of an N x N matrix, kept for repeated solves.
+#[derive(Clone, Debug)]
+pub struct SmallLu<S, const N: usize> {
+    lu: [[S; N]; N],
+    perm: [usize; N],
+    sign_flips: usize,
+}
+
+impl<S: Scalar, const N: usize> SmallLu<S, N> {
+    pub fn new(mut a: [[S; N]; N]) -> Result<Self> {
+        let mut perm: [usize; N] = std::array::from_fn(|i| i);
+        let mut flips = 0;
+        for col in 0..N {
+            let mut best = col;
+            let mut best_mag = a[col][col].magnitude();
+            for (r, row) in a.iter().enumerate().skip(col + 1) {
+                let m = row[col].magnitude();
+                if m > best_mag {
+                    best = r;
+                    best_mag = m;
+                }
+            }
+            if a[best][col].is_zero() || !best_mag.is_finite() {
+                return Err(Error::Singular("small LU"));
+            }
+            if best != col {
+                a.swap(best, col);
+                perm.swap(best, col);
+                flips += 1;
+            }
+            let pivot = a[col][col].clone();
+            for r in col + 1..N {
+                let factor = a[r][col].clone() / pivot.clone();
+                a[r][col] = factor.clone();
+                for c in col + 1..N {
+                    let v = a[col][c].clone();
+                    a[r][c] = a[r][c].clone() - factor.clone() * v;
+                }
+            }
+        }
+        Ok(SmallLu {
+            lu: a,
+            perm,
+            sign_flips: flips,
+        })
+    }
+
+    pub fn solve(&self, b: &[S; N]) -> [S; N] {
+        let mut x: [S; N] = std::array::from_fn(|i| b[self.perm[i]].clone());
+        for r in 1..N {
+            for c in 0..r {
+                let v = self.lu[r][c].clone() * x[c].clone();
+                x[r] = x[r].clone() - v;
+            }
+        }
+        for r in (0..N).rev() {
+            for c in r + 1..N {
+                let v = self.lu[r][c].clone() * x[c].clone();
+                x[r] = x[r].clone() - v;
+            }
+            x[r] = x[r].clone() / self.lu[r][r].clone();
+        }
+        x
+    }
+
+    pub fn det(&self) -> S {
+        let mut d = S::one();
+        for i in 0..N {
+            d = d * self.lu[i][i].clone();
+        }
+        if self.sign_flips % 2 == 1 {
+            -d
+        } else {
+            d
+        }
+    }
+}
+
+/// Determinant of an N x N matrix given by rows; zero when elimination finds no pivot.
+pub fn det<S: Scalar, const N: usize>(a: [[S; N]; N]) -> S {
+    match SmallLu::new(a) {
+        Ok(lu) => lu.det(),
+        Err(_) => S::zero(),
+    }
+}
+
+/// The columns as rows: the transpose.
+pub fn transpose<S: Clone, const R: usize, const C: usize>(a: &[[S; C]; R]) -> [[S; R]; C] {
+    std::array::from_fn(|c| std::array::from_fn(|r| a[r][c].clone()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_rational::BigRational;
+
+    #[test]
+    fn rational_determinant_is_exact() {
+        // det [[2,1,0],[1,3,1],[0,1,4]] = 2(12-1) - 1(4-0) = 18 by cofactor expansion.
+        let q = |n: i64| BigRational::from_integer(n.into());
+        let a = [[q(2), q(1), q(0)], [q(1), q(3), q(1)], [q(0), q(1), q(4)]];
+        assert_eq!(det(a), q(18));
+    }
+
+    #[test]
+    fn solve_needs_pivoting() {
+        // A zero leading entry forces a row swap; the solution of [[0,1],[1,0]] x = (2,3) is (3,2).
+        let lu = SmallLu::new([[0.0, 1.0], [1.0, 0.0]]).unwrap();
+        assert_eq!(lu.solve(&[2.0, 3.0]), [3.0, 2.0]);
+        assert_eq!(lu.det(), -1.0);
+    }
+
+    #[test]
+    fn singular_is_an_error() {
+        assert!(SmallLu::new([[1.0, 2.0], [2.0, 4.0]]).is_err());
+    }
+}

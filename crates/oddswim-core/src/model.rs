@@ -1,0 +1,106 @@
+//! The f64 façade used by the bindings and the CLI: one validated parameter set, and the
+//! quantities of the paper at configurations q = (x, y, theta, alpha_-1, alpha_+1).
+
+use crate::brackets;
+use crate::error::{check_finite, Error, Result};
+use crate::fields::local_fields;
+use crate::params::Params;
+use crate::resistance::{resistance_full, rotation_t};
+use nalgebra::{Matrix5, Vector5};
+
+/// How the brackets are differentiated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Method {
+    /// Exact Taylor jets in the shape (default).
+    Jet,
+    /// Central finite differences of the given order (2, 4, 6, 8) and step.
+    FiniteDifference { order: usize, step: f64 },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Swimmer {
+    pub params: Params,
+}
+
+fn check_q(q: &[f64; 5]) -> Result<()> {
+    for (name, v) in ["x", "y", "theta", "alpha_m1", "alpha_p1"].iter().zip(q) {
+        check_finite(name, *v)?;
+    }
+    Ok(())
+}
+
+fn check_alpha(alpha: &[f64; 2]) -> Result<()> {
+    check_finite("alpha_m1", alpha[0])?;
+    check_finite("alpha_p1", alpha[1])?;
+    Ok(())
+}
+
+impl Swimmer {
+    pub fn new(nu: f64, k: f64, ko: f64) -> Result<Swimmer> {
+        Ok(Swimmer {
+            params: Params::new(nu, k, ko)?,
+        })
+    }
+
+    /// Appendix A's R(q): symmetric, negative definite.
+    pub fn resistance(&self, q: [f64; 5]) -> Result<Matrix5<f64>> {
+        check_q(&q)?;
+        Ok(resistance_full(self.params.nu(), q))
+    }
+
+    /// (f1, f2) at q, physical sign: f = (-R)^{-1} B K = T(theta) g(alpha).
+    pub fn control_fields(&self, q: [f64; 5]) -> Result<[Vector5<f64>; 2]> {
+        check_q(&q)?;
+        let g = local_fields(&self.params.to_scalar::<f64>(), &[q[3], q[4]])?;
+        let t = rotation_t(q[2]);
+        Ok(g.map(|gi| t * Vector5::from(gi)))
+    }
+
+    /// The drift f0 = -(B K)-weighted shape: f0 = -(alpha_-1 f1 + alpha_+1 f2).
+    pub fn drift(&self, q: [f64; 5]) -> Result<Vector5<f64>> {
+        let [f1, f2] = self.control_fields(q)?;
+        Ok(-(q[3] * f1 + q[4] * f2))
+    }
+
+    /// The bracket family at the shape alpha (theta = 0), as columns.
+    pub fn bracket_matrix(
+        &self,
+        alpha: [f64; 2],
+        degree: usize,
+        method: Method,
+    ) -> Result<Vec<[f64; 5]>> {
+        check_alpha(&alpha)?;
+        brackets::family_size(degree)?;
+        match method {
+            Method::Jet => brackets::family(&self.params.to_scalar::<f64>(), &alpha, degree),
+            Method::FiniteDifference { order, step } => crate::fd::family_fd(
+                &self.params,
+                [0.0, 0.0, 0.0, alpha[0], alpha[1]],
+                degree,
+                order,
+                step,
+            ),
+        }
+    }
+
+    pub fn det_l(&self, alpha: [f64; 2]) -> Result<f64> {
+        crate::detl::det_l(&self.params, alpha)
+    }
+
+    pub fn det_l_grid(&self, alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<Vec<f64>> {
+        crate::detl::det_l_grid(&self.params, alpha_m1, alpha_p1)
+    }
+
+    /// Singular values, largest first, of the degree-3 (5 columns) or degree-4 (9 columns) family.
+    pub fn singular_values(&self, alpha: [f64; 2], degree: usize) -> Result<Vec<f64>> {
+        if degree != 3 && degree != 4 {
+            return Err(Error::InvalidParameter {
+                name: "degree",
+                requirement: "3 or 4",
+                value: degree.to_string(),
+            });
+        }
+        let cols = self.bracket_matrix(alpha, degree, Method::Jet)?;
+        crate::svd::singular_values(&cols)
+    }
+}
