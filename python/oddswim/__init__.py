@@ -17,11 +17,13 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Union
 
+import dataclasses
+
 import numpy as np
 
 from . import _core
 
-__all__ = ["Swimmer", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
+__all__ = ["Swimmer", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
 __version__: str = _core.__version__
 
 #: Column labels of :meth:`Swimmer.bracket_matrix` (degree 4 uses all nine).
@@ -49,6 +51,45 @@ def _axis(name: str, value) -> np.ndarray:
         bad = arr[~np.isfinite(arr)][0]
         raise ValueError(f"{name} must be finite, got {bad}")
     return np.ascontiguousarray(arr)
+
+
+@dataclasses.dataclass(frozen=True)
+class SigmaCurve:
+    """One closed component of Sigma with the certificate at every point.
+
+    points: (m, 2) shapes (alpha_m1, alpha_p1), wrapped to [-pi, pi); det_l: (m,) residuals in
+    double-double; grad_norm: (m,) |grad det L|; sv3, sv4: (m, 5) singular values of the degree-3
+    and degree-4 families, largest first.
+    """
+
+    points: np.ndarray
+    det_l: np.ndarray
+    grad_norm: np.ndarray
+    sv3: np.ndarray
+    sv4: np.ndarray
+    closed: bool
+
+    def __len__(self) -> int:
+        return len(self.points)
+
+
+class SigmaCurves(list):
+    """The traced curves of Sigma, with the certificate over all of them:
+
+    min_rel_sv4 (minimum of s5/s1 of the degree-4 family) and argmin_sv4 where it is attained,
+    max_rel_sv3 (maximum of s5/s1 of the degree-3 family), rank_drops ((r, 2) points where the
+    degree-4 family loses rank, s5/s1 < 1e-8), grid (the seeding resolution).
+    """
+
+    min_rel_sv4: float
+    argmin_sv4: np.ndarray
+    max_rel_sv3: float
+    rank_drops: np.ndarray
+    grid: int
+
+    @property
+    def n_points(self) -> int:
+        return sum(len(c) for c in self)
 
 
 class Swimmer:
@@ -124,6 +165,42 @@ class Swimmer:
         """det L on a grid, shape (len(alpha_p1), len(alpha_m1)): entry [i, j] is at
         (alpha_m1[j], alpha_p1[i]). Runs in parallel with the GIL released."""
         return self._core.det_l_grid(_axis("alpha_m1", alpha_m1), _axis("alpha_p1", alpha_p1))
+
+    def sigma_point(self, a, b, tol: float = 0.0) -> np.ndarray:
+        """A point of Sigma = {det L = 0} by bisection on the segment from shape ``a`` to ``b``.
+
+        det L must differ in sign at the two ends. ``tol`` is the length of the final bracket
+        (0: down to the resolution of f64); signs near zero are resolved in double-double.
+        The residual and gradient are available from :meth:`sigma_point_info`.
+        """
+        return self.sigma_point_info(a, b, tol)[0]
+
+    def sigma_point_info(self, a, b, tol: float = 0.0) -> tuple[np.ndarray, float, float]:
+        """Like :meth:`sigma_point`, returning (alpha, det L residual in double-double, |grad det L|)."""
+        tol = float(tol)
+        if not np.isfinite(tol) or tol < 0:
+            raise ValueError(f"tol must be a non-negative finite number, got {tol}")
+        return self._core.sigma_point(_vector("a", a, 2), _vector("b", b, 2), tol)
+
+    def trace_sigma(self, grid: int = 256) -> "SigmaCurves":
+        """Trace the whole nodal set Sigma of det L on the shape torus.
+
+        Seeds come from the sign changes of a periodic ``grid`` x ``grid`` det L map; every crossing is
+        refined onto Sigma by Newton's method along the exact gradient (bisection as a fallback) and
+        the crossings are joined into closed curves. At every point the singular values of the
+        degree-3 and degree-4 families are computed. Returns a list of :class:`SigmaCurve` with
+        the certificate summary as attributes.
+        """
+        if isinstance(grid, bool) or int(grid) != grid:
+            raise ValueError(f"grid must be an integer, got {grid!r}")
+        d = self._core.trace_sigma(int(grid))
+        curves = SigmaCurves(SigmaCurve(**c) for c in d["curves"])
+        curves.min_rel_sv4 = d["min_rel_sv4"]
+        curves.argmin_sv4 = np.asarray(d["argmin_sv4"])
+        curves.max_rel_sv3 = d["max_rel_sv3"]
+        curves.rank_drops = d["rank_drops"]
+        curves.grid = d["grid"]
+        return curves
 
     def singular_values(self, alpha, degree: int = 3) -> np.ndarray:
         """Singular values, largest first, of the degree-3 (5 columns) or degree-4 (9 columns) family."""

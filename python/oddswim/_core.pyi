@@ -1,5 +1,7 @@
 """Type stubs for the compiled extension oddswim._core."""
 
+from typing import Any
+
 import numpy as np
 import numpy.typing as npt
 
@@ -30,6 +32,10 @@ class Swimmer:
     def det_l_grid(
         self, alpha_m1: npt.NDArray[np.float64], alpha_p1: npt.NDArray[np.float64]
     ) -> npt.NDArray[np.float64]: ...
+    def sigma_point(
+        self, a: npt.NDArray[np.float64], b: npt.NDArray[np.float64], tol: float = 0.0
+    ) -> tuple[npt.NDArray[np.float64], float, float]: ...
+    def trace_sigma(self, grid: int = 256) -> dict[str, Any]: ...
     def singular_values(self, alpha: npt.NDArray[np.float64], degree: int = 3) -> npt.NDArray[np.float64]: ...
 
 def det_l_straight_exact(nu: str, k: str, ko: str) -> tuple[str, str]: ...

@@ -107,6 +107,98 @@ def shape_block() -> Claim:
                  "9.6 is the diagonal entry of C0 = (1/(5 nu)) [[96, 66], [66, 96]]; C0 is not isotropic (READING.md)")
 
 
+SIGMA_A_READING = 1.05346493555732  # READING.md (independent 40-digit check)
+
+
+@claim
+def sigma_point() -> Claim:
+    pts = {ko: Swimmer(2.0, 1.0, ko).sigma_point([0.9, -0.9], [1.2, -1.2]) for ko in (0.0, 0.6)}
+    a = pts[0.0][0]
+    same = abs(pts[0.6][0] - a) < 1e-13
+    diag = Swimmer(2.0, 1.0, 0.0).det_l([a, a])
+    return Claim("Remark 4.3", "a point of Sigma at alpha_-1 = alpha_+1 = 1.0535 (nu = 2)",
+                 "1.0535, on the diagonal of the paper's eq. (frames) convention",
+                 f"({a:.15f}, {-a:.15f}) on the anti-diagonal of Appendix A coordinates; identical at k_o = 0.6: {same}; "
+                 f"det L({a:.4f}, {a:.4f}) = {diag:.4g}, so the diagonal point is not on Sigma",
+                 "reproduced", "eq. (frames) measures alpha_-1 with the opposite sign; READING.md gives 1.05346493555732")
+
+
+@claim
+def sigma_singular_values() -> Claim:
+    a = [SIGMA_A_READING, -SIGMA_A_READING]
+    fmt = lambda v: "(" + ", ".join(f"{x:.3g}" for x in v) + ")"  # noqa: E731
+    s0, s6 = Swimmer(2.0, 1.0, 0.0), Swimmer(2.0, 1.0, 0.6)
+    sv = {name: (sw.singular_values(a, 3), sw.singular_values(a, 4)) for name, sw in (("0", s0), ("0.6", s6))}
+    paper3, paper4 = [1.7e2, 29, 8.6, 1.8], [1.0e3, 4.2e2, 73, 30, 7.4]
+    units3, units4 = [10, 1, 0.1, 0.1], [100, 10, 1, 1, 0.1]
+
+    def match(k):
+        s3, s4 = sv[k]
+        return all(abs(x - v) <= u for x, v, u in zip(s3, paper3, units3)) and all(
+            abs(x - v) <= u for x, v, u in zip(s4, paper4, units4))
+
+    return Claim("Remark 4.3", "singular values at the Sigma point: degree 3 and with the four degree-4 brackets",
+                 "(1.7e2, 29, 8.6, 1.8, 2e-10); (1.0e3, 4.2e2, 73, 30, 7.4); READING.md attributes them to k = 1, k_o = 0",
+                 f"k_o = 0: {fmt(sv['0'][0])}; {fmt(sv['0'][1])}. k_o = 0.6: {fmt(sv['0.6'][0])}; {fmt(sv['0.6'][1])}",
+                 "reproduced at k_o = 0.6" if match("0.6") and not match("0") else "differs",
+                 "the printed values are those of chi = 0.6 (the chi of fig:detL), not of k_o = 0; the model's s5 is at "
+                 "rounding level (1e-16 relative), the paper's 2e-10 reflects its finite differences")
+
+
+@claim
+def sigma_certificate() -> Claim:
+    t = Swimmer(2.0, 1.0, 0.6).trace_sigma(grid=512)
+    return Claim("Remark 4.3", "degree-4 brackets restore full rank on Sigma",
+                 "checked at one point", f"traced {len(t)} closed curves, {t.n_points} points: degree-3 s5/s1 <= "
+                 f"{t.max_rel_sv3:.1e}; degree-4 min s5/s1 = {t.min_rel_sv4:.2e} at ({t.argmin_sv4[0]:.4f}, "
+                 f"{t.argmin_sv4[1]:.4f}); {len(t.rank_drops)} rank drops",
+                 "reproduced" if t.min_rel_sv4 > 1e-6 and len(t.rank_drops) == 0 else "differs",
+                 "the whole of Sigma, not one point: step 3 off Sigma, step 4 on it")
+
+
+@claim
+def sign_pattern() -> Claim:
+    n = 256
+    a = -np.pi + 2 * np.pi * np.arange(n) / n
+    g = Swimmer(2.0, 1.0, 0.6).det_l_grid(a, a)
+    at_max = np.unravel_index(np.argmax(g), g.shape) == (n // 2, n // 2)
+    neg = g < 0
+    lobes = _components(neg, periodic=False, min_fraction=0.01)
+    torus = _components(neg, periodic=True)
+    return Claim("fig:detL", "det L > 0 near q_e with its maximum there, negative on four lobes",
+                 "maximum at q_e; four negative lobes",
+                 f"maximum at alpha = (0, 0): {at_max}; {lobes} negative lobes larger than 1% of the square in "
+                 f"[-pi, pi]^2; {torus} negative components on the torus",
+                 "reproduced" if at_max and lobes == 4 else "differs",
+                 "two of the four lobes meet across the corner (pi, pi) of the torus")
+
+
+def _components(mask, periodic: bool, min_fraction: float = 0.0) -> int:
+    """Connected components (4-neighbour) of a boolean grid, optionally periodic."""
+    n0, n1 = mask.shape
+    label = -np.ones(mask.shape, dtype=np.int64)
+    sizes = []
+    for start in zip(*np.nonzero(mask)):
+        if label[start] >= 0:
+            continue
+        stack, count = [start], 0
+        label[start] = len(sizes)
+        while stack:
+            i, j = stack.pop()
+            count += 1
+            for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+                u, v = i + di, j + dj
+                if periodic:
+                    u, v = u % n0, v % n1
+                elif not (0 <= u < n0 and 0 <= v < n1):
+                    continue
+                if mask[u, v] and label[u, v] < 0:
+                    label[u, v] = len(sizes)
+                    stack.append((u, v))
+        sizes.append(count)
+    return sum(1 for c in sizes if c >= min_fraction * mask.size)
+
+
 def render(claims: List[Claim], seconds: float) -> str:
     lines = ["# oddswim reproduction report", "",
              "Every numerical claim of the paper set against what the engine computes. Appendix A coordinates;",

@@ -52,6 +52,20 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Trace Sigma = {det L = 0} on the torus, with the bracket-generation certificate at every point.
+    Sigma {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Resolution of the seeding det L grid (points per axis).
+        #[arg(long, default_value_t = 256)]
+        grid: usize,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = output::Format::Csv)]
+        format: output::Format,
+        /// Write here instead of standard output.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// The exact det L at the straight shape for rational parameters, e.g. --ko 3/5.
     Exact {
         #[arg(long, default_value = "2")]
@@ -83,11 +97,43 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             let s = model.swimmer()?;
             let axis = torus_axis(grid);
-            let values = output::with_progress(grid as u64, "det L rows", |tick| {
-                output::grid_rows(&s, &axis, tick)
-            })?;
+            let bar = output::Progress::new("det L rows");
+            let values = output::grid_rows(&s, &axis, &|d| bar.update(d, grid))?;
+            bar.finish();
             output::write_grid(&out, &axis, &values)?;
             eprintln!("wrote {} ({grid} x {grid})", out.display());
+            Ok(())
+        }
+        Command::Sigma {
+            model,
+            grid,
+            format,
+            out,
+        } => {
+            if !(8..=8192).contains(&grid) {
+                return Err(format!("--grid must be between 8 and 8192, got {grid}"));
+            }
+            let s = model.swimmer()?;
+            let bar = output::Progress::new("tracing Sigma");
+            let t = oddswim_core::sigma::trace(&s.params, grid, &|d, n| bar.update(d, n))
+                .map_err(|e| e.to_string())?;
+            bar.finish();
+            let text = match format {
+                output::Format::Csv => output::sigma_csv(&t),
+                output::Format::Json => output::sigma_json(&t, &model.nu, &model.k, &model.ko),
+            };
+            let summary = output::sigma_summary(&t);
+            match out {
+                Some(path) => {
+                    std::fs::write(&path, text)
+                        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+                    output::emit(&format!("{summary}\n"))?;
+                }
+                None => {
+                    output::emit(&text)?;
+                    eprintln!("{summary}");
+                }
+            }
             Ok(())
         }
         Command::Exact { nu, k, ko } => {
@@ -98,7 +144,7 @@ fn run(cli: Cli) -> Result<(), String> {
             )
             .map_err(|e| e.to_string())?;
             let d = oddswim_core::detl::det_l_straight_exact(&p).map_err(|e| e.to_string())?;
-            println!("{d}");
+            output::emit(&format!("{d}\n"))?;
             Ok(())
         }
     }

@@ -1,34 +1,127 @@
 //! Writing results and showing progress.
 
 use indicatif::{ProgressBar, ProgressStyle};
+use oddswim_core::sigma::SigmaTrace;
 use oddswim_core::Swimmer;
 use rayon::prelude::*;
+use serde_json::json;
 use std::io::Write;
 use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// Run `work` with a progress bar on stderr (hidden when stderr is not a terminal).
-pub fn with_progress<T>(len: u64, what: &str, work: impl FnOnce(&(dyn Fn() + Sync)) -> T) -> T {
-    let bar = ProgressBar::new(len);
-    if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} {elapsed}") {
-        bar.set_style(style.progress_chars("=> "));
+/// Write to standard output; a closed pipe (as in `| head`) ends the output quietly.
+pub fn emit(text: &str) -> Result<(), String> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(format!("cannot write to standard output: {e}"))
+        }
+        _ => Ok(()),
     }
-    bar.set_message(what.to_string());
-    let out = work(&|| bar.inc(1));
-    bar.finish_and_clear();
-    out
 }
 
-/// det L row by row (rows are alpha_p1), each row in parallel with the others.
-pub fn grid_rows(s: &Swimmer, axis: &[f64], tick: &(dyn Fn() + Sync)) -> Result<Vec<f64>, String> {
+/// A progress bar on stderr (indicatif hides it when stderr is not a terminal).
+pub struct Progress(ProgressBar);
+
+impl Progress {
+    pub fn new(what: &str) -> Progress {
+        let bar = ProgressBar::new(0);
+        if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} {elapsed}") {
+            bar.set_style(style.progress_chars("=> "));
+        }
+        bar.set_message(what.to_string());
+        Progress(bar)
+    }
+    pub fn update(&self, done: usize, total: usize) {
+        self.0.set_length(total as u64);
+        self.0.set_position(done as u64);
+    }
+    pub fn finish(&self) {
+        self.0.finish_and_clear();
+    }
+}
+
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum Format {
+    Csv,
+    Json,
+}
+
+/// det L row by row (rows are alpha_p1), rows in parallel; `tick(rows_done)` after each row.
+pub fn grid_rows(
+    s: &Swimmer,
+    axis: &[f64],
+    tick: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<f64>, String> {
+    let done = AtomicUsize::new(0);
     let rows: Result<Vec<Vec<f64>>, String> = axis
         .par_iter()
         .map(|&b| {
             let row = s.det_l_grid(axis, &[b]).map_err(|e| e.to_string());
-            tick();
+            tick(done.fetch_add(1, Ordering::Relaxed) + 1);
             row
         })
         .collect();
     Ok(rows?.concat())
+}
+
+const SIGMA_COLUMNS: &str = "curve,index,alpha_m1,alpha_p1,det_l,grad_norm,sv3_1,sv3_2,sv3_3,sv3_4,sv3_5,sv4_1,sv4_2,sv4_3,sv4_4,sv4_5";
+
+/// One row per traced point; f64 Display is the shortest string that parses back exactly.
+pub fn sigma_csv(t: &SigmaTrace) -> String {
+    let mut s = String::from(SIGMA_COLUMNS);
+    s.push('\n');
+    for (ci, c) in t.curves.iter().enumerate() {
+        for k in 0..c.points.len() {
+            let mut row = vec![
+                ci.to_string(),
+                k.to_string(),
+                c.points[k][0].to_string(),
+                c.points[k][1].to_string(),
+                c.det_l[k].to_string(),
+                c.grad_norm[k].to_string(),
+            ];
+            row.extend(c.sv3[k].iter().chain(&c.sv4[k]).map(|v| v.to_string()));
+            s.push_str(&row.join(","));
+            s.push('\n');
+        }
+    }
+    s
+}
+
+pub fn sigma_json(t: &SigmaTrace, nu: &f64, k: &f64, ko: &f64) -> String {
+    let curves: Vec<_> = t
+        .curves
+        .iter()
+        .map(|c| {
+            json!({
+                "closed": c.closed,
+                "alpha": c.points,
+                "det_l": c.det_l,
+                "grad_norm": c.grad_norm,
+                "sv3": c.sv3,
+                "sv4": c.sv4,
+            })
+        })
+        .collect();
+    let doc = json!({
+        "params": {"nu": nu, "k": k, "ko": ko},
+        "grid": t.grid,
+        "n_points": t.n_points(),
+        "min_rel_sv4": t.min_rel_sv4,
+        "argmin_sv4": t.argmin_sv4,
+        "max_rel_sv3": t.max_rel_sv3,
+        "rank_drops": t.rank_drops,
+        "curves": curves,
+    });
+    format!("{doc}\n")
+}
+
+pub fn sigma_summary(t: &SigmaTrace) -> String {
+    format!(
+        "Sigma: {} curves, {} points, min s5/s1 (degree 4) = {:.3e} at ({:.6}, {:.6}), max s5/s1 (degree 3) = {:.1e}, {} rank drops",
+        t.curves.len(), t.n_points(), t.min_rel_sv4, t.argmin_sv4[0], t.argmin_sv4[1], t.max_rel_sv3, t.rank_drops.len()
+    )
 }
 
 fn npy_bytes(shape: (usize, usize), data: &[f64]) -> Vec<u8> {

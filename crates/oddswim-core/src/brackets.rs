@@ -68,12 +68,12 @@ pub fn family_size(degree: usize) -> Result<usize> {
     }
 }
 
-/// The bracket family at theta = 0 from jets of order ORD (needs ORD >= degree - 1):
-/// f1, f2, [f1,f2], [f1,[f1,f2]], [f2,[f1,f2]], then the four degree-4 brackets of COLUMN_NAMES.
-pub fn family_from_jets<S: Scalar, const ORD: usize, const LEN: usize>(
+/// The bracket family as jets: f1, f2, [f1,f2], [f1,[f1,f2]], [f2,[f1,f2]], then the four
+/// degree-4 brackets of COLUMN_NAMES. A degree-d column is exact to order ORD + 1 - d.
+pub fn family_jets<S: Scalar, const ORD: usize, const LEN: usize>(
     g: &[FieldJet<S, ORD, LEN>; 2],
     degree: usize,
-) -> Result<Vec<[S; 5]>> {
+) -> Result<Vec<FieldJet<S, ORD, LEN>>> {
     let n = family_size(degree)?;
     if ORD + 1 < degree {
         return Err(Error::Numerical(format!(
@@ -81,24 +81,36 @@ pub fn family_from_jets<S: Scalar, const ORD: usize, const LEN: usize>(
             degree - 1
         )));
     }
-    let value =
-        |f: &FieldJet<S, ORD, LEN>| -> [S; 5] { std::array::from_fn(|c| f[c].c[0].clone()) };
-    let mut cols = vec![value(&g[0]), value(&g[1])];
+    let mut cols = vec![g[0].clone(), g[1].clone()];
     let b12 = bracket(&g[0], &g[1]);
-    cols.push(value(&b12));
+    cols.push(b12.clone());
     if n >= 5 {
         let b112 = bracket(&g[0], &b12);
         let b212 = bracket(&g[1], &b12);
-        cols.push(value(&b112));
-        cols.push(value(&b212));
         if n == 9 {
-            cols.push(value(&bracket(&g[0], &b112)));
-            cols.push(value(&bracket(&g[0], &b212)));
-            cols.push(value(&bracket(&g[1], &b112)));
-            cols.push(value(&bracket(&g[1], &b212)));
+            cols.push(b112.clone());
+            cols.push(b212.clone());
+            cols.push(bracket(&g[0], &b112));
+            cols.push(bracket(&g[0], &b212));
+            cols.push(bracket(&g[1], &b112));
+            cols.push(bracket(&g[1], &b212));
+        } else {
+            cols.push(b112);
+            cols.push(b212);
         }
     }
     Ok(cols)
+}
+
+/// The bracket family at theta = 0 as values (needs ORD >= degree - 1).
+pub fn family_from_jets<S: Scalar, const ORD: usize, const LEN: usize>(
+    g: &[FieldJet<S, ORD, LEN>; 2],
+    degree: usize,
+) -> Result<Vec<[S; 5]>> {
+    Ok(family_jets(g, degree)?
+        .into_iter()
+        .map(|f| std::array::from_fn(|c| f[c].c[0].clone()))
+        .collect())
 }
 
 /// The bracket family at theta = 0, from exact jets of the lowest order the degree needs.

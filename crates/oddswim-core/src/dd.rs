@@ -34,7 +34,7 @@ fn two_prod(a: f64, b: f64) -> (f64, f64) {
 
 /// pi/2 as a double-double (hi, lo): 1.57079632679489661923132169163975144...
 const HALF_PI: DD = DD {
-    hi: 1.570_796_326_794_896_6,
+    hi: std::f64::consts::FRAC_PI_2,
     lo: 6.123_233_995_736_766e-17,
 };
 

@@ -19,6 +19,16 @@ pub fn det_l_generic<S: Scalar>(p: &ParamsS<S>, alpha: &[S; 2]) -> Result<S> {
     Ok(det(rows))
 }
 
+/// det L and its exact gradient in (alpha_-1, alpha_+1): the degree-3 columns from order-3
+/// jets are exact to order 1, and the determinant is taken on those jets.
+pub fn det_l_with_gradient<S: Scalar>(p: &ParamsS<S>, alpha: &[S; 2]) -> Result<(S, [S; 2])> {
+    let g = field_jets::<S, 3, 10>(p, alpha)?;
+    let cols = crate::brackets::family_jets(&g, 3)?;
+    let rows: [[crate::jet::Jet<S, 2, 3, 10>; 5]; 5] = std::array::from_fn(|i| cols[i].clone());
+    let d = det(rows);
+    Ok((d.c[0].clone(), d.gradient()))
+}
+
 /// det L in f64.
 pub fn det_l(p: &Params, alpha: [f64; 2]) -> Result<f64> {
     for (name, a) in [("alpha_m1", alpha[0]), ("alpha_p1", alpha[1])] {

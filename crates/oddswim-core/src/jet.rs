@@ -271,6 +271,79 @@ impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, 
     }
 }
 
+impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, ORD, LEN> {
+    /// 1 / self = (1/a) sum_n (-h/a)^n with a = value, h = self - a; needs a != 0.
+    pub fn recip(&self) -> Self {
+        let inv_a = S::one() / self.c[0].clone();
+        let mut h = self.scale(&(-inv_a.clone()));
+        h.c[0] = S::zero();
+        let mut sum = Self::constant(S::one());
+        let mut power = Self::constant(S::one());
+        for _ in 0..ORD {
+            power = power.mul_jet(&h);
+            sum = sum + power.clone();
+        }
+        sum.scale(&inv_a)
+    }
+
+    /// The gradient: coefficients of the degree-1 monomials.
+    pub fn gradient(&self) -> [S; NV] {
+        std::array::from_fn(|v| {
+            if ORD >= 1 {
+                self.c[1 + v].clone()
+            } else {
+                S::zero()
+            }
+        })
+    }
+}
+
+impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Mul for Jet<S, NV, ORD, LEN> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, o: Self) -> Self {
+        self.mul_jet(&o)
+    }
+}
+
+impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> std::ops::Div
+    for Jet<S, NV, ORD, LEN>
+{
+    type Output = Self;
+    #[inline]
+    fn div(self, o: Self) -> Self {
+        self.mul_jet(&o.recip())
+    }
+}
+
+/// Jets are scalars themselves, so the generic elimination differentiates determinants.
+/// A jet is "zero" for pivoting when its value is: only then can it not be inverted.
+impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Scalar
+    for Jet<S, NV, ORD, LEN>
+{
+    fn zero() -> Self {
+        Jet::constant(S::zero())
+    }
+    fn one() -> Self {
+        Jet::constant(S::one())
+    }
+    fn from_i64(n: i64) -> Self {
+        Jet::constant(S::from_i64(n))
+    }
+    fn to_f64(&self) -> f64 {
+        self.c[0].to_f64()
+    }
+    fn is_zero(&self) -> bool {
+        self.c[0].is_zero()
+    }
+    fn sin_cos(&self) -> Result<(Self, Self)> {
+        Jet::sin_cos(self)
+    }
+    fn magnitude(&self) -> f64 {
+        self.c[0].magnitude()
+    }
+}
+
 impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Add for Jet<S, NV, ORD, LEN> {
     type Output = Self;
     #[inline]
@@ -379,6 +452,16 @@ mod tests {
         // x^3 coefficient of sin: -cos(a)/6
         let i = J23::EXPONENTS.iter().position(|&f| f == [3, 0]).unwrap();
         assert!((s.c[i] + a.cos() / 6.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn reciprocal_times_self_is_one() {
+        let x = J23::variable(0, 0.3);
+        let y = J23::variable(1, -0.2);
+        let p = J23::constant(2.0) + &x * &y + y.clone();
+        let one = &p * &p.recip();
+        assert!((one.c[0] - 1.0).abs() < 1e-15);
+        assert!(one.c[1..].iter().all(|v| v.abs() < 1e-14), "{:?}", one.c);
     }
 
     #[test]

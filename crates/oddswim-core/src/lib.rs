@@ -4,6 +4,8 @@
 //! `resistance` is Appendix A's negative-definite R; the fields are in the physical sign,
 //! (f1 f2) = (-R)^{-1} B K, so that (-R) qdot = B K (u - alpha) relaxes the shape towards u.
 
+#![allow(clippy::needless_range_loop)] // index loops mirror the formulas
+
 pub mod brackets;
 pub mod dd;
 pub mod detl;
@@ -16,6 +18,7 @@ pub mod model;
 pub mod params;
 pub mod resistance;
 pub mod scalar;
+pub mod sigma;
 pub mod svd;
 
 pub use dd::DD;

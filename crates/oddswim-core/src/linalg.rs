@@ -12,43 +12,53 @@ pub struct SmallLu<S, const N: usize> {
     sign_flips: usize,
 }
 
+/// Elimination with partial pivoting in place. A zero pivot stops it, except in the last column,
+/// where nothing divides by the pivot: `det` needs that, since at a point of Sigma the value of
+/// det L may round to exactly zero while its jet (gradient) does not.
+fn eliminate<S: Scalar, const N: usize>(
+    a: &mut [[S; N]; N],
+    perm: &mut [usize; N],
+) -> Option<usize> {
+    let mut flips = 0;
+    for col in 0..N {
+        let best = (col..N)
+            .max_by(|&x, &y| a[x][col].magnitude().total_cmp(&a[y][col].magnitude()))
+            .unwrap_or(col);
+        if best != col {
+            a.swap(best, col);
+            perm.swap(best, col);
+            flips += 1;
+        }
+        if col + 1 == N {
+            break;
+        }
+        let pivot = a[col][col].clone();
+        if pivot.is_zero() || !pivot.magnitude().is_finite() {
+            return None;
+        }
+        for r in col + 1..N {
+            let factor = a[r][col].clone() / pivot.clone();
+            a[r][col] = factor.clone();
+            for c in col + 1..N {
+                let v = a[col][c].clone();
+                a[r][c] = a[r][c].clone() - factor.clone() * v;
+            }
+        }
+    }
+    Some(flips)
+}
+
 impl<S: Scalar, const N: usize> SmallLu<S, N> {
     pub fn new(mut a: [[S; N]; N]) -> Result<Self> {
         let mut perm: [usize; N] = std::array::from_fn(|i| i);
-        let mut flips = 0;
-        for col in 0..N {
-            let mut best = col;
-            let mut best_mag = a[col][col].magnitude();
-            for (r, row) in a.iter().enumerate().skip(col + 1) {
-                let m = row[col].magnitude();
-                if m > best_mag {
-                    best = r;
-                    best_mag = m;
-                }
-            }
-            if a[best][col].is_zero() || !best_mag.is_finite() {
-                return Err(Error::Singular("small LU"));
-            }
-            if best != col {
-                a.swap(best, col);
-                perm.swap(best, col);
-                flips += 1;
-            }
-            let pivot = a[col][col].clone();
-            for r in col + 1..N {
-                let factor = a[r][col].clone() / pivot.clone();
-                a[r][col] = factor.clone();
-                for c in col + 1..N {
-                    let v = a[col][c].clone();
-                    a[r][c] = a[r][c].clone() - factor.clone() * v;
-                }
-            }
+        match eliminate(&mut a, &mut perm) {
+            Some(flips) if N == 0 || !a[N - 1][N - 1].is_zero() => Ok(SmallLu {
+                lu: a,
+                perm,
+                sign_flips: flips,
+            }),
+            _ => Err(Error::Singular("small LU")),
         }
-        Ok(SmallLu {
-            lu: a,
-            perm,
-            sign_flips: flips,
-        })
     }
 
     pub fn solve(&self, b: &[S; N]) -> [S; N] {
@@ -82,11 +92,19 @@ impl<S: Scalar, const N: usize> SmallLu<S, N> {
     }
 }
 
-/// Determinant of an N x N matrix given by rows; zero when elimination finds no pivot.
-pub fn det<S: Scalar, const N: usize>(a: [[S; N]; N]) -> S {
-    match SmallLu::new(a) {
-        Ok(lu) => lu.det(),
-        Err(_) => S::zero(),
+/// Determinant of an N x N matrix given by rows (zero when elimination finds no pivot).
+pub fn det<S: Scalar, const N: usize>(mut a: [[S; N]; N]) -> S {
+    let mut perm: [usize; N] = std::array::from_fn(|i| i);
+    match eliminate(&mut a, &mut perm) {
+        Some(flips) => {
+            let d = (0..N).fold(S::one(), |d, i| d * a[i][i].clone());
+            if flips % 2 == 1 {
+                -d
+            } else {
+                d
+            }
+        }
+        None => S::zero(),
     }
 }
 

@@ -125,6 +125,6 @@ impl FromF64 for crate::dd::DD {
 
 impl FromF64 for BigRational {
     fn from_f64_exact(x: f64) -> Self {
-        BigRational::from_float(x).unwrap_or_else(|| <BigRational as Zero>::zero())
+        BigRational::from_float(x).unwrap_or_else(<BigRational as Zero>::zero)
     }
 }

@@ -7,6 +7,7 @@ use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
 use oddswim_core::{Method, Swimmer as CoreSwimmer};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
 
 /// Core errors become ValueError, with the core's message (which names the value).
 struct CoreError(oddswim_core::Error);
@@ -181,6 +182,60 @@ impl PySwimmer {
         let arr = Array2::from_shape_vec(shape, values)
             .map_err(|e| oddswim_core::Error::Numerical(e.to_string()))?;
         Ok(arr.into_pyarray(py))
+    }
+
+    /// A point of Sigma by bisection on the segment a -> b; returns (alpha, det_l residual, |grad det L|).
+    #[pyo3(signature = (a, b, tol=0.0))]
+    fn sigma_point<'py>(
+        &self,
+        py: Python<'py>,
+        a: PyReadonlyArray1<'py, f64>,
+        b: PyReadonlyArray1<'py, f64>,
+        tol: f64,
+    ) -> CoreResult<(Bound<'py, PyArray1<f64>>, f64, f64)> {
+        let pt = oddswim_core::sigma::bisect(
+            &self.inner.params,
+            fixed::<2>("a", &a)?,
+            fixed::<2>("b", &b)?,
+            tol,
+        )?;
+        Ok((pt.alpha.to_vec().into_pyarray(py), pt.det_l, pt.grad_norm))
+    }
+
+    /// Sigma traced from a grid x grid seeding map; a dict with the curves and the certificate.
+    #[pyo3(signature = (grid=256))]
+    fn trace_sigma<'py>(&self, py: Python<'py>, grid: usize) -> CoreResult<Bound<'py, PyDict>> {
+        let params = self.inner.params;
+        let t = py.detach(move || oddswim_core::sigma::trace(&params, grid, &|_, _| {}))?;
+        let out = PyDict::new(py);
+        let curves = PyList::empty(py);
+        let rows = |v: &[[f64; 5]]| Array2::from_shape_fn((v.len(), 5), |(i, j)| v[i][j]);
+        let err = |e: PyErr| CoreError(oddswim_core::Error::Numerical(e.to_string()));
+        for c in &t.curves {
+            let d = PyDict::new(py);
+            let pts = Array2::from_shape_fn((c.points.len(), 2), |(i, j)| c.points[i][j]);
+            d.set_item("points", pts.into_pyarray(py)).map_err(err)?;
+            d.set_item("det_l", c.det_l.clone().into_pyarray(py))
+                .map_err(err)?;
+            d.set_item("grad_norm", c.grad_norm.clone().into_pyarray(py))
+                .map_err(err)?;
+            d.set_item("sv3", rows(&c.sv3).into_pyarray(py))
+                .map_err(err)?;
+            d.set_item("sv4", rows(&c.sv4).into_pyarray(py))
+                .map_err(err)?;
+            d.set_item("closed", c.closed).map_err(err)?;
+            curves.append(d).map_err(err)?;
+        }
+        out.set_item("curves", curves).map_err(err)?;
+        out.set_item("min_rel_sv4", t.min_rel_sv4).map_err(err)?;
+        out.set_item("argmin_sv4", t.argmin_sv4.to_vec())
+            .map_err(err)?;
+        out.set_item("max_rel_sv3", t.max_rel_sv3).map_err(err)?;
+        let drops = Array2::from_shape_fn((t.rank_drops.len(), 2), |(i, j)| t.rank_drops[i][j]);
+        out.set_item("rank_drops", drops.into_pyarray(py))
+            .map_err(err)?;
+        out.set_item("grid", t.grid).map_err(err)?;
+        Ok(out)
     }
 
     #[pyo3(signature = (alpha, degree=3))]
