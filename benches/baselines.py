@@ -185,3 +185,70 @@ def singular_values_mpmath(nu, k, ko, am, ap, dps=50, h=None, degree=4):
             m[i, j] = c[i]
     s = mp.svd_r(m, compute_uv=False)
     return sorted((float(v) for v in s), reverse=True)
+
+
+# ---------------------------------------------------------------- scipy, the nonlinear dynamics
+
+
+def minus_r_point(nu, theta, am, ap):
+    """-R at one configuration: the same link Gram integrals as `minus_r`, in plain floats."""
+    from math import cos, sin
+
+    out = np.zeros((5, 5))
+    n0 = (-sin(theta), cos(theta))
+    # (angle, s range, {q index: (constant vector, vector multiplying s)}) per link
+    n1 = (-sin(theta + ap), cos(theta + ap))
+    nm = (-sin(theta + am), cos(theta + am))
+    z = (0.0, 0.0)
+    links = [
+        (theta, -0.5, 0.5, {2: (z, n0)}),
+        (theta + ap, 0.0, 1.0, {2: ((0.5 * n0[0], 0.5 * n0[1]), n1), 4: (z, n1)}),
+        (theta + am, 0.0, 1.0, {2: ((-0.5 * n0[0], -0.5 * n0[1]), (-nm[0], -nm[1])), 3: (z, (-nm[0], -nm[1]))}),
+    ]
+    for phi, lo, hi, var in links:
+        dirs = (((cos(phi), sin(phi)), 1.0), ((-sin(phi), cos(phi)), nu))
+        cols = {0: ((1.0, 0.0), z), 1: ((0.0, 1.0), z), **var}
+        m0, m1, m2 = hi - lo, (hi**2 - lo**2) / 2, (hi**3 - lo**3) / 3
+        for kk, (ck, lk) in cols.items():
+            for ll, (cl, lv) in cols.items():
+                tot = 0.0
+                for d, w in dirs:
+                    a0, a1 = ck[0] * d[0] + ck[1] * d[1], lk[0] * d[0] + lk[1] * d[1]
+                    b0, b1 = cl[0] * d[0] + cl[1] * d[1], lv[0] * d[0] + lv[1] * d[1]
+                    tot += w * (a0 * b0 * m0 + (a0 * b1 + a1 * b0) * m1 + a1 * b1 * m2)
+                out[kk, ll] += tot
+    return out
+
+
+def qdot_numpy(nu, k, ko, gait_u):
+    """Right-hand side (-R) qdot = B K (u - alpha) in NumPy, for scipy's solve_ivp; state
+    (x, y, theta, am, ap, area)."""
+    kmat = np.array([[k, ko], [-ko, k]])
+
+    def f(t, y):
+        a = minus_r_point(nu, 0.0, y[3], y[4])
+        u = gait_u(t)
+        rhs = np.zeros(5)
+        rhs[3:] = kmat @ (u - y[3:5])
+        loc = np.linalg.solve(a, rhs)
+        c, s = np.cos(y[2]), np.sin(y[2])
+        d = np.array([c * loc[0] - s * loc[1], s * loc[0] + c * loc[1], loc[2], loc[3], loc[4]])
+        return np.append(d, 0.5 * (y[3] * d[4] - y[4] * d[3]))
+
+    return f
+
+
+def steady_cycle_scipy(nu, k, ko, gait_u, period, relax_cycles=10, rtol=1e-12, atol=1e-14):
+    """Steady per-cycle |dx| and area by plain relaxation: scipy DOP853 from the straight shape
+    for `relax_cycles` periods, then one period from placement zero."""
+    from scipy.integrate import solve_ivp
+
+    f = qdot_numpy(nu, k, ko, gait_u)
+    y = np.zeros(6)
+    sol = solve_ivp(f, (0, relax_cycles * period), y, method="DOP853", rtol=rtol, atol=atol)
+    y = np.zeros(6)
+    y[3:5] = sol.y[3:5, -1]
+    t0 = relax_cycles * period
+    sol = solve_ivp(f, (t0, t0 + period), y, method="DOP853", rtol=rtol, atol=atol)
+    yT = sol.y[:, -1]
+    return float(np.hypot(yT[0], yT[1])), float(yT[2]), float(yT[5])

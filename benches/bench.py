@@ -83,17 +83,45 @@ def bench_singular_values(rows, quick):
                  f"agree to {rel:.1e} relative"))
 
 
+def bench_trace_sigma(rows, quick):
+    s = oddswim.Swimmer(2.0, 1.0, 0.6)
+    grid = 256 if quick else 512
+    t, curves = best_of(lambda: s.trace_sigma(grid=grid))
+    worst = max(float(np.max(np.abs(c.det_l) / c.grad_norm)) for c in curves)
+    rows.append((f"trace_sigma grid {grid} with certificate", f"{t:.3f} s for {curves.n_points} points "
+                 f"({t / curves.n_points * 1e6:.0f} us/point)", "-", "-",
+                 f"max |det L|/|grad det L| = {worst:.1e}; min s5/s1 (deg 4) = {curves.min_rel_sv4:.2e}"))
+
+
+def bench_steady_cycle(rows, quick):
+    recip, phase = oddswim.Gait.reciprocal(0.3, 4.0), oddswim.Gait.phase_shifted(0.3, 4.0)
+    s = oddswim.Swimmer(2.0, 1.0, 0.6)
+    t_dopri, c = best_of(lambda: s.steady_cycle(recip), repeat=5)
+    t_rk4, c4 = best_of(lambda: s.steady_cycle(recip, method="rk4", steps=2000), repeat=5)
+    h = recip.harmonics[0]
+    u = lambda t: h[:, 0] * np.cos(4.0 * t) + h[:, 1] * np.sin(4.0 * t)  # noqa: E731
+    t_sp, (dx, _, area) = best_of(lambda: baselines.steady_cycle_scipy(2.0, 1.0, 0.6, u, recip.period), repeat=1)
+    rel = max(abs(c.displacement / dx - 1), abs(c.area / area - 1))
+    rows.append(("steady_cycle, Table 1 row chi = 0.6", f"DOPRI5 rtol 1e-12: {t_dopri * 1e3:.1f} ms; RK4 2000/period: "
+                 f"{t_rk4 * 1e3:.1f} ms", f"scipy solve_ivp DOP853 rtol 1e-12, NumPy RHS, 11 periods: {t_sp:.2f} s",
+                 f"{t_sp / t_dopri:.0f}x", f"|dx| and area agree to {rel:.1e} relative (RK4 vs DOPRI "
+                 f"{abs(c4.displacement / c.displacement - 1):.0e})"))
+    table = [(0.0, phase), (0.0, recip), (0.3, recip), (0.6, recip), (1.0, recip)]
+    t_all, _ = best_of(lambda: [oddswim.Swimmer(2.0, 1.0, chi).steady_cycle(g) for chi, g in table], repeat=3)
+    rows.append(("every row of Table 1 (5 steady cycles)", f"{t_all * 1e3:.0f} ms", "-", "-", "DOPRI5 rtol 1e-12"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true", help="smaller sizes, for a smoke run")
     ap.add_argument("--markdown", help="write the table to this file")
     args = ap.parse_args()
     rows = []
-    for fn in (bench_det_l_grid, bench_singular_values):
+    for fn in (bench_det_l_grid, bench_singular_values, bench_trace_sigma, bench_steady_cycle):
         fn(rows, args.quick)
         print(" | ".join(rows[-1]), flush=True)
     table = ["| benchmark | oddswim | baseline | ratio | accuracy |", "|---|---|---|---|---|"]
-    table += ["| " + " | ".join(r) + " |" for r in rows]
+    table += ["| " + " | ".join(c.replace("|", "\\|") for c in r) + " |" for r in rows]
     text = f"Machine: {machine()}\n\n" + "\n".join(table) + "\n"
     print(text)
     if args.markdown:

@@ -26,6 +26,18 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
+    let recip = oddswim_core::gait::Gait::reciprocal(0.3, 4.0, [1.0, -1.0]).expect("valid gait");
+    let dopri = oddswim_core::ode::Integrator::Dopri {
+        rtol: 1e-12,
+        atol: 1e-14,
+    };
+    c.bench_function("steady_cycle chi=0.6 dopri", |b| {
+        b.iter(|| oddswim_core::simulate::steady_cycle(&s.params, black_box(&recip), dopri))
+    });
+    let rk4 = oddswim_core::ode::Integrator::Rk4 { steps: 2000 };
+    c.bench_function("steady_cycle chi=0.6 rk4 2000", |b| {
+        b.iter(|| oddswim_core::simulate::steady_cycle(&s.params, black_box(&recip), rk4))
+    });
     let axis: Vec<f64> = (0..1024)
         .map(|i| -PI + 2.0 * PI * i as f64 / 1024.0)
         .collect();
@@ -33,6 +45,9 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     g.bench_function("det_l_grid 1024x1024", |b| {
         b.iter(|| s.det_l_grid(black_box(&axis), &axis))
+    });
+    g.bench_function("trace_sigma grid 512", |b| {
+        b.iter(|| oddswim_core::sigma::trace(&s.params, 512, &|_, _| {}))
     });
     g.finish();
 }

@@ -15,15 +15,16 @@ Conventions (see README):
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import Union
+from typing import Optional, Union
 
 import dataclasses
 
 import numpy as np
 
 from . import _core
+from .gait import Gait, SteadyCycle, Transient
 
-__all__ = ["Swimmer", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
+__all__ = ["Swimmer", "Gait", "SteadyCycle", "Transient", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
 __version__: str = _core.__version__
 
 #: Column labels of :meth:`Swimmer.bracket_matrix` (degree 4 uses all nine).
@@ -202,9 +203,109 @@ class Swimmer:
         curves.grid = d["grid"]
         return curves
 
+    # ------------------------------------------------------------ nonlinear simulation
+
+    @staticmethod
+    def _method(method: str, steps: int, rtol: float, atol: float):
+        if method not in ("dopri", "rk4"):
+            raise ValueError(f'method must be "dopri" or "rk4", got {method!r}')
+        if isinstance(steps, bool) or int(steps) != steps or steps < 1:
+            raise ValueError(f"steps must be a positive integer, got {steps!r}")
+        return method, int(steps), float(rtol), float(atol)
+
+    def simulate(self, gait: Gait, t_end: float, q0=None, method: str = "dopri", steps: int = 2000,
+                 rtol: float = 1e-12, atol: float = 1e-14, t_eval=None, progress: Optional[bool] = None):
+        """Integrate (-R) qdot = B K (u(t) - alpha) from q0 (default: straight shape at rest) to t_end.
+
+        ``method="rk4"`` takes ``steps`` fixed steps per gait period; ``"dopri"`` is adaptive
+        Dormand-Prince 5(4) with ``rtol``/``atol``. With ``t_eval`` (non-decreasing times in
+        [0, t_end]) the integration stops exactly at each requested time; otherwise every step end
+        is returned. Returns (t, q) with q of shape (len(t), 5). Runs longer than 200 periods show
+        a progress bar (``progress=False`` turns it off).
+        """
+        if not isinstance(gait, Gait):
+            raise ValueError(f"gait must be an oddswim.Gait, got {type(gait).__name__}")
+        t_end = float(t_end)
+        if not np.isfinite(t_end) or t_end <= 0:
+            raise ValueError(f"t_end must be positive and finite, got {t_end}")
+        q0 = np.zeros(5) if q0 is None else _vector("q0", q0, 5)
+        m = self._method(method, steps, rtol, atol)
+        if t_eval is not None:
+            t_eval = _axis("t_eval", t_eval)
+        n_periods = t_end / gait.period
+        if progress is None:
+            progress = n_periods > 200
+        if not progress:
+            return self._core.simulate(*gait._args(), t_end, q0, *m, t_eval)
+        return self._simulate_chunked(gait, t_end, q0, m, t_eval)
+
+    def _simulate_chunked(self, gait, t_end, q0, m, t_eval):
+        # Chunks of 50 periods; each restarts from the last state with the gait's phase shifted.
+        from tqdm import tqdm
+
+        edges = np.append(np.arange(0.0, t_end, 50 * gait.period), t_end)
+        if t_eval is None:
+            ts, qs = [np.zeros(1)], [q0[None, :]]
+        else:
+            zeros = int(np.sum(t_eval == 0))
+            ts, qs = [np.zeros(zeros)], [np.repeat(q0[None, :], zeros, axis=0)]
+        q = q0
+        for a, b in tqdm(list(zip(edges[:-1], edges[1:])), desc="simulate", unit="chunk"):
+            shifted = Gait(gait.omega, *_phase_shift(gait, a))
+            if t_eval is None:
+                t, qq = self._core.simulate(*shifted._args(), b - a, q, *m, None)
+                ts.append(t[1:] + a)
+                qs.append(qq[1:])
+            else:
+                req = t_eval[(t_eval > a) & (t_eval <= b)]
+                sub = np.append(req - a, b - a)  # the chunk end carries the state on
+                t, qq = self._core.simulate(*shifted._args(), b - a, q, *m, sub)
+                ts.append(req)
+                qs.append(qq[: len(req)])
+            q = qq[-1]
+        return np.concatenate(ts), np.concatenate(qs)
+
+    def steady_cycle(self, gait: Gait, method: str = "dopri", steps: int = 2000, rtol: float = 1e-12,
+                     atol: float = 1e-14) -> SteadyCycle:
+        """The steady periodic orbit (Newton on the one-period shape map, Jacobian from the
+        variational equations) and its per-cycle statistics."""
+        if not isinstance(gait, Gait):
+            raise ValueError(f"gait must be an oddswim.Gait, got {type(gait).__name__}")
+        return SteadyCycle._from(self._core.steady_cycle(*gait._args(), *self._method(method, steps, rtol, atol)))
+
+    def steady_orbit(self, gait: Gait, n: int = 256, method: str = "dopri", steps: int = 2000,
+                     rtol: float = 1e-12, atol: float = 1e-14) -> np.ndarray:
+        """The steady orbit over one period at n + 1 equally spaced times, starting at placement 0:
+        rows (t, x, y, theta, alpha_m1, alpha_p1)."""
+        if isinstance(n, bool) or int(n) != n or n < 1:
+            raise ValueError(f"n must be a positive integer, got {n!r}")
+        return self._core.steady_orbit(*gait._args(), *self._method(method, steps, rtol, atol), int(n))
+
+    def transient(self, gait: Gait, cycles: int = 20, method: str = "dopri", steps: int = 2000,
+                  rtol: float = 1e-12, atol: float = 1e-14) -> Transient:
+        """The start-up transient from the straight shape at rest over ``cycles`` periods: the
+        one-time rotation and displacement, and the cycles it takes to converge."""
+        if isinstance(cycles, bool) or int(cycles) != cycles or cycles < 1:
+            raise ValueError(f"cycles must be a positive integer, got {cycles!r}")
+        d = self._core.transient(*gait._args(), int(cycles), *self._method(method, steps, rtol, atol))
+        return Transient(d["placements"], d["shape_error"], np.asarray(d["one_time"]), d["cycles_to_converge"],
+                         SteadyCycle._from(d["steady"]))
+
     def singular_values(self, alpha, degree: int = 3) -> np.ndarray:
         """Singular values, largest first, of the degree-3 (5 columns) or degree-4 (9 columns) family."""
         return self._core.singular_values(_vector("alpha", alpha, 2), int(degree))
+
+
+def _phase_shift(gait: Gait, t0: float):
+    """Harmonics and mean of u(t + t0) as a gait in t."""
+    h = gait.harmonics.copy()
+    for n in range(h.shape[0]):
+        ph = (n + 1) * gait.omega * t0
+        c, s = np.cos(ph), np.sin(ph)
+        a, b = gait.harmonics[n, :, 0], gait.harmonics[n, :, 1]
+        h[n, :, 0] = a * c + b * s
+        h[n, :, 1] = b * c - a * s
+    return h, gait.mean
 
 
 def _as_fraction(name: str, value: RationalLike) -> Fraction:

@@ -56,3 +56,71 @@ def det_l_heatmap(swimmer: "Swimmer", n: int = 256, curves: Optional[Sequence] =
     ax.set_ylabel(r"$\alpha_{+1}$")
     ax.set_title(rf"$\det L$, $\nu={swimmer.nu:g}$, $\chi={swimmer.chi:g}$ (Appendix A coordinates)")
     return fig
+
+
+def simulation_figure(nu: float = 2.0, eps: float = 0.3, omega: float = 4.0, chis: Sequence[float] = (0.0, 0.6),
+                      growth: Optional[Sequence[float]] = None, cycles: int = 20) -> "Figure":
+    """Like the paper's fig:num, for the single reciprocal input eps sin(omega t) (1, -1).
+
+    Left: steady shape orbits for each chi in ``chis``. Centre: lab trajectories of the midpoint
+    from the straight shape at rest over ``cycles`` periods. Right: steady per-cycle displacement
+    and area, and the one-time (transient) rotation, against chi in ``growth``. The steady
+    per-cycle rotation of this half-wave-symmetric gait is zero by the reflection symmetry, so it is
+    not plotted (READING.md).
+    """
+    from . import Gait, Swimmer
+
+    gait = Gait.reciprocal(eps, omega, (1.0, -1.0))
+    growth = np.linspace(0.0, 1.0, 11) if growth is None else np.asarray(growth, float)
+    fig = _figure(figsize=(13.5, 4.2), layout="constrained")
+    ax_shape, ax_lab, ax_growth = fig.subplots(1, 3)
+    for chi in chis:
+        s = Swimmer(nu, 1.0, chi)
+        orbit = s.steady_orbit(gait, n=400)
+        ax_shape.plot(orbit[:, 4], orbit[:, 5], label=rf"$\chi={chi:g}$")
+        t = np.linspace(0, cycles * gait.period, 40 * cycles + 1)
+        _, q = s.simulate(gait, t[-1], t_eval=t)
+        ax_lab.plot(q[:, 0], q[:, 1], label=rf"$\chi={chi:g}$")
+    ax_shape.set(xlabel=r"$\alpha_{-1}$", ylabel=r"$\alpha_{+1}$", title="steady shape orbit")
+    ax_shape.set_aspect("equal", adjustable="datalim")
+    ax_shape.legend()
+    ax_lab.set(xlabel="x", ylabel="y", title=f"lab trajectory, {cycles} cycles")
+    ax_lab.set_aspect("equal", adjustable="datalim")
+    ax_lab.legend()
+    disp, area, rot = [], [], []
+    for chi in growth:
+        tr = Swimmer(nu, 1.0, chi).transient(gait, cycles=12)
+        disp.append(tr.steady.displacement)
+        area.append(abs(tr.steady.area))
+        rot.append(abs(tr.one_time_rotation))
+    ax_growth.plot(growth, disp, "o-", label=r"$|\Delta\mathbf{x}|$ per cycle")
+    ax_growth.plot(growth, rot, "s-", label=r"$|\Delta\vartheta|$ one-time (transient)")
+    ax_growth.plot(growth, area, "^-", label="|shape area|")
+    ax_growth.set(xlabel=r"$\chi = k_o/k$", yscale="log", title=rf"growth with $\chi$ ($\nu={nu:g}$)")
+    ax_growth.legend(fontsize="small")
+    return fig
+
+
+def rotator_figure(chi: float = 0.6, eps: float = 0.3, omega: float = 4.0, cycles: int = 40,
+                   gait=None) -> "Figure":
+    """Like the paper's fig:rotator: nu = 1 against nu = 2 at the given chi.
+
+    Left: net centroid displacement |X(t) - X(0)|; right: orientation theta(t). The default gait is
+    the single reciprocal input of Table 1; pass another :class:`oddswim.Gait` (for instance one
+    with a second harmonic, which is not half-wave symmetric) to compare.
+    """
+    from . import Gait, Swimmer
+
+    gait = Gait.reciprocal(eps, omega, (1.0, -1.0)) if gait is None else gait
+    t = np.linspace(0, cycles * gait.period, 20 * cycles + 1)
+    fig = _figure(figsize=(10, 4), layout="constrained")
+    ax_d, ax_t = fig.subplots(1, 2)
+    for nu in (1.0, 2.0):
+        _, q = Swimmer(nu, 1.0, chi).simulate(gait, t[-1], t_eval=t)
+        ax_d.plot(t, np.hypot(q[:, 0] - q[0, 0], q[:, 1] - q[0, 1]), label=rf"$\nu={nu:g}$")
+        ax_t.plot(t, q[:, 2], label=rf"$\nu={nu:g}$")
+    ax_d.set(xlabel="t", ylabel=r"$|\mathbf{X}(t)-\mathbf{X}(0)|$", title=rf"centroid displacement, $\chi={chi:g}$")
+    ax_t.set(xlabel="t", ylabel=r"$\vartheta(t)$", title="orientation")
+    ax_d.legend()
+    ax_t.legend()
+    return fig

@@ -199,6 +199,105 @@ def _components(mask, periodic: bool, min_fraction: float = 0.0) -> int:
     return sum(1 for c in sizes if c >= min_fraction * mask.size)
 
 
+# ------------------------------------------------------------------ Section 7: Table 1, nu = 1
+
+EPS, OMEGA = 0.3, 4.0
+
+
+def _gaits():
+    from . import Gait
+
+    return Gait.reciprocal(EPS, OMEGA, (1.0, -1.0)), Gait.phase_shifted(EPS, OMEGA)
+
+
+def _near(value, printed, unit):
+    return abs(value - printed) <= unit
+
+
+@claim
+def table1_displacement_area() -> Claim:
+    recip, phase = _gaits()
+    rows = [(0.0, phase, "two phase-shifted", 7.7e-3, 1e-4, -1.3e-1, 1e-2),
+            (0.3, recip, "single reciprocal", 5.0e-3, 1e-4, 8.0e-2, 1e-3),
+            (0.6, recip, "single reciprocal", 1.1e-2, 1e-3, 1.7e-1, 1e-2),
+            (1.0, recip, "single reciprocal", 1.7e-2, 1e-3, 2.8e-1, 1e-2)]
+    got, ok = [], True
+    for chi, g, name, dx, du, area, au in rows:
+        c = Swimmer(2.0, 1.0, chi).steady_cycle(g, method="rk4", steps=2000)
+        c2 = Swimmer(2.0, 1.0, chi).steady_cycle(g, method="dopri")
+        ok &= _near(c.displacement, dx, du) and _near(c.area, area, au)
+        agree = max(abs(c.displacement / c2.displacement - 1), abs(c.area / c2.area - 1))
+        got.append(f"chi={chi:g} {name}: {c.displacement:.3e} / {c.area:.3e} (RK4 vs DOPRI {agree:.0e})")
+    return Claim("Table 1", "per-cycle |dx| and shape area on the steady orbit (nu = 2, eps = 0.3, omega = 4)",
+                 "7.7e-3/-1.3e-1; 5.0e-3/8.0e-2; 1.1e-2/1.7e-1; 1.7e-2/2.8e-1", "; ".join(got),
+                 "reproduced" if ok else "differs", "single reciprocal input eps sin(omega t) (1, -1) in Appendix A coordinates")
+
+
+@claim
+def table1_scallop() -> Claim:
+    recip, _ = _gaits()
+    c = Swimmer(2.0, 1.0, 0.0).steady_cycle(recip)
+    tr = Swimmer(2.0, 1.0, 0.0).transient(recip, cycles=12)
+    dead = max(c.displacement, abs(c.dtheta), abs(c.area)) < 1e-12
+    return Claim("Table 1, chi = 0 reciprocal", "the scallop theorem: a reciprocal gait is dead at chi = 0",
+                 "|dx| 4e-4, dtheta 8e-14, area 9e-14",
+                 f"|dx| {c.displacement:.1e}, dtheta {c.dtheta:.1e}, area {c.area:.1e} per steady cycle; one-time transient "
+                 f"displacement {tr.one_time_displacement:.2e}",
+                 "model disagrees" if dead else "differs",
+                 "the theorem holds to machine precision; the paper's |dx| = 4e-4 is not a steady per-cycle value "
+                 "(it is consistent with a start-up transient spread over cycles)")
+
+
+@claim
+def table1_rotation() -> Claim:
+    recip, _ = _gaits()
+    parts, worst = [], 0.0
+    for chi, paper in ((0.3, -3.6e-4), (0.6, -6.3e-4), (1.0, -7.2e-4)):
+        tr = Swimmer(2.0, 1.0, chi).transient(recip, cycles=12)
+        worst = max(worst, abs(tr.steady.dtheta))
+        parts.append(f"chi={chi:g}: steady {tr.steady.dtheta:.1e}, one-time {tr.one_time_rotation:+.3e}")
+    return Claim("Table 1, rotation column", "per-cycle reorientation of the single reciprocal input",
+                 "-3.6e-4, -6.3e-4, -7.2e-4 per cycle", "; ".join(parts),
+                 "model disagrees" if worst < 1e-12 else "differs",
+                 "u(t + T/2) = -u(t) and the reflection (x, y, theta, alpha, u) -> (x, -y, -theta, -alpha, -u) make the "
+                 "steady per-cycle rotation exactly zero; the nonzero rotation is a one-time start-up transient "
+                 "(READING.md); a gait with a second harmonic does rotate per cycle (tests)")
+
+
+@claim
+def table1_sign_reversal() -> Claim:
+    recip, _ = _gaits()
+    a = Swimmer(2.0, 1.0, 0.6).transient(recip, cycles=12)
+    b = Swimmer(2.0, 1.0, -0.6).transient(recip, cycles=12)
+    ok = (abs(a.steady.dx + b.steady.dx) < 1e-12 and abs(a.steady.area + b.steady.area) < 1e-12
+          and abs(a.one_time_rotation + b.one_time_rotation) < 1e-10)
+    return Claim("Section 7", "displacement, rotation and area reverse sign with k_o", "reverse with k_o",
+                 f"k_o = +-0.6: dx {a.steady.dx:+.3e} / {b.steady.dx:+.3e}; area {a.steady.area:+.3e} / {b.steady.area:+.3e}; "
+                 f"one-time rotation {a.one_time_rotation:+.3e} / {b.one_time_rotation:+.3e}",
+                 "reproduced" if ok else "differs", "dy (body frame) does not reverse")
+
+
+@claim
+def isotropic_rotator() -> Claim:
+    from . import Gait
+
+    recip, _ = _gaits()
+    c = Swimmer(1.0, 1.0, 0.6).steady_cycle(recip)
+    tr = Swimmer(1.0, 1.0, 0.6).transient(recip, cycles=12)
+    g2 = Gait.fourier(OMEGA, [[[0, 0.3], [0, -0.3]], [[0.1, 0], [0, 0.1]]])
+    c2 = Swimmer(1.0, 1.0, 0.6).steady_cycle(g2)
+    c2_nu2 = Swimmer(2.0, 1.0, 0.6).steady_cycle(g2)
+    return Claim("Section 7, fig:rotator", "at nu = 1 the odd swimmer cannot translate but keeps turning: a pure rotator",
+                 "translation 2.6e-4 at chi = 0.6; rotation -7e-5 per cycle",
+                 f"single reciprocal input: |dx| {c.displacement:.1e}, dtheta {c.dtheta:.1e} per steady cycle, one-time rotation "
+                 f"{tr.one_time_rotation:+.3e}; with a second harmonic: |dx| {c2.displacement:.2e} ({c2.displacement / c2_nu2.displacement:.1e} "
+                 f"of its nu = 2 value), dtheta {c2.dtheta:+.2e} per cycle",
+                 "model disagrees",
+                 "under the paper's gait the swimmer neither translates nor turns per cycle at nu = 1 (the orientation "
+                 "oscillates, see fig_rotator.png); a gait without half-wave symmetry does turn while its translation nearly "
+                 "vanishes: the rotator exists, but not for this gait")
+
+
 def render(claims: List[Claim], seconds: float) -> str:
     lines = ["# oddswim reproduction report", "",
              "Every numerical claim of the paper set against what the engine computes. Appendix A coordinates;",
@@ -232,12 +331,14 @@ def main(argv=None) -> int:
     print(f"det L at the straight shape (nu = 2, k = 1, k_o = 3/5): {exact} = {float(exact):.12g}")
     results = [fn() for fn in tqdm(CLAIMS, desc="claims", unit="claim")]
 
-    from .plot import det_l_heatmap
+    from .plot import det_l_heatmap, rotator_figure, simulation_figure
 
-    fig = det_l_heatmap(Swimmer(2.0, 1.0, 0.6), n=args.grid)
-    fig.savefig(out / "fig_detL.png", dpi=150)
+    figures = [("fig_detL.png", lambda: det_l_heatmap(Swimmer(2.0, 1.0, 0.6), n=args.grid)),
+               ("fig_num.png", simulation_figure), ("fig_rotator.png", rotator_figure)]
+    for name, make in tqdm(figures, desc="figures", unit="fig"):
+        make().savefig(out / name, dpi=150)
     report = render(results, time.perf_counter() - t0)
     (out / "REPORT.md").write_text(report)
     print(report)
-    print(f"wrote {out / 'REPORT.md'} and {out / 'fig_detL.png'}")
+    print(f"wrote {out / 'REPORT.md'} and " + ", ".join(str(out / n) for n, _ in figures))
     return 0

@@ -12,13 +12,16 @@ pub mod detl;
 pub mod error;
 pub mod fd;
 pub mod fields;
+pub mod gait;
 pub mod jet;
 pub mod linalg;
 pub mod model;
+pub mod ode;
 pub mod params;
 pub mod resistance;
 pub mod scalar;
 pub mod sigma;
+pub mod simulate;
 pub mod svd;
 
 pub use dd::DD;

@@ -4,6 +4,9 @@
 use num_rational::BigRational;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
+use oddswim_core::gait::Gait;
+use oddswim_core::ode::Integrator;
+use oddswim_core::simulate::SteadyCycle;
 use oddswim_core::{Method, Swimmer as CoreSwimmer};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -238,6 +241,117 @@ impl PySwimmer {
         Ok(out)
     }
 
+    /// Integrate the dynamics; returns (t, q) with q of shape (len(t), 5).
+    #[pyo3(signature = (omega, mean, harmonics, t_end, q0, method, steps, rtol, atol, t_eval=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn simulate<'py>(
+        &self,
+        py: Python<'py>,
+        omega: f64,
+        mean: PyReadonlyArray1<'py, f64>,
+        harmonics: PyReadonlyArray1<'py, f64>,
+        t_end: f64,
+        q0: PyReadonlyArray1<'py, f64>,
+        method: &str,
+        steps: usize,
+        rtol: f64,
+        atol: f64,
+        t_eval: Option<PyReadonlyArray1<'py, f64>>,
+    ) -> CoreResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+        let gait = gait_from(omega, mean, harmonics)?;
+        let q0 = fixed::<5>("q0", &q0)?;
+        let m = integrator(method, steps, rtol, atol)?;
+        let times = t_eval.map(|t| t.as_array().to_vec());
+        let params = self.inner.params;
+        let traj = py.detach(move || {
+            oddswim_core::simulate::simulate(&params, &gait, q0, t_end, m, times.as_deref())
+        })?;
+        let q = Array2::from_shape_fn((traj.q.len(), 5), |(i, j)| traj.q[i][j]);
+        Ok((traj.t.into_pyarray(py), q.into_pyarray(py)))
+    }
+
+    #[pyo3(signature = (omega, mean, harmonics, method, steps, rtol, atol))]
+    #[allow(clippy::too_many_arguments)]
+    fn steady_cycle<'py>(
+        &self,
+        py: Python<'py>,
+        omega: f64,
+        mean: PyReadonlyArray1<'py, f64>,
+        harmonics: PyReadonlyArray1<'py, f64>,
+        method: &str,
+        steps: usize,
+        rtol: f64,
+        atol: f64,
+    ) -> CoreResult<Bound<'py, PyDict>> {
+        let gait = gait_from(omega, mean, harmonics)?;
+        let m = integrator(method, steps, rtol, atol)?;
+        let params = self.inner.params;
+        let c = py.detach(move || oddswim_core::simulate::steady_cycle(&params, &gait, m))?;
+        cycle_dict(py, &c).map_err(|e| CoreError(oddswim_core::Error::Numerical(e.to_string())))
+    }
+
+    /// The steady orbit sampled at n + 1 times over one period: rows (t, x, y, theta, alpha_m1, alpha_p1).
+    #[pyo3(signature = (omega, mean, harmonics, method, steps, rtol, atol, n))]
+    #[allow(clippy::too_many_arguments)]
+    fn steady_orbit<'py>(
+        &self,
+        py: Python<'py>,
+        omega: f64,
+        mean: PyReadonlyArray1<'py, f64>,
+        harmonics: PyReadonlyArray1<'py, f64>,
+        method: &str,
+        steps: usize,
+        rtol: f64,
+        atol: f64,
+        n: usize,
+    ) -> CoreResult<Bound<'py, PyArray2<f64>>> {
+        let gait = gait_from(omega, mean, harmonics)?;
+        let m = integrator(method, steps, rtol, atol)?;
+        if n == 0 {
+            return Err(oddswim_core::Error::InvalidParameter {
+                name: "n",
+                requirement: "positive",
+                value: n.to_string(),
+            }
+            .into());
+        }
+        let params = self.inner.params;
+        let rows = py.detach(move || oddswim_core::simulate::steady_orbit(&params, &gait, m, n))?;
+        Ok(Array2::from_shape_fn((rows.len(), 6), |(i, j)| rows[i][j]).into_pyarray(py))
+    }
+
+    #[pyo3(signature = (omega, mean, harmonics, cycles, method, steps, rtol, atol))]
+    #[allow(clippy::too_many_arguments)]
+    fn transient<'py>(
+        &self,
+        py: Python<'py>,
+        omega: f64,
+        mean: PyReadonlyArray1<'py, f64>,
+        harmonics: PyReadonlyArray1<'py, f64>,
+        cycles: usize,
+        method: &str,
+        steps: usize,
+        rtol: f64,
+        atol: f64,
+    ) -> CoreResult<Bound<'py, PyDict>> {
+        let gait = gait_from(omega, mean, harmonics)?;
+        let m = integrator(method, steps, rtol, atol)?;
+        let params = self.inner.params;
+        let t = py.detach(move || oddswim_core::simulate::transient(&params, &gait, cycles, m))?;
+        let err = |e: PyErr| CoreError(oddswim_core::Error::Numerical(e.to_string()));
+        let d = PyDict::new(py);
+        let pl = Array2::from_shape_fn((t.placements.len(), 3), |(i, j)| t.placements[i][j]);
+        d.set_item("placements", pl.into_pyarray(py)).map_err(err)?;
+        d.set_item("shape_error", t.shape_error.clone().into_pyarray(py))
+            .map_err(err)?;
+        d.set_item("one_time", t.one_time.to_vec()).map_err(err)?;
+        d.set_item("cycles_to_converge", t.cycles_to_converge)
+            .map_err(err)?;
+        d.set_item("steady", cycle_dict(py, &t.steady).map_err(err)?)
+            .map_err(err)?;
+        Ok(d)
+    }
+
     #[pyo3(signature = (alpha, degree=3))]
     fn singular_values<'py>(
         &self,
@@ -250,6 +364,78 @@ impl PySwimmer {
             .singular_values(fixed::<2>("alpha", &alpha)?, degree)?;
         Ok(s.into_pyarray(py))
     }
+}
+
+fn gait_from(
+    omega: f64,
+    mean: PyReadonlyArray1<'_, f64>,
+    harmonics: PyReadonlyArray1<'_, f64>,
+) -> CoreResult<Gait> {
+    let h = harmonics.as_array();
+    if h.len() % 4 != 0 {
+        return Err(oddswim_core::Error::BadLength {
+            what: "harmonics (flattened (H, 2, 2))",
+            got: h.len(),
+            expected: 4 * (h.len() / 4 + 1),
+        }
+        .into());
+    }
+    let harm = (0..h.len() / 4)
+        .map(|n| [[h[4 * n], h[4 * n + 1]], [h[4 * n + 2], h[4 * n + 3]]])
+        .collect();
+    Ok(Gait::fourier(omega, fixed::<2>("mean", &mean)?, harm)?)
+}
+
+fn integrator(method: &str, steps: usize, rtol: f64, atol: f64) -> CoreResult<Integrator> {
+    let m = match method {
+        "rk4" => Integrator::Rk4 { steps },
+        "dopri" => Integrator::Dopri { rtol, atol },
+        other => {
+            return Err(oddswim_core::Error::InvalidParameter {
+                name: "method",
+                requirement: "\"dopri\" or \"rk4\"",
+                value: format!("{other:?}"),
+            }
+            .into())
+        }
+    };
+    m.validate()?;
+    Ok(m)
+}
+
+fn cycle_dict<'py>(py: Python<'py>, c: &SteadyCycle) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("alpha0", c.alpha0.to_vec())?;
+    for (k, v) in [
+        ("period", c.period),
+        ("dx", c.dx),
+        ("dy", c.dy),
+        ("dtheta", c.dtheta),
+        ("displacement", c.displacement),
+        ("area", c.area),
+        ("work", c.work),
+        ("work_u0", c.work_u0),
+        ("energy", c.energy),
+        ("fixed_point_residual", c.fixed_point_residual),
+    ] {
+        d.set_item(k, v)?;
+    }
+    d.set_item("newton_iterations", c.newton_iterations)?;
+    Ok(d)
+}
+
+/// u(t) of a Fourier gait at the times t: shape (len(t), 2).
+#[pyfunction]
+fn gait_u<'py>(
+    py: Python<'py>,
+    omega: f64,
+    mean: PyReadonlyArray1<'py, f64>,
+    harmonics: PyReadonlyArray1<'py, f64>,
+    t: PyReadonlyArray1<'py, f64>,
+) -> CoreResult<Bound<'py, PyArray2<f64>>> {
+    let g = gait_from(omega, mean, harmonics)?;
+    let t = t.as_array();
+    Ok(Array2::from_shape_fn((t.len(), 2), |(i, j)| g.u(t[i])[j]).into_pyarray(py))
 }
 
 fn parse_rational(name: &'static str, s: &str) -> CoreResult<BigRational> {
@@ -285,6 +471,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySwimmer>()?;
     m.add_function(wrap_pyfunction!(det_l_straight_exact, m)?)?;
     m.add_function(wrap_pyfunction!(bracket_column_names, m)?)?;
+    m.add_function(wrap_pyfunction!(gait_u, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

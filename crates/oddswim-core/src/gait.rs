@@ -1,0 +1,103 @@
+//! Gaits: prescribed rest angles u(t) = mean + sum_n (c_n cos(n w t) + s_n sin(n w t)) per joint.
+
+use crate::error::{check_finite, Error, Result};
+use std::f64::consts::PI;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gait {
+    omega: f64,
+    mean: [f64; 2],
+    /// harmonics[n - 1][joint] = [cos coefficient, sin coefficient] of harmonic n.
+    harmonics: Vec<[[f64; 2]; 2]>,
+}
+
+impl Gait {
+    /// u(t) = mean + sum_n harmonics[n-1][j] . (cos n w t, sin n w t) for joint j.
+    pub fn fourier(omega: f64, mean: [f64; 2], harmonics: Vec<[[f64; 2]; 2]>) -> Result<Gait> {
+        check_finite("omega", omega)?;
+        if omega <= 0.0 {
+            return Err(Error::InvalidParameter {
+                name: "omega",
+                requirement: "positive",
+                value: omega.to_string(),
+            });
+        }
+        check_finite("mean", mean[0])?;
+        check_finite("mean", mean[1])?;
+        for h in &harmonics {
+            for v in h.iter().flatten() {
+                check_finite("coeffs", *v)?;
+            }
+        }
+        Ok(Gait {
+            omega,
+            mean,
+            harmonics,
+        })
+    }
+
+    /// The single reciprocal input eps sin(w t) d (Table 1: d = (1, -1)).
+    pub fn reciprocal(eps: f64, omega: f64, direction: [f64; 2]) -> Result<Gait> {
+        check_finite("eps", eps)?;
+        check_finite("direction", direction[0])?;
+        check_finite("direction", direction[1])?;
+        Gait::fourier(
+            omega,
+            [0.0; 2],
+            vec![[[0.0, eps * direction[0]], [0.0, eps * direction[1]]]],
+        )
+    }
+
+    /// Two phase-shifted inputs eps (sin w t, cos w t).
+    pub fn phase_shifted(eps: f64, omega: f64) -> Result<Gait> {
+        check_finite("eps", eps)?;
+        Gait::fourier(omega, [0.0; 2], vec![[[0.0, eps], [eps, 0.0]]])
+    }
+
+    pub fn omega(&self) -> f64 {
+        self.omega
+    }
+    pub fn period(&self) -> f64 {
+        2.0 * PI / self.omega
+    }
+    pub fn mean(&self) -> [f64; 2] {
+        self.mean
+    }
+    pub fn harmonics(&self) -> &[[[f64; 2]; 2]] {
+        &self.harmonics
+    }
+
+    #[inline]
+    pub fn u(&self, t: f64) -> [f64; 2] {
+        let mut u = self.mean;
+        for (n, h) in self.harmonics.iter().enumerate() {
+            let (s, c) = ((n + 1) as f64 * self.omega * t).sin_cos();
+            u[0] += h[0][0] * c + h[0][1] * s;
+            u[1] += h[1][0] * c + h[1][1] * s;
+        }
+        u
+    }
+
+    /// u(t + T/2) = -u(t): no mean and no even harmonics.
+    pub fn is_half_wave_symmetric(&self) -> bool {
+        self.mean == [0.0; 2]
+            && self
+                .harmonics
+                .iter()
+                .enumerate()
+                .all(|(n, h)| n % 2 == 0 || h.iter().flatten().all(|v| *v == 0.0))
+    }
+
+    /// The mirror gait -u(t).
+    pub fn mirrored(&self) -> Gait {
+        Gait {
+            omega: self.omega,
+            mean: [-self.mean[0], -self.mean[1]],
+            harmonics: self
+                .harmonics
+                .iter()
+                .map(|h| [[-h[0][0], -h[0][1]], [-h[1][0], -h[1][1]]])
+                .collect(),
+        }
+    }
+}

@@ -1,0 +1,261 @@
+//! Integrators on fixed-size states: classical RK4 with a fixed step, and the Dormand-Prince 5(4)
+//! pair with error control.
+
+use crate::error::{Error, Result};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Integrator {
+    /// Classical fourth-order Runge-Kutta with `steps` equal steps per unit of requested time span
+    /// (per period in the cycle analysis).
+    Rk4 { steps: usize },
+    /// Dormand-Prince 5(4) with relative and absolute tolerances.
+    Dopri { rtol: f64, atol: f64 },
+}
+
+impl Integrator {
+    pub fn validate(&self) -> Result<()> {
+        match *self {
+            Integrator::Rk4 { steps } if steps == 0 || steps > 100_000_000 => {
+                Err(Error::InvalidParameter {
+                    name: "steps",
+                    requirement: "between 1 and 1e8",
+                    value: steps.to_string(),
+                })
+            }
+            Integrator::Dopri { rtol, atol }
+                if !(rtol > 0.0 && rtol.is_finite() && atol >= 0.0 && atol.is_finite()) =>
+            {
+                Err(Error::InvalidParameter {
+                    name: "rtol/atol",
+                    requirement: "rtol > 0 and atol >= 0, finite",
+                    value: format!("rtol={rtol}, atol={atol}"),
+                })
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+#[inline]
+fn axpy<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
+    let mut out = *y;
+    for (c, k) in terms {
+        if *c != 0.0 {
+            for i in 0..N {
+                out[i] += h * c * k[i];
+            }
+        }
+    }
+    out
+}
+
+/// One classical RK4 step.
+#[inline]
+pub fn rk4_step<const N: usize>(
+    f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t: f64,
+    y: &[f64; N],
+    h: f64,
+) -> [f64; N] {
+    let k1 = f(t, y);
+    let k2 = f(t + 0.5 * h, &axpy(y, h, &[(0.5, &k1)]));
+    let k3 = f(t + 0.5 * h, &axpy(y, h, &[(0.5, &k2)]));
+    let k4 = f(t + h, &axpy(y, h, &[(1.0, &k3)]));
+    axpy(
+        y,
+        h,
+        &[
+            (1.0 / 6.0, &k1),
+            (1.0 / 3.0, &k2),
+            (1.0 / 3.0, &k3),
+            (1.0 / 6.0, &k4),
+        ],
+    )
+}
+
+/// Integrate from t0 to t1 with `steps` RK4 steps, calling `observe(t, y)` at every step end.
+pub fn rk4<const N: usize>(
+    f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    steps: usize,
+    observe: &mut impl FnMut(f64, &[f64; N]),
+) -> [f64; N] {
+    let h = (t1 - t0) / steps as f64;
+    let mut y = y0;
+    for i in 0..steps {
+        let t = t0 + i as f64 * h;
+        y = rk4_step(f, t, &y, h);
+        observe(t0 + (i + 1) as f64 * h, &y);
+    }
+    y
+}
+
+// Dormand-Prince 5(4) tableau.
+const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const A2: [f64; 1] = [1.0 / 5.0];
+const A3: [f64; 2] = [3.0 / 40.0, 9.0 / 40.0];
+const A4: [f64; 3] = [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0];
+const A5: [f64; 4] = [
+    19372.0 / 6561.0,
+    -25360.0 / 2187.0,
+    64448.0 / 6561.0,
+    -212.0 / 729.0,
+];
+const A6: [f64; 5] = [
+    9017.0 / 3168.0,
+    -355.0 / 33.0,
+    46732.0 / 5247.0,
+    49.0 / 176.0,
+    -5103.0 / 18656.0,
+];
+const B5: [f64; 7] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+    0.0,
+];
+const B4: [f64; 7] = [
+    5179.0 / 57600.0,
+    0.0,
+    7571.0 / 16695.0,
+    393.0 / 640.0,
+    -92097.0 / 339200.0,
+    187.0 / 2100.0,
+    1.0 / 40.0,
+];
+
+/// Adaptive Dormand-Prince 5(4) from t0 to t1 (t1 > t0), with FSAL; `observe(t, y)` sees every
+/// accepted step. Requested output times are hit exactly by integrating up to each of them.
+pub fn dopri<const N: usize>(
+    f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    rtol: f64,
+    atol: f64,
+    observe: &mut impl FnMut(f64, &[f64; N]),
+) -> Result<[f64; N]> {
+    let span = t1 - t0;
+    let mut t = t0;
+    let mut y = y0;
+    let mut k1 = f(t, &y);
+    let mut h = (span * 1e-3).min(span);
+    let mut n_steps = 0usize;
+    while t < t1 {
+        if n_steps > 10_000_000 {
+            return Err(Error::Numerical(format!(
+                "Dormand-Prince took more than 1e7 steps at t = {t}"
+            )));
+        }
+        if t + h > t1 {
+            h = t1 - t;
+        }
+        let k2 = f(t + C[1] * h, &axpy(&y, h, &[(A2[0], &k1)]));
+        let k3 = f(t + C[2] * h, &axpy(&y, h, &[(A3[0], &k1), (A3[1], &k2)]));
+        let k4 = f(
+            t + C[3] * h,
+            &axpy(&y, h, &[(A4[0], &k1), (A4[1], &k2), (A4[2], &k3)]),
+        );
+        let k5 = f(
+            t + C[4] * h,
+            &axpy(
+                &y,
+                h,
+                &[(A5[0], &k1), (A5[1], &k2), (A5[2], &k3), (A5[3], &k4)],
+            ),
+        );
+        let k6 = f(
+            t + C[5] * h,
+            &axpy(
+                &y,
+                h,
+                &[
+                    (A6[0], &k1),
+                    (A6[1], &k2),
+                    (A6[2], &k3),
+                    (A6[3], &k4),
+                    (A6[4], &k5),
+                ],
+            ),
+        );
+        let y5 = axpy(
+            &y,
+            h,
+            &[
+                (B5[0], &k1),
+                (B5[2], &k3),
+                (B5[3], &k4),
+                (B5[4], &k5),
+                (B5[5], &k6),
+            ],
+        );
+        let k7 = f(t + h, &y5);
+        let ks = [&k1, &k2, &k3, &k4, &k5, &k6, &k7];
+        let mut err = 0.0f64;
+        for i in 0..N {
+            let e: f64 = (0..7).map(|j| (B5[j] - B4[j]) * ks[j][i]).sum::<f64>() * h;
+            let sc = atol + rtol * y[i].abs().max(y5[i].abs());
+            err = err.max((e / sc).abs());
+        }
+        if !err.is_finite() {
+            return Err(Error::Numerical(format!("non-finite state at t = {t}")));
+        }
+        if err <= 1.0 {
+            t = if t + h >= t1 { t1 } else { t + h };
+            y = y5;
+            k1 = k7;
+            observe(t, &y);
+            n_steps += 1;
+        }
+        let factor = if err == 0.0 {
+            5.0
+        } else {
+            (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+        };
+        h *= factor;
+        if h < 1e-14 * span.abs().max(1.0) {
+            return Err(Error::Numerical(format!("step size underflow at t = {t}")));
+        }
+    }
+    Ok(y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // y' = [y1, -y0], y(0) = (0, 1): y0 = sin t.
+    fn harmonic(_t: f64, y: &[f64; 2]) -> [f64; 2] {
+        [y[1], -y[0]]
+    }
+
+    #[test]
+    fn rk4_is_fourth_order() {
+        let err =
+            |n| (rk4(&mut harmonic, 0.0, [0.0, 1.0], 1.0, n, &mut |_, _| {})[0] - 1f64.sin()).abs();
+        let ratio = err(20) / err(40);
+        assert!((ratio - 16.0).abs() < 1.0, "ratio {ratio}");
+    }
+
+    #[test]
+    fn dopri_meets_its_tolerance() {
+        let mut n = 0;
+        let y = dopri(
+            &mut harmonic,
+            0.0,
+            [0.0, 1.0],
+            10.0,
+            1e-10,
+            1e-12,
+            &mut |_, _| n += 1,
+        )
+        .unwrap();
+        assert!((y[0] - 10f64.sin()).abs() < 1e-8);
+        assert!(n > 10);
+    }
+}

@@ -1,0 +1,451 @@
+//! Nonlinear RFT dynamics in the physical sign, (-R(q)) qdot = B K (u(t) - alpha):
+//! qdot = T(theta) G(alpha) (u - alpha), with G = (g1 g2) the fields at theta = 0.
+//!
+//! The shape equation alphadot = S(alpha)(u - alpha) (S: the shape block of G) does not involve
+//! the placement, so the steady periodic orbit is a fixed point of a 2-D map, found by Newton
+//! with the Jacobian from the variational equations (D S from order-1 jets).
+
+use crate::error::{check_finite, Error, Result};
+use crate::fields::{field_jets, local_fields};
+use crate::gait::Gait;
+use crate::ode::{dopri, rk4, Integrator};
+use crate::params::{Params, ParamsS};
+
+/// qdot at (t, q) for the gait.
+#[inline]
+fn qdot(p: &ParamsS<f64>, gait: &Gait, t: f64, q: &[f64; 5]) -> Result<[f64; 5]> {
+    let g = local_fields(p, &[q[3], q[4]])?;
+    let u = gait.u(t);
+    let v = [u[0] - q[3], u[1] - q[4]];
+    let loc: [f64; 5] = std::array::from_fn(|c| g[0][c] * v[0] + g[1][c] * v[1]);
+    let (s, c) = q[2].sin_cos();
+    Ok([
+        c * loc[0] - s * loc[1],
+        s * loc[0] + c * loc[1],
+        loc[2],
+        loc[3],
+        loc[4],
+    ])
+}
+
+/// Wraps a fallible right-hand side for the integrators: the first error is kept and the
+/// state derivative is NaN from then on, which stops the adaptive integrator at once.
+struct Rhs<'a, const N: usize> {
+    f: Box<dyn FnMut(f64, &[f64; N]) -> Result<[f64; N]> + 'a>,
+    error: Option<Error>,
+}
+
+impl<'a, const N: usize> Rhs<'a, N> {
+    fn new(f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N]> + 'a) -> Self {
+        Rhs {
+            f: Box::new(f),
+            error: None,
+        }
+    }
+    fn call(&mut self, t: f64, y: &[f64; N]) -> [f64; N] {
+        if self.error.is_some() {
+            return [f64::NAN; N];
+        }
+        match (self.f)(t, y) {
+            Ok(v) => v,
+            Err(e) => {
+                self.error = Some(e);
+                [f64::NAN; N]
+            }
+        }
+    }
+    fn check<T>(self, r: Result<T>) -> Result<T> {
+        match self.error {
+            Some(e) => Err(e),
+            None => r,
+        }
+    }
+}
+
+/// Integrate any state from t0 to t1, observing (t, y) at every step end.
+fn integrate<const N: usize>(
+    rhs: &mut Rhs<'_, N>,
+    method: Integrator,
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    observe: &mut dyn FnMut(f64, &[f64; N]),
+) -> Result<[f64; N]> {
+    method.validate()?;
+    let mut f = |t: f64, y: &[f64; N]| rhs.call(t, y);
+    let out = match method {
+        Integrator::Rk4 { steps } => Ok(rk4(&mut f, t0, y0, t1, steps, &mut |t, y| observe(t, y))),
+        Integrator::Dopri { rtol, atol } => {
+            dopri(&mut f, t0, y0, t1, rtol, atol, &mut |t, y| observe(t, y))
+        }
+    };
+    let y = out?;
+    if y.iter().any(|v| !v.is_finite()) {
+        return Err(Error::Numerical(format!(
+            "the integration produced a non-finite state at t = {t1}"
+        )));
+    }
+    Ok(y)
+}
+
+/// Steps for a span: `Rk4 { steps }` means steps per period.
+fn scaled(method: Integrator, span: f64, period: f64) -> Integrator {
+    match method {
+        Integrator::Rk4 { steps } => Integrator::Rk4 {
+            steps: ((steps as f64) * span / period).ceil().max(1.0) as usize,
+        },
+        m => m,
+    }
+}
+
+/// A sampled trajectory.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Trajectory {
+    pub t: Vec<f64>,
+    pub q: Vec<[f64; 5]>,
+}
+
+fn check_q0(q0: &[f64; 5]) -> Result<()> {
+    for (name, v) in ["x", "y", "theta", "alpha_m1", "alpha_p1"].iter().zip(q0) {
+        check_finite(name, *v)?;
+    }
+    Ok(())
+}
+
+/// Simulate from q0 over [0, t_end]. With `t_eval` the integration stops exactly at each
+/// requested time (RK4 with steps of about t_end/steps between them); otherwise the trajectory
+/// is every step end.
+pub fn simulate(
+    p: &Params,
+    gait: &Gait,
+    q0: [f64; 5],
+    t_end: f64,
+    method: Integrator,
+    t_eval: Option<&[f64]>,
+) -> Result<Trajectory> {
+    check_q0(&q0)?;
+    check_finite("t_end", t_end)?;
+    if t_end <= 0.0 {
+        return Err(Error::InvalidParameter {
+            name: "t_end",
+            requirement: "positive",
+            value: t_end.to_string(),
+        });
+    }
+    method.validate()?;
+    let ps = p.to_scalar::<f64>();
+    let mut rhs = Rhs::new(|t, q: &[f64; 5]| qdot(&ps, gait, t, q));
+    let method = scaled(method, t_end, gait.period());
+    let Some(times) = t_eval else {
+        let mut out = Trajectory {
+            t: vec![0.0],
+            q: vec![q0],
+        };
+        let r = integrate(&mut rhs, method, 0.0, q0, t_end, &mut |t, y| {
+            out.t.push(t);
+            out.q.push(*y);
+        });
+        rhs.check(r)?;
+        return Ok(out);
+    };
+    let mut prev = 0.0;
+    for &t in times {
+        check_finite("t_eval", t)?;
+        if t < prev || t > t_end {
+            return Err(Error::InvalidParameter {
+                name: "t_eval",
+                requirement: "non-decreasing, within [0, t_end]",
+                value: t.to_string(),
+            });
+        }
+        prev = t;
+    }
+    let mut out = Trajectory::default();
+    let (mut t0, mut y) = (0.0, q0);
+    for &t in times {
+        if t > t0 {
+            let segment = match method {
+                Integrator::Rk4 { steps } => Integrator::Rk4 {
+                    steps: ((t - t0) / t_end * steps as f64).ceil().max(1.0) as usize,
+                },
+                m => m,
+            };
+            let r = integrate(&mut rhs, segment, t0, y, t, &mut |_, _| {});
+            y = r?;
+            t0 = t;
+        }
+        out.t.push(t);
+        out.q.push(y);
+    }
+    rhs.check(Ok(()))?;
+    Ok(out)
+}
+
+/// Cycle state: q (5), then the signed shape area, the joint work W = int tau . dalpha, the work
+/// of the odd part alone with u omitted, W0 = -int (K alpha) . dalpha, and the energy (1/2) int |u|^2.
+const CYCLE_N: usize = 9;
+
+fn cycle_rhs(p: &ParamsS<f64>, gait: &Gait, t: f64, y: &[f64; CYCLE_N]) -> Result<[f64; CYCLE_N]> {
+    let q = [y[0], y[1], y[2], y[3], y[4]];
+    let d = qdot(p, gait, t, &q)?;
+    let u = gait.u(t);
+    let (a, b) = (y[3], y[4]);
+    let (k, ko) = (p.k, p.ko);
+    // tau = -K (alpha - u), K = [[k, ko], [-ko, k]]
+    let (va, vb) = (a - u[0], b - u[1]);
+    let tau = [-(k * va + ko * vb), -(-ko * va + k * vb)];
+    let tau0 = [-(k * a + ko * b), -(-ko * a + k * b)];
+    Ok([
+        d[0],
+        d[1],
+        d[2],
+        d[3],
+        d[4],
+        0.5 * (a * d[4] - b * d[3]),
+        tau[0] * d[3] + tau[1] * d[4],
+        tau0[0] * d[3] + tau0[1] * d[4],
+        0.5 * (u[0] * u[0] + u[1] * u[1]),
+    ])
+}
+
+/// The one-period shape map and its Jacobian, from the variational equations
+/// Phi' = D[S(alpha)(u - alpha)] Phi, with D S from order-1 jets of the fields.
+fn shape_map(
+    p: &ParamsS<f64>,
+    gait: &Gait,
+    alpha0: [f64; 2],
+    method: Integrator,
+) -> Result<([f64; 2], [[f64; 2]; 2])> {
+    let mut rhs = Rhs::new(|t, y: &[f64; 6]| {
+        let g = field_jets::<f64, 1, 3>(p, &[y[0], y[1]])?;
+        let u = gait.u(t);
+        let v = [u[0] - y[0], u[1] - y[1]];
+        let mut f = [0.0; 2];
+        let mut jac = [[0.0; 2]; 2]; // d f_c / d alpha_j
+        for c in 0..2 {
+            for i in 0..2 {
+                let s = &g[i][3 + c];
+                f[c] += s.c[0] * v[i];
+                for j in 0..2 {
+                    jac[c][j] += s.c[1 + j] * v[i];
+                }
+                jac[c][i] -= s.c[0];
+            }
+        }
+        let phi = [[y[2], y[3]], [y[4], y[5]]];
+        let dphi: [[f64; 2]; 2] = std::array::from_fn(|r| {
+            std::array::from_fn(|c| jac[r][0] * phi[0][c] + jac[r][1] * phi[1][c])
+        });
+        Ok([f[0], f[1], dphi[0][0], dphi[0][1], dphi[1][0], dphi[1][1]])
+    });
+    let period = gait.period();
+    let r = integrate(
+        &mut rhs,
+        method,
+        0.0,
+        [alpha0[0], alpha0[1], 1.0, 0.0, 0.0, 1.0],
+        period,
+        &mut |_, _| {},
+    );
+    let y = rhs.check(r)?;
+    Ok(([y[0], y[1]], [[y[2], y[3]], [y[4], y[5]]]))
+}
+
+/// Per-cycle statistics on the steady periodic orbit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SteadyCycle {
+    /// The shape at t = 0 (mod T) on the steady orbit.
+    pub alpha0: [f64; 2],
+    pub period: f64,
+    /// Net rigid motion over one cycle in the body frame of the cycle's start: (dx, dy, dtheta).
+    /// In the lab frame, a cycle that starts at orientation theta moves by R(theta) (dx, dy).
+    pub dx: f64,
+    pub dy: f64,
+    pub dtheta: f64,
+    /// |(dx, dy)|: the same in every frame.
+    pub displacement: f64,
+    /// Signed shape area (1/2) closed integral (alpha_-1 dalpha_+1 - alpha_+1 dalpha_-1).
+    pub area: f64,
+    /// W = closed integral of tau . dalpha, tau = -K (alpha - u).
+    pub work: f64,
+    /// The same with u omitted, -closed integral (K alpha) . dalpha, which equals 2 ko area.
+    pub work_u0: f64,
+    /// (1/2) closed integral of |u|^2 dt.
+    pub energy: f64,
+    pub newton_iterations: usize,
+    /// |P(alpha0) - alpha0| at the fixed point.
+    pub fixed_point_residual: f64,
+}
+
+/// Newton on P(alpha) - alpha from `start`; returns the fixed point and the iteration count.
+fn fixed_point(
+    p: &ParamsS<f64>,
+    gait: &Gait,
+    start: [f64; 2],
+    method: Integrator,
+) -> Result<([f64; 2], usize)> {
+    let mut a = start;
+    for it in 1..=30 {
+        let (pa, j) = shape_map(p, gait, a, method)?;
+        let f = [pa[0] - a[0], pa[1] - a[1]];
+        let m = [[j[0][0] - 1.0, j[0][1]], [j[1][0], j[1][1] - 1.0]];
+        let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+        if det == 0.0 || !det.is_finite() {
+            return Err(Error::Numerical(
+                "the one-period shape map has a singular Newton matrix".into(),
+            ));
+        }
+        let step = [
+            (m[1][1] * f[0] - m[0][1] * f[1]) / det,
+            (-m[1][0] * f[0] + m[0][0] * f[1]) / det,
+        ];
+        a = [a[0] - step[0], a[1] - step[1]];
+        let res = f[0].hypot(f[1]);
+        if step[0].hypot(step[1]) <= 1e-14 * (1.0 + a[0].abs().max(a[1].abs())) || res == 0.0 {
+            return Ok((a, it));
+        }
+    }
+    Err(Error::Numerical(
+        "Newton's method for the steady orbit did not converge in 30 iterations".into(),
+    ))
+}
+
+/// One period of the cycle state from shape alpha0 at placement zero.
+fn one_cycle(
+    p: &ParamsS<f64>,
+    gait: &Gait,
+    alpha0: [f64; 2],
+    method: Integrator,
+) -> Result<[f64; CYCLE_N]> {
+    let mut rhs = Rhs::new(|t, y: &[f64; CYCLE_N]| cycle_rhs(p, gait, t, y));
+    let mut y0 = [0.0; CYCLE_N];
+    y0[3] = alpha0[0];
+    y0[4] = alpha0[1];
+    let r = integrate(&mut rhs, method, 0.0, y0, gait.period(), &mut |_, _| {});
+    rhs.check(r)
+}
+
+/// The steady periodic orbit of the gait and its per-cycle statistics.
+pub fn steady_cycle(p: &Params, gait: &Gait, method: Integrator) -> Result<SteadyCycle> {
+    let ps = p.to_scalar::<f64>();
+    // Start Newton from one period of relaxation from the straight shape.
+    let (start, _) = shape_map(&ps, gait, [0.0, 0.0], method)?;
+    let (alpha0, iterations) = fixed_point(&ps, gait, start, method)?;
+    // The statistics pass integrates the full period, so it also gives the fixed-point residual.
+    let y = one_cycle(&ps, gait, alpha0, method)?;
+    let residual = (y[3] - alpha0[0]).hypot(y[4] - alpha0[1]);
+    Ok(SteadyCycle {
+        alpha0,
+        period: gait.period(),
+        dx: y[0],
+        dy: y[1],
+        dtheta: y[2],
+        displacement: y[0].hypot(y[1]),
+        area: y[5],
+        work: y[6],
+        work_u0: y[7],
+        energy: y[8],
+        newton_iterations: iterations,
+        fixed_point_residual: residual,
+    })
+}
+
+/// The steady orbit sampled over one period: rows (t, x, y, theta, alpha_m1, alpha_p1).
+pub fn steady_orbit(
+    p: &Params,
+    gait: &Gait,
+    method: Integrator,
+    n: usize,
+) -> Result<Vec<[f64; 6]>> {
+    let c = steady_cycle(p, gait, method)?;
+    let t: Vec<f64> = (0..=n)
+        .map(|i| gait.period() * i as f64 / n as f64)
+        .collect();
+    let traj = simulate(
+        p,
+        gait,
+        [0.0, 0.0, 0.0, c.alpha0[0], c.alpha0[1]],
+        gait.period(),
+        method,
+        Some(&t),
+    )?;
+    Ok(traj
+        .t
+        .iter()
+        .zip(&traj.q)
+        .map(|(t, q)| [*t, q[0], q[1], q[2], q[3], q[4]])
+        .collect())
+}
+
+/// SE(2) element (x, y, theta) composition: a then b (b expressed in a's body frame).
+pub fn se2_compose(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    let (s, c) = a[2].sin_cos();
+    [
+        a[0] + c * b[0] - s * b[1],
+        a[1] + s * b[0] + c * b[1],
+        a[2] + b[2],
+    ]
+}
+
+pub fn se2_inverse(a: [f64; 3]) -> [f64; 3] {
+    let (s, c) = a[2].sin_cos();
+    [-(c * a[0] + s * a[1]), s * a[0] - c * a[1], -a[2]]
+}
+
+/// The start-up transient from the straight shape at rest.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Transient {
+    /// Placement (x, y, theta) at the end of every cycle 1..=cycles.
+    pub placements: Vec<[f64; 3]>,
+    /// |alpha(nT) - alpha0*| at the end of every cycle.
+    pub shape_error: Vec<f64>,
+    /// The one-time rigid motion: total motion composed with the inverse of `cycles` steady cycles.
+    pub one_time: [f64; 3],
+    /// First cycle n with shape_error below 1e-12 (None if not reached).
+    pub cycles_to_converge: Option<usize>,
+    pub steady: SteadyCycle,
+}
+
+pub fn transient(p: &Params, gait: &Gait, cycles: usize, method: Integrator) -> Result<Transient> {
+    if cycles == 0 || cycles > 1_000_000 {
+        return Err(Error::InvalidParameter {
+            name: "cycles",
+            requirement: "between 1 and 1e6",
+            value: cycles.to_string(),
+        });
+    }
+    let steady = steady_cycle(p, gait, method)?;
+    let ps = p.to_scalar::<f64>();
+    let period = gait.period();
+    let mut rhs = Rhs::new(|t, q: &[f64; 5]| qdot(&ps, gait, t, q));
+    let mut q = [0.0; 5];
+    let (mut placements, mut shape_error) = (vec![], vec![]);
+    for n in 0..cycles {
+        let r = integrate(
+            &mut rhs,
+            method,
+            n as f64 * period,
+            q,
+            (n + 1) as f64 * period,
+            &mut |_, _| {},
+        );
+        q = r?;
+        placements.push([q[0], q[1], q[2]]);
+        shape_error.push((q[3] - steady.alpha0[0]).hypot(q[4] - steady.alpha0[1]));
+    }
+    rhs.check(Ok(()))?;
+    let g_ss = [steady.dx, steady.dy, steady.dtheta];
+    let mut g_n = [0.0; 3];
+    for _ in 0..cycles {
+        g_n = se2_compose(g_n, g_ss);
+    }
+    let one_time = se2_compose([q[0], q[1], q[2]], se2_inverse(g_n));
+    let cycles_to_converge = shape_error.iter().position(|e| *e < 1e-12).map(|i| i + 1);
+    Ok(Transient {
+        placements,
+        shape_error,
+        one_time,
+        cycles_to_converge,
+        steady,
+    })
+}

@@ -1,0 +1,134 @@
+"""Gaits (prescribed rest angles u(t)) and the results of the simulation."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Optional, Sequence
+
+import numpy as np
+
+from . import _core
+
+
+@dataclasses.dataclass(frozen=True)
+class Gait:
+    """Rest angles u(t) = mean + sum_n (c_n cos(n omega t) + s_n sin(n omega t)), per joint.
+
+    ``harmonics`` has shape (H, 2, 2): ``harmonics[n-1, j] = (c, s)`` for harmonic n of joint j
+    (j = 0 is alpha_-1, j = 1 is alpha_+1). Build one with :meth:`reciprocal`,
+    :meth:`phase_shifted` or :meth:`fourier`.
+    """
+
+    omega: float
+    harmonics: np.ndarray
+    mean: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))
+
+    def __post_init__(self):
+        omega = float(self.omega)
+        if not np.isfinite(omega) or omega <= 0:
+            raise ValueError(f"omega must be positive and finite, got {self.omega}")
+        h = np.asarray(self.harmonics, dtype=np.float64)
+        if h.ndim != 3 or h.shape[1:] != (2, 2):
+            raise ValueError(f"coeffs must have shape (H, 2, 2), got shape {h.shape}")
+        if not np.all(np.isfinite(h)):
+            raise ValueError("coeffs must be finite")
+        m = np.asarray(self.mean, dtype=np.float64)
+        if m.shape != (2,) or not np.all(np.isfinite(m)):
+            raise ValueError(f"mean must be two finite numbers, got {self.mean!r}")
+        object.__setattr__(self, "omega", omega)
+        object.__setattr__(self, "harmonics", np.ascontiguousarray(h))
+        object.__setattr__(self, "mean", m)
+
+    @classmethod
+    def reciprocal(cls, eps: float, omega: float, direction: Sequence[float] = (1.0, -1.0)) -> "Gait":
+        """The single reciprocal input u = eps sin(omega t) d (Table 1 uses d = (1, -1))."""
+        d = np.asarray(direction, dtype=np.float64)
+        if d.shape != (2,):
+            raise ValueError(f"direction must have two entries, got {direction!r}")
+        return cls(omega, np.array([[[0.0, eps * d[0]], [0.0, eps * d[1]]]]))
+
+    @classmethod
+    def phase_shifted(cls, eps: float, omega: float) -> "Gait":
+        """Two phase-shifted inputs u = eps (sin omega t, cos omega t)."""
+        return cls(omega, np.array([[[0.0, eps], [eps, 0.0]]]))
+
+    @classmethod
+    def fourier(cls, omega: float, coeffs, mean: Sequence[float] = (0.0, 0.0)) -> "Gait":
+        """A truncated Fourier series; ``coeffs[n-1, j] = (cos, sin)`` coefficients of harmonic n."""
+        return cls(omega, np.asarray(coeffs, dtype=np.float64), np.asarray(mean, dtype=np.float64))
+
+    @property
+    def period(self) -> float:
+        return 2 * np.pi / self.omega
+
+    def u(self, t) -> np.ndarray:
+        """u at the times t: shape (len(t), 2)."""
+        return _core.gait_u(self.omega, self.mean, self.harmonics.ravel(), np.atleast_1d(np.asarray(t, np.float64)))
+
+    def mirrored(self) -> "Gait":
+        """The mirror gait -u(t)."""
+        return Gait(self.omega, -self.harmonics, -self.mean)
+
+    @property
+    def is_half_wave_symmetric(self) -> bool:
+        """u(t + T/2) = -u(t): no mean and no even harmonics."""
+        return bool(np.all(self.mean == 0) and np.all(self.harmonics[1::2] == 0))
+
+    def _args(self):
+        return self.omega, self.mean, self.harmonics.ravel()
+
+
+@dataclasses.dataclass(frozen=True)
+class SteadyCycle:
+    """Per-cycle statistics on the steady periodic orbit.
+
+    dx, dy, dtheta: net rigid motion over one cycle in the body frame of the cycle's start (a cycle
+    starting at lab orientation theta moves by R(theta) (dx, dy)); displacement = |(dx, dy)|;
+    area: signed shape area (1/2) closed integral (alpha_-1 dalpha_+1 - alpha_+1 dalpha_-1);
+    work: closed integral of tau . dalpha with tau = -K (alpha - u); work_u0: the same with u
+    omitted (= 2 ko area); energy: (1/2) closed integral of |u|^2 dt; alpha0: the shape at t = 0.
+    """
+
+    alpha0: np.ndarray
+    period: float
+    dx: float
+    dy: float
+    dtheta: float
+    displacement: float
+    area: float
+    work: float
+    work_u0: float
+    energy: float
+    newton_iterations: int
+    fixed_point_residual: float
+
+    @classmethod
+    def _from(cls, d: dict) -> "SteadyCycle":
+        d = dict(d)
+        d["alpha0"] = np.asarray(d["alpha0"])
+        return cls(**d)
+
+
+@dataclasses.dataclass(frozen=True)
+class Transient:
+    """The start-up transient from the straight shape at rest.
+
+    placements: (cycles, 3) lab (x, y, theta) at the end of each cycle; shape_error: distance of
+    the shape at each cycle end from the steady orbit; one_time: the one-time rigid motion (x, y,
+    theta), the total motion composed with the inverse of ``cycles`` steady cycles;
+    cycles_to_converge: first cycle with shape_error < 1e-12; steady: the steady cycle.
+    """
+
+    placements: np.ndarray
+    shape_error: np.ndarray
+    one_time: np.ndarray
+    cycles_to_converge: Optional[int]
+    steady: SteadyCycle
+
+    @property
+    def one_time_rotation(self) -> float:
+        return float(self.one_time[2])
+
+    @property
+    def one_time_displacement(self) -> float:
+        return float(np.hypot(self.one_time[0], self.one_time[1]))

@@ -1,0 +1,156 @@
+"""The nonlinear simulation from Python: Table 1, the scallop theorem, the symmetries, an
+independent scipy integration, the figures, and the error paths."""
+
+import numpy as np
+import pytest
+
+import baselines
+import oddswim
+from oddswim import Gait, Swimmer
+
+EPS, OMEGA = 0.3, 4.0
+RECIP = Gait.reciprocal(EPS, OMEGA)
+PHASE = Gait.phase_shifted(EPS, OMEGA)
+
+
+def test_gait_constructors():
+    t = np.linspace(0, 2, 9)
+    np.testing.assert_allclose(RECIP.u(t), EPS * np.sin(OMEGA * t)[:, None] * [1, -1], atol=1e-15)
+    np.testing.assert_allclose(PHASE.u(t), EPS * np.column_stack([np.sin(OMEGA * t), np.cos(OMEGA * t)]), atol=1e-15)
+    g = Gait.fourier(2.0, [[[0.1, 0.2], [0.3, 0.4]], [[0.0, 0.5], [0.6, 0.0]]], mean=(0.05, -0.05))
+    want = np.column_stack([0.05 + 0.1 * np.cos(2 * t) + 0.2 * np.sin(2 * t) + 0.5 * np.sin(4 * t),
+                            -0.05 + 0.3 * np.cos(2 * t) + 0.4 * np.sin(2 * t) + 0.6 * np.cos(4 * t)])
+    np.testing.assert_allclose(g.u(t), want, atol=1e-15)
+    assert RECIP.is_half_wave_symmetric and not g.is_half_wave_symmetric
+    assert RECIP.period == pytest.approx(2 * np.pi / OMEGA)
+    np.testing.assert_allclose(g.mirrored().u(t), -g.u(t))
+
+
+@pytest.mark.parametrize("chi,gait,dx,dx_unit,area,area_unit", [
+    (0.0, PHASE, 7.7e-3, 1e-4, -1.3e-1, 1e-2),
+    (0.3, RECIP, 5.0e-3, 1e-4, 8.0e-2, 1e-3),
+    (0.6, RECIP, 1.1e-2, 1e-3, 1.7e-1, 1e-2),
+    (1.0, RECIP, 1.7e-2, 1e-3, 2.8e-1, 1e-2),
+])
+def test_table_1(chi, gait, dx, dx_unit, area, area_unit):
+    # Table 1 of the paper, to one unit of the last printed digit.
+    c = Swimmer(2.0, 1.0, chi).steady_cycle(gait, method="rk4")
+    assert abs(c.displacement - dx) <= dx_unit
+    assert abs(c.area - area) <= area_unit
+    d = Swimmer(2.0, 1.0, chi).steady_cycle(gait, method="dopri")
+    assert d.displacement == pytest.approx(c.displacement, rel=1e-8)
+    assert d.area == pytest.approx(c.area, rel=1e-8)
+    assert c.fixed_point_residual < 1e-12
+
+
+@pytest.mark.parametrize("chi", [0.0, 0.6])
+def test_against_independent_scipy_integration(chi):
+    # scipy DOP853 on a NumPy right-hand side that shares no code with the engine.
+    gait = PHASE if chi == 0 else RECIP
+    h = gait.harmonics[0]
+    u = lambda t: h[:, 0] * np.cos(OMEGA * t) + h[:, 1] * np.sin(OMEGA * t)  # noqa: E731
+    dx, dth, area = baselines.steady_cycle_scipy(2.0, 1.0, chi, u, gait.period)
+    c = Swimmer(2.0, 1.0, chi).steady_cycle(gait)
+    assert c.displacement == pytest.approx(dx, rel=1e-8)
+    assert c.area == pytest.approx(area, rel=1e-8)
+    assert abs(c.dtheta - dth) < 1e-10
+
+
+def test_scallop_theorem():
+    c = Swimmer(2.0, 1.0, 0.0).steady_cycle(RECIP)
+    assert max(c.displacement, abs(c.dtheta), abs(c.area)) <= 1e-12
+
+
+def test_half_wave_gait_has_no_steady_rotation_but_a_transient_one():
+    tr = Swimmer(2.0, 1.0, 0.6).transient(RECIP, cycles=15)
+    assert abs(tr.steady.dtheta) <= 1e-12
+    assert abs(tr.one_time_rotation) > 1e-3
+    assert tr.cycles_to_converge is not None and tr.cycles_to_converge <= 15
+    assert tr.placements.shape == (15, 3) and tr.shape_error.shape == (15,)
+    # the orientation at cycle ends converges to the one-time offset (no per-cycle drift)
+    assert abs(tr.placements[-1, 2] - tr.one_time_rotation) < 1e-12
+
+
+def test_reflection_symmetry_of_the_orbit():
+    # READING.md: the mirror (x, y, theta, alpha, u) -> (x, -y, -theta, -alpha, -u).
+    s = Swimmer(2.0, 1.0, 0.6)
+    g = Gait.fourier(OMEGA, [[[0, 0.3], [0.1, -0.3]], [[0.1, 0], [0, 0.1]]])
+    a, b = s.steady_cycle(g), s.steady_cycle(g.mirrored())
+    assert abs(a.dtheta) > 1e-5
+    assert b.dtheta == pytest.approx(-a.dtheta, rel=1e-9)
+    assert b.dy == pytest.approx(-a.dy, rel=1e-9) and b.dx == pytest.approx(a.dx, rel=1e-9)
+    np.testing.assert_allclose(b.alpha0, -a.alpha0, atol=1e-12)
+
+
+def test_work_identity_and_energy():
+    for k, ko in ((1.0, 0.3), (2.0, 1.0)):
+        c = Swimmer(2.0, k, ko).steady_cycle(RECIP)
+        assert c.work_u0 == pytest.approx(2 * ko * c.area, rel=1e-10)
+    # (1/2) closed integral |u|^2 dt = eps^2 T / 2 for eps sin(wt)(1, -1)
+    assert c.energy == pytest.approx(0.5 * EPS**2 * 2 * RECIP.period / 2, rel=1e-12)
+
+
+def test_simulate_outputs_and_progress_chunks_agree():
+    s = Swimmer(2.0, 1.0, 0.6)
+    t_eval = np.linspace(0, 5 * RECIP.period, 11)
+    t, q = s.simulate(RECIP, t_eval[-1], t_eval=t_eval)
+    np.testing.assert_array_equal(t, t_eval)
+    assert q.shape == (11, 5)
+    t2, q2 = s.simulate(RECIP, t_eval[-1], t_eval=t_eval, method="rk4", steps=4000)
+    np.testing.assert_allclose(q, q2, atol=1e-10)
+    t3, q3 = s.simulate(RECIP, t_eval[-1], t_eval=t_eval, progress=True)
+    np.testing.assert_allclose(q3, q, atol=1e-12)
+    tf, qf = s.simulate(RECIP, 1.0)
+    assert tf[0] == 0 and tf[-1] == pytest.approx(1.0) and np.all(np.diff(tf) > 0)
+
+
+def test_isotropic_drag_model_answer():
+    # Paper: at nu = 1 a pure rotator. The model: the half-wave-symmetric reciprocal gait neither
+    # translates nor rotates per cycle; a second-harmonic gait rotates with almost no translation.
+    c = Swimmer(1.0, 1.0, 0.6).steady_cycle(RECIP)
+    assert c.displacement < 1e-12 and abs(c.dtheta) < 1e-12
+    g = Gait.fourier(OMEGA, [[[0, 0.3], [0, -0.3]], [[0.1, 0], [0, 0.1]]])
+    c1, c2 = Swimmer(1.0, 1.0, 0.6).steady_cycle(g), Swimmer(2.0, 1.0, 0.6).steady_cycle(g)
+    assert abs(c1.dtheta) > 1e-4
+    assert c1.displacement < 1e-2 * c2.displacement
+
+
+def test_figures_draw(tmp_path):
+    from oddswim import plot
+
+    f = plot.simulation_figure(growth=[0.0, 0.5], cycles=3)
+    assert len(f.axes) == 3
+    f.savefig(tmp_path / "num.png")
+    g = plot.rotator_figure(cycles=3)
+    assert len(g.axes) == 2 and len(g.axes[0].lines) == 2
+    g.savefig(tmp_path / "rot.png")
+
+
+def test_simulation_errors():
+    s = Swimmer()
+    with pytest.raises(ValueError, match="omega"):
+        Gait.reciprocal(0.3, 0.0)
+    with pytest.raises(ValueError, match="coeffs"):
+        Gait.fourier(4.0, [[0.1, 0.2]])
+    with pytest.raises(ValueError, match="direction"):
+        Gait.reciprocal(0.3, 4.0, direction=(1, 2, 3))
+    with pytest.raises(ValueError, match="gait"):
+        s.simulate("sine", 1.0)
+    with pytest.raises(ValueError, match="t_end"):
+        s.simulate(RECIP, -1.0)
+    with pytest.raises(ValueError, match="q0"):
+        s.simulate(RECIP, 1.0, q0=[0, 0])
+    with pytest.raises(ValueError, match="method"):
+        s.simulate(RECIP, 1.0, method="euler")
+    with pytest.raises(ValueError, match="steps"):
+        s.steady_cycle(RECIP, method="rk4", steps=0)
+    with pytest.raises(ValueError, match="rtol"):
+        s.steady_cycle(RECIP, rtol=-1.0)
+    with pytest.raises(ValueError, match="t_eval"):
+        s.simulate(RECIP, 1.0, t_eval=[0.5, 0.2])
+    with pytest.raises(ValueError, match="t_eval"):
+        s.simulate(RECIP, 1.0, t_eval=[0.5, 2.0])
+    with pytest.raises(ValueError, match="cycles"):
+        s.transient(RECIP, cycles=0)
+    with pytest.raises(ValueError, match="n must"):
+        s.steady_orbit(RECIP, n=0)
