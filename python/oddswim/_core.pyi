@@ -36,7 +36,55 @@ class Swimmer:
         self, a: npt.NDArray[np.float64], b: npt.NDArray[np.float64], tol: float = 0.0
     ) -> tuple[npt.NDArray[np.float64], float, float]: ...
     def trace_sigma(self, grid: int = 256) -> dict[str, Any]: ...
+    def simulate(
+        self,
+        omega: float,
+        mean: npt.NDArray[np.float64],
+        harmonics: npt.NDArray[np.float64],
+        t_end: float,
+        q0: npt.NDArray[np.float64],
+        method: str,
+        steps: int,
+        rtol: float,
+        atol: float,
+        t_eval: npt.NDArray[np.float64] | None = None,
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    def steady_cycle(
+        self,
+        omega: float,
+        mean: npt.NDArray[np.float64],
+        harmonics: npt.NDArray[np.float64],
+        method: str,
+        steps: int,
+        rtol: float,
+        atol: float,
+    ) -> dict[str, Any]: ...
+    def steady_orbit(
+        self,
+        omega: float,
+        mean: npt.NDArray[np.float64],
+        harmonics: npt.NDArray[np.float64],
+        method: str,
+        steps: int,
+        rtol: float,
+        atol: float,
+        n: int,
+    ) -> npt.NDArray[np.float64]: ...
+    def transient(
+        self,
+        omega: float,
+        mean: npt.NDArray[np.float64],
+        harmonics: npt.NDArray[np.float64],
+        cycles: int,
+        method: str,
+        steps: int,
+        rtol: float,
+        atol: float,
+    ) -> dict[str, Any]: ...
     def singular_values(self, alpha: npt.NDArray[np.float64], degree: int = 3) -> npt.NDArray[np.float64]: ...
 
 def det_l_straight_exact(nu: str, k: str, ko: str) -> tuple[str, str]: ...
 def bracket_column_names() -> list[str]: ...
+def gait_u(
+    omega: float, mean: npt.NDArray[np.float64], harmonics: npt.NDArray[np.float64], t: npt.NDArray[np.float64]
+) -> npt.NDArray[np.float64]: ...

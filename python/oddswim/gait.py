@@ -102,6 +102,11 @@ class SteadyCycle:
     newton_iterations: int
     fixed_point_residual: float
 
+    def lab_displacement(self, theta: float) -> np.ndarray:
+        """The per-cycle displacement in the lab frame of a cycle that starts at orientation theta."""
+        c, s = np.cos(theta), np.sin(theta)
+        return np.array([c * self.dx - s * self.dy, s * self.dx + c * self.dy])
+
     @classmethod
     def _from(cls, d: dict) -> "SteadyCycle":
         d = dict(d)

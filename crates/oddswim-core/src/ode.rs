@@ -129,8 +129,109 @@ const B4: [f64; 7] = [
     1.0 / 40.0,
 ];
 
-/// Adaptive Dormand-Prince 5(4) from t0 to t1 (t1 > t0), with FSAL; `observe(t, y)` sees every
-/// accepted step. Requested output times are hit exactly by integrating up to each of them.
+// Dense-output weights of the order-4 continuous extension of Dormand-Prince 5(4) (Hairer,
+// Norsett and Wanner, Solving ODEs I, sec. II.6): the mid-step correction sum_i D_i k_i.
+const D: [f64; 7] = [
+    -12715105075.0 / 11282082432.0,
+    0.0,
+    87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0,
+];
+
+/// One accepted Dormand-Prince step with its order-4 dense output.
+#[derive(Clone, Debug)]
+pub struct DenseStep<const N: usize> {
+    pub t0: f64,
+    pub t1: f64,
+    pub y1: [f64; N],
+    r: [[f64; N]; 5],
+}
+
+impl<const N: usize> DenseStep<N> {
+    /// The continuous extension at t in [t0, t1].
+    pub fn eval(&self, t: f64) -> [f64; N] {
+        let th = (t - self.t0) / (self.t1 - self.t0);
+        let th1 = 1.0 - th;
+        let r = &self.r;
+        std::array::from_fn(|i| {
+            r[0][i] + th * (r[1][i] + th1 * (r[2][i] + th * (r[3][i] + th1 * r[4][i])))
+        })
+    }
+}
+
+/// One Dormand-Prince 5(4) step of size h from (t, y) with k1 = f(t, y): the step with its dense
+/// output, f at its end (FSAL), and the embedded error estimate per component.
+pub fn dopri_step<const N: usize>(
+    f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t: f64,
+    y: &[f64; N],
+    k1: &[f64; N],
+    h: f64,
+) -> (DenseStep<N>, [f64; N], [f64; N]) {
+    let k2 = f(t + C[1] * h, &axpy(y, h, &[(A2[0], k1)]));
+    let k3 = f(t + C[2] * h, &axpy(y, h, &[(A3[0], k1), (A3[1], &k2)]));
+    let k4 = f(
+        t + C[3] * h,
+        &axpy(y, h, &[(A4[0], k1), (A4[1], &k2), (A4[2], &k3)]),
+    );
+    let k5 = f(
+        t + C[4] * h,
+        &axpy(
+            y,
+            h,
+            &[(A5[0], k1), (A5[1], &k2), (A5[2], &k3), (A5[3], &k4)],
+        ),
+    );
+    let a6 = [
+        (A6[0], k1),
+        (A6[1], &k2),
+        (A6[2], &k3),
+        (A6[3], &k4),
+        (A6[4], &k5),
+    ];
+    let k6 = f(t + C[5] * h, &axpy(y, h, &a6));
+    let y5 = axpy(
+        y,
+        h,
+        &[
+            (B5[0], k1),
+            (B5[2], &k3),
+            (B5[3], &k4),
+            (B5[4], &k5),
+            (B5[5], &k6),
+        ],
+    );
+    let k7 = f(t + h, &y5);
+    let ks = [k1, &k2, &k3, &k4, &k5, &k6, &k7];
+    let mut r = [[0.0; N]; 5];
+    let mut err = [0.0; N];
+    for i in 0..N {
+        let diff = y5[i] - y[i];
+        let bspl = h * k1[i] - diff;
+        r[0][i] = y[i];
+        r[1][i] = diff;
+        r[2][i] = bspl;
+        r[3][i] = diff - h * k7[i] - bspl;
+        r[4][i] = h * (0..7).map(|j| D[j] * ks[j][i]).sum::<f64>();
+        err[i] = h * (0..7).map(|j| (B5[j] - B4[j]) * ks[j][i]).sum::<f64>();
+    }
+    (
+        DenseStep {
+            t0: t,
+            t1: t + h,
+            y1: y5,
+            r,
+        },
+        k7,
+        err,
+    )
+}
+
+/// Adaptive Dormand-Prince 5(4) from t0 to t1 (t1 > t0), with FSAL; `observe` sees every
+/// accepted step, with its dense output.
 pub fn dopri<const N: usize>(
     f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
     t0: f64,
@@ -138,11 +239,10 @@ pub fn dopri<const N: usize>(
     t1: f64,
     rtol: f64,
     atol: f64,
-    observe: &mut impl FnMut(f64, &[f64; N]),
+    observe: &mut impl FnMut(&DenseStep<N>),
 ) -> Result<[f64; N]> {
     let span = t1 - t0;
-    let mut t = t0;
-    let mut y = y0;
+    let (mut t, mut y) = (t0, y0);
     let mut k1 = f(t, &y);
     let mut h = (span * 1e-3).min(span);
     let mut n_steps = 0usize;
@@ -155,69 +255,29 @@ pub fn dopri<const N: usize>(
         if t + h > t1 {
             h = t1 - t;
         }
-        let k2 = f(t + C[1] * h, &axpy(&y, h, &[(A2[0], &k1)]));
-        let k3 = f(t + C[2] * h, &axpy(&y, h, &[(A3[0], &k1), (A3[1], &k2)]));
-        let k4 = f(
-            t + C[3] * h,
-            &axpy(&y, h, &[(A4[0], &k1), (A4[1], &k2), (A4[2], &k3)]),
-        );
-        let k5 = f(
-            t + C[4] * h,
-            &axpy(
-                &y,
-                h,
-                &[(A5[0], &k1), (A5[1], &k2), (A5[2], &k3), (A5[3], &k4)],
-            ),
-        );
-        let k6 = f(
-            t + C[5] * h,
-            &axpy(
-                &y,
-                h,
-                &[
-                    (A6[0], &k1),
-                    (A6[1], &k2),
-                    (A6[2], &k3),
-                    (A6[3], &k4),
-                    (A6[4], &k5),
-                ],
-            ),
-        );
-        let y5 = axpy(
-            &y,
-            h,
-            &[
-                (B5[0], &k1),
-                (B5[2], &k3),
-                (B5[3], &k4),
-                (B5[4], &k5),
-                (B5[5], &k6),
-            ],
-        );
-        let k7 = f(t + h, &y5);
-        let ks = [&k1, &k2, &k3, &k4, &k5, &k6, &k7];
+        let (mut step, k7, e) = dopri_step(f, t, &y, &k1, h);
         let mut err = 0.0f64;
         for i in 0..N {
-            let e: f64 = (0..7).map(|j| (B5[j] - B4[j]) * ks[j][i]).sum::<f64>() * h;
-            let sc = atol + rtol * y[i].abs().max(y5[i].abs());
-            err = err.max((e / sc).abs());
+            err = err.max((e[i] / (atol + rtol * y[i].abs().max(step.y1[i].abs()))).abs());
         }
         if !err.is_finite() {
             return Err(Error::Numerical(format!("non-finite state at t = {t}")));
         }
         if err <= 1.0 {
-            t = if t + h >= t1 { t1 } else { t + h };
-            y = y5;
+            if t + h >= t1 {
+                step.t1 = t1; // land exactly on the end despite rounding in t + h
+            }
+            observe(&step);
+            t = step.t1;
+            y = step.y1;
             k1 = k7;
-            observe(t, &y);
             n_steps += 1;
         }
-        let factor = if err == 0.0 {
+        h *= if err == 0.0 {
             5.0
         } else {
             (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
         };
-        h *= factor;
         if h < 1e-14 * span.abs().max(1.0) {
             return Err(Error::Numerical(format!("step size underflow at t = {t}")));
         }
@@ -252,10 +312,24 @@ mod tests {
             10.0,
             1e-10,
             1e-12,
-            &mut |_, _| n += 1,
+            &mut |_| n += 1,
         )
         .unwrap();
         assert!((y[0] - 10f64.sin()).abs() < 1e-8);
         assert!(n > 10);
+    }
+
+    #[test]
+    fn dense_output_is_fourth_order() {
+        // The interpolant's error at mid-step is O(h^5) (ratio 32 per halving); a cubic
+        // interpolant would give O(h^4) (ratio 16), and wrong weights O(h^3) or worse.
+        let mid_err = |h: f64| {
+            let y0 = [0.3f64.sin(), 0.3f64.cos()];
+            let k1 = harmonic(0.3, &y0);
+            let (s, _, _) = dopri_step(&mut harmonic, 0.3, &y0, &k1, h);
+            (s.eval(0.3 + 0.37 * h)[0] - (0.3 + 0.37 * h).sin()).abs()
+        };
+        let ratio = mid_err(0.4) / mid_err(0.2);
+        assert!(ratio > 26.0 && ratio < 40.0, "ratio {ratio}");
     }
 }

@@ -8,7 +8,7 @@
 use crate::error::{check_finite, Error, Result};
 use crate::fields::{field_jets, local_fields};
 use crate::gait::Gait;
-use crate::ode::{dopri, rk4, Integrator};
+use crate::ode::{dopri, rk4, DenseStep, Integrator};
 use crate::params::{Params, ParamsS};
 
 /// qdot at (t, q) for the gait.
@@ -62,22 +62,25 @@ impl<'a, const N: usize> Rhs<'a, N> {
     }
 }
 
-/// Integrate any state from t0 to t1, observing (t, y) at every step end.
+/// Integrate any state from t0 to t1, observing (t, y) at every step end, with the step's dense
+/// output when the method has one.
 fn integrate<const N: usize>(
     rhs: &mut Rhs<'_, N>,
     method: Integrator,
     t0: f64,
     y0: [f64; N],
     t1: f64,
-    observe: &mut dyn FnMut(f64, &[f64; N]),
+    observe: &mut dyn FnMut(f64, &[f64; N], Option<&DenseStep<N>>),
 ) -> Result<[f64; N]> {
     method.validate()?;
     let mut f = |t: f64, y: &[f64; N]| rhs.call(t, y);
     let out = match method {
-        Integrator::Rk4 { steps } => Ok(rk4(&mut f, t0, y0, t1, steps, &mut |t, y| observe(t, y))),
-        Integrator::Dopri { rtol, atol } => {
-            dopri(&mut f, t0, y0, t1, rtol, atol, &mut |t, y| observe(t, y))
-        }
+        Integrator::Rk4 { steps } => Ok(rk4(&mut f, t0, y0, t1, steps, &mut |t, y| {
+            observe(t, y, None)
+        })),
+        Integrator::Dopri { rtol, atol } => dopri(&mut f, t0, y0, t1, rtol, atol, &mut |s| {
+            observe(s.t1, &s.y1, Some(s))
+        }),
     };
     let y = out?;
     if y.iter().any(|v| !v.is_finite()) {
@@ -112,9 +115,9 @@ fn check_q0(q0: &[f64; 5]) -> Result<()> {
     Ok(())
 }
 
-/// Simulate from q0 over [0, t_end]. With `t_eval` the integration stops exactly at each
-/// requested time (RK4 with steps of about t_end/steps between them); otherwise the trajectory
-/// is every step end.
+/// Simulate from q0 over [0, t_end]. With `t_eval`, Dormand-Prince samples its order-4 dense
+/// output there and RK4 stops exactly at each requested time (steps of about t_end/steps
+/// between them); otherwise the trajectory is every step end.
 pub fn simulate(
     p: &Params,
     gait: &Gait,
@@ -141,7 +144,7 @@ pub fn simulate(
             t: vec![0.0],
             q: vec![q0],
         };
-        let r = integrate(&mut rhs, method, 0.0, q0, t_end, &mut |t, y| {
+        let r = integrate(&mut rhs, method, 0.0, q0, t_end, &mut |t, y, _| {
             out.t.push(t);
             out.q.push(*y);
         });
@@ -161,8 +164,28 @@ pub fn simulate(
         prev = t;
     }
     let mut out = Trajectory::default();
+    let mut k = 0;
+    while k < times.len() && times[k] == 0.0 {
+        out.t.push(0.0);
+        out.q.push(q0);
+        k += 1;
+    }
+    if let Integrator::Dopri { .. } = method {
+        let r = integrate(&mut rhs, method, 0.0, q0, t_end, &mut |t, y, dense| {
+            while k < times.len() && times[k] <= t {
+                out.t.push(times[k]);
+                out.q.push(match dense {
+                    Some(d) if times[k] < t => d.eval(times[k]),
+                    _ => *y,
+                });
+                k += 1;
+            }
+        });
+        rhs.check(r)?;
+        return Ok(out);
+    }
     let (mut t0, mut y) = (0.0, q0);
-    for &t in times {
+    for &t in &times[k..] {
         if t > t0 {
             let segment = match method {
                 Integrator::Rk4 { steps } => Integrator::Rk4 {
@@ -170,7 +193,7 @@ pub fn simulate(
                 },
                 m => m,
             };
-            let r = integrate(&mut rhs, segment, t0, y, t, &mut |_, _| {});
+            let r = integrate(&mut rhs, segment, t0, y, t, &mut |_, _, _| {});
             y = r?;
             t0 = t;
         }
@@ -245,7 +268,7 @@ fn shape_map(
         0.0,
         [alpha0[0], alpha0[1], 1.0, 0.0, 0.0, 1.0],
         period,
-        &mut |_, _| {},
+        &mut |_, _, _| {},
     );
     let y = rhs.check(r)?;
     Ok(([y[0], y[1]], [[y[2], y[3]], [y[4], y[5]]]))
@@ -321,7 +344,7 @@ fn one_cycle(
     let mut y0 = [0.0; CYCLE_N];
     y0[3] = alpha0[0];
     y0[4] = alpha0[1];
-    let r = integrate(&mut rhs, method, 0.0, y0, gait.period(), &mut |_, _| {});
+    let r = integrate(&mut rhs, method, 0.0, y0, gait.period(), &mut |_, _, _| {});
     rhs.check(r)
 }
 
@@ -427,7 +450,7 @@ pub fn transient(p: &Params, gait: &Gait, cycles: usize, method: Integrator) -> 
             n as f64 * period,
             q,
             (n + 1) as f64 * period,
-            &mut |_, _| {},
+            &mut |_, _, _| {},
         );
         q = r?;
         placements.push([q[0], q[1], q[2]]);

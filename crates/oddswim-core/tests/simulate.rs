@@ -220,8 +220,8 @@ fn simulate_samples_and_validates() {
     assert_eq!(a.t, times);
     for (x, y) in a.q.iter().zip(&b.q) {
         for i in 0..5 {
-            // both integrators stop exactly on the requested times
-            assert!((x[i] - y[i]).abs() < 1e-10, "{x:?} vs {y:?}");
+            // RK4 stops on the requested times; Dormand-Prince samples its order-4 dense output
+            assert!((x[i] - y[i]).abs() < 1e-9, "{x:?} vs {y:?}");
         }
     }
     assert!(simulate(&p, &g, [0.0; 5], -1.0, DOPRI, None).is_err());
