@@ -236,7 +236,7 @@ class Swimmer:
         if progress is None:
             progress = n_periods > 200
         if not progress:
-            return self._core.simulate(*gait._args(), t_end, q0, *m, t_eval)
+            return self._core.simulate(gait._args(), t_end, q0, m, t_eval)
         return self._simulate_chunked(gait, t_end, q0, m, t_eval)
 
     def _simulate_chunked(self, gait, t_end, q0, m, t_eval):
@@ -253,13 +253,13 @@ class Swimmer:
         for a, b in tqdm(list(zip(edges[:-1], edges[1:])), desc="simulate", unit="chunk"):
             shifted = Gait(gait.omega, *_phase_shift(gait, a))
             if t_eval is None:
-                t, qq = self._core.simulate(*shifted._args(), b - a, q, *m, None)
+                t, qq = self._core.simulate(shifted._args(), b - a, q, m, None)
                 ts.append(t[1:] + a)
                 qs.append(qq[1:])
             else:
                 req = t_eval[(t_eval > a) & (t_eval <= b)]
                 sub = np.append(req - a, b - a)  # the chunk end carries the state on
-                t, qq = self._core.simulate(*shifted._args(), b - a, q, *m, sub)
+                t, qq = self._core.simulate(shifted._args(), b - a, q, m, sub)
                 ts.append(req)
                 qs.append(qq[: len(req)])
             q = qq[-1]
@@ -271,7 +271,7 @@ class Swimmer:
         variational equations) and its per-cycle statistics."""
         if not isinstance(gait, Gait):
             raise ValueError(f"gait must be an oddswim.Gait, got {type(gait).__name__}")
-        return SteadyCycle._from(self._core.steady_cycle(*gait._args(), *self._method(method, steps, rtol, atol)))
+        return SteadyCycle._from(self._core.steady_cycle(gait._args(), self._method(method, steps, rtol, atol)))
 
     def steady_orbit(self, gait: Gait, n: int = 256, method: str = "dopri", steps: int = 2000,
                      rtol: float = 1e-12, atol: float = 1e-14) -> np.ndarray:
@@ -279,7 +279,7 @@ class Swimmer:
         rows (t, x, y, theta, alpha_m1, alpha_p1)."""
         if isinstance(n, bool) or int(n) != n or n < 1:
             raise ValueError(f"n must be a positive integer, got {n!r}")
-        return self._core.steady_orbit(*gait._args(), *self._method(method, steps, rtol, atol), int(n))
+        return self._core.steady_orbit(gait._args(), self._method(method, steps, rtol, atol), int(n))
 
     def transient(self, gait: Gait, cycles: int = 20, method: str = "dopri", steps: int = 2000,
                   rtol: float = 1e-12, atol: float = 1e-14) -> Transient:
@@ -287,7 +287,7 @@ class Swimmer:
         one-time rotation and displacement, and the cycles it takes to converge."""
         if isinstance(cycles, bool) or int(cycles) != cycles or cycles < 1:
             raise ValueError(f"cycles must be a positive integer, got {cycles!r}")
-        d = self._core.transient(*gait._args(), int(cycles), *self._method(method, steps, rtol, atol))
+        d = self._core.transient(gait._args(), int(cycles), self._method(method, steps, rtol, atol))
         return Transient(d["placements"], d["shape_error"], np.asarray(d["one_time"]), d["cycles_to_converge"],
                          SteadyCycle._from(d["steady"]))
 

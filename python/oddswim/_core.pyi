@@ -7,6 +7,10 @@ import numpy.typing as npt
 
 __version__: str
 
+# (omega, mean (2,), harmonics (H, 2, 2) flattened) and (method, steps, rtol, atol)
+GaitSpec = tuple[float, npt.NDArray[np.float64], npt.NDArray[np.float64]]
+MethodSpec = tuple[str, int, float, float]
+
 class Swimmer:
     def __init__(self, nu: float = 2.0, k: float = 1.0, ko: float = 0.0) -> None: ...
     @property
@@ -38,53 +42,17 @@ class Swimmer:
     def trace_sigma(self, grid: int = 256) -> dict[str, Any]: ...
     def simulate(
         self,
-        omega: float,
-        mean: npt.NDArray[np.float64],
-        harmonics: npt.NDArray[np.float64],
+        gait: GaitSpec,
         t_end: float,
         q0: npt.NDArray[np.float64],
-        method: str,
-        steps: int,
-        rtol: float,
-        atol: float,
+        method: MethodSpec,
         t_eval: npt.NDArray[np.float64] | None = None,
     ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
-    def steady_cycle(
-        self,
-        omega: float,
-        mean: npt.NDArray[np.float64],
-        harmonics: npt.NDArray[np.float64],
-        method: str,
-        steps: int,
-        rtol: float,
-        atol: float,
-    ) -> dict[str, Any]: ...
-    def steady_orbit(
-        self,
-        omega: float,
-        mean: npt.NDArray[np.float64],
-        harmonics: npt.NDArray[np.float64],
-        method: str,
-        steps: int,
-        rtol: float,
-        atol: float,
-        n: int,
-    ) -> npt.NDArray[np.float64]: ...
-    def transient(
-        self,
-        omega: float,
-        mean: npt.NDArray[np.float64],
-        harmonics: npt.NDArray[np.float64],
-        cycles: int,
-        method: str,
-        steps: int,
-        rtol: float,
-        atol: float,
-    ) -> dict[str, Any]: ...
+    def steady_cycle(self, gait: GaitSpec, method: MethodSpec) -> dict[str, Any]: ...
+    def steady_orbit(self, gait: GaitSpec, method: MethodSpec, n: int) -> npt.NDArray[np.float64]: ...
+    def transient(self, gait: GaitSpec, cycles: int, method: MethodSpec) -> dict[str, Any]: ...
     def singular_values(self, alpha: npt.NDArray[np.float64], degree: int = 3) -> npt.NDArray[np.float64]: ...
 
 def det_l_straight_exact(nu: str, k: str, ko: str) -> tuple[str, str]: ...
 def bracket_column_names() -> list[str]: ...
-def gait_u(
-    omega: float, mean: npt.NDArray[np.float64], harmonics: npt.NDArray[np.float64], t: npt.NDArray[np.float64]
-) -> npt.NDArray[np.float64]: ...
+def gait_u(gait: GaitSpec, t: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]: ...

@@ -63,7 +63,7 @@ class Gait:
 
     def u(self, t) -> np.ndarray:
         """u at the times t: shape (len(t), 2)."""
-        return _core.gait_u(self.omega, self.mean, self.harmonics.ravel(), np.atleast_1d(np.asarray(t, np.float64)))
+        return _core.gait_u(self._args(), np.atleast_1d(np.asarray(t, np.float64)))
 
     def mirrored(self) -> "Gait":
         """The mirror gait -u(t)."""

@@ -255,7 +255,7 @@ def table1_rotation() -> Claim:
     for chi, paper in ((0.3, -3.6e-4), (0.6, -6.3e-4), (1.0, -7.2e-4)):
         tr = Swimmer(2.0, 1.0, chi).transient(recip, cycles=12)
         worst = max(worst, abs(tr.steady.dtheta))
-        parts.append(f"chi={chi:g}: steady {tr.steady.dtheta:.1e}, one-time {tr.one_time_rotation:+.3e}")
+        parts.append(f"chi={chi:g} (paper {paper:+.1e}): steady {tr.steady.dtheta:.1e}, one-time {tr.one_time_rotation:+.3e}")
     return Claim("Table 1, rotation column", "per-cycle reorientation of the single reciprocal input",
                  "-3.6e-4, -6.3e-4, -7.2e-4 per cycle", "; ".join(parts),
                  "model disagrees" if worst < 1e-12 else "differs",

@@ -213,7 +213,7 @@ impl PySwimmer {
         let out = PyDict::new(py);
         let curves = PyList::empty(py);
         let rows = |v: &[[f64; 5]]| Array2::from_shape_fn((v.len(), 5), |(i, j)| v[i][j]);
-        let err = |e: PyErr| CoreError(oddswim_core::Error::Numerical(e.to_string()));
+        let err = py_failure;
         for c in &t.curves {
             let d = PyDict::new(py);
             let pts = Array2::from_shape_fn((c.points.len(), 2), |(i, j)| c.points[i][j]);
@@ -242,25 +242,17 @@ impl PySwimmer {
     }
 
     /// Integrate the dynamics; returns (t, q) with q of shape (len(t), 5).
-    #[pyo3(signature = (omega, mean, harmonics, t_end, q0, method, steps, rtol, atol, t_eval=None))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (gait, t_end, q0, method, t_eval=None))]
     fn simulate<'py>(
         &self,
         py: Python<'py>,
-        omega: f64,
-        mean: PyReadonlyArray1<'py, f64>,
-        harmonics: PyReadonlyArray1<'py, f64>,
+        gait: GaitSpec<'py>,
         t_end: f64,
         q0: PyReadonlyArray1<'py, f64>,
-        method: &str,
-        steps: usize,
-        rtol: f64,
-        atol: f64,
+        method: MethodSpec,
         t_eval: Option<PyReadonlyArray1<'py, f64>>,
     ) -> CoreResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
-        let gait = gait_from(omega, mean, harmonics)?;
-        let q0 = fixed::<5>("q0", &q0)?;
-        let m = integrator(method, steps, rtol, atol)?;
+        let (gait, m, q0) = (gait.build()?, method.build()?, fixed::<5>("q0", &q0)?);
         let times = t_eval.map(|t| t.as_array().to_vec());
         let params = self.inner.params;
         let traj = py.detach(move || {
@@ -270,43 +262,26 @@ impl PySwimmer {
         Ok((traj.t.into_pyarray(py), q.into_pyarray(py)))
     }
 
-    #[pyo3(signature = (omega, mean, harmonics, method, steps, rtol, atol))]
-    #[allow(clippy::too_many_arguments)]
     fn steady_cycle<'py>(
         &self,
         py: Python<'py>,
-        omega: f64,
-        mean: PyReadonlyArray1<'py, f64>,
-        harmonics: PyReadonlyArray1<'py, f64>,
-        method: &str,
-        steps: usize,
-        rtol: f64,
-        atol: f64,
+        gait: GaitSpec<'py>,
+        method: MethodSpec,
     ) -> CoreResult<Bound<'py, PyDict>> {
-        let gait = gait_from(omega, mean, harmonics)?;
-        let m = integrator(method, steps, rtol, atol)?;
-        let params = self.inner.params;
+        let (gait, m, params) = (gait.build()?, method.build()?, self.inner.params);
         let c = py.detach(move || oddswim_core::simulate::steady_cycle(&params, &gait, m))?;
-        cycle_dict(py, &c).map_err(|e| CoreError(oddswim_core::Error::Numerical(e.to_string())))
+        cycle_dict(py, &c).map_err(py_failure)
     }
 
     /// The steady orbit sampled at n + 1 times over one period: rows (t, x, y, theta, alpha_m1, alpha_p1).
-    #[pyo3(signature = (omega, mean, harmonics, method, steps, rtol, atol, n))]
-    #[allow(clippy::too_many_arguments)]
     fn steady_orbit<'py>(
         &self,
         py: Python<'py>,
-        omega: f64,
-        mean: PyReadonlyArray1<'py, f64>,
-        harmonics: PyReadonlyArray1<'py, f64>,
-        method: &str,
-        steps: usize,
-        rtol: f64,
-        atol: f64,
+        gait: GaitSpec<'py>,
+        method: MethodSpec,
         n: usize,
     ) -> CoreResult<Bound<'py, PyArray2<f64>>> {
-        let gait = gait_from(omega, mean, harmonics)?;
-        let m = integrator(method, steps, rtol, atol)?;
+        let (gait, m, params) = (gait.build()?, method.build()?, self.inner.params);
         if n == 0 {
             return Err(oddswim_core::Error::InvalidParameter {
                 name: "n",
@@ -315,40 +290,31 @@ impl PySwimmer {
             }
             .into());
         }
-        let params = self.inner.params;
         let rows = py.detach(move || oddswim_core::simulate::steady_orbit(&params, &gait, m, n))?;
         Ok(Array2::from_shape_fn((rows.len(), 6), |(i, j)| rows[i][j]).into_pyarray(py))
     }
 
-    #[pyo3(signature = (omega, mean, harmonics, cycles, method, steps, rtol, atol))]
-    #[allow(clippy::too_many_arguments)]
     fn transient<'py>(
         &self,
         py: Python<'py>,
-        omega: f64,
-        mean: PyReadonlyArray1<'py, f64>,
-        harmonics: PyReadonlyArray1<'py, f64>,
+        gait: GaitSpec<'py>,
         cycles: usize,
-        method: &str,
-        steps: usize,
-        rtol: f64,
-        atol: f64,
+        method: MethodSpec,
     ) -> CoreResult<Bound<'py, PyDict>> {
-        let gait = gait_from(omega, mean, harmonics)?;
-        let m = integrator(method, steps, rtol, atol)?;
-        let params = self.inner.params;
+        let (gait, m, params) = (gait.build()?, method.build()?, self.inner.params);
         let t = py.detach(move || oddswim_core::simulate::transient(&params, &gait, cycles, m))?;
-        let err = |e: PyErr| CoreError(oddswim_core::Error::Numerical(e.to_string()));
         let d = PyDict::new(py);
         let pl = Array2::from_shape_fn((t.placements.len(), 3), |(i, j)| t.placements[i][j]);
-        d.set_item("placements", pl.into_pyarray(py)).map_err(err)?;
+        d.set_item("placements", pl.into_pyarray(py))
+            .map_err(py_failure)?;
         d.set_item("shape_error", t.shape_error.clone().into_pyarray(py))
-            .map_err(err)?;
-        d.set_item("one_time", t.one_time.to_vec()).map_err(err)?;
+            .map_err(py_failure)?;
+        d.set_item("one_time", t.one_time.to_vec())
+            .map_err(py_failure)?;
         d.set_item("cycles_to_converge", t.cycles_to_converge)
-            .map_err(err)?;
-        d.set_item("steady", cycle_dict(py, &t.steady).map_err(err)?)
-            .map_err(err)?;
+            .map_err(py_failure)?;
+        d.set_item("steady", cycle_dict(py, &t.steady).map_err(py_failure)?)
+            .map_err(py_failure)?;
         Ok(d)
     }
 
@@ -366,41 +332,58 @@ impl PySwimmer {
     }
 }
 
-fn gait_from(
-    omega: f64,
-    mean: PyReadonlyArray1<'_, f64>,
-    harmonics: PyReadonlyArray1<'_, f64>,
-) -> CoreResult<Gait> {
-    let h = harmonics.as_array();
-    if h.len() % 4 != 0 {
-        return Err(oddswim_core::Error::BadLength {
-            what: "harmonics (flattened (H, 2, 2))",
-            got: h.len(),
-            expected: 4 * (h.len() / 4 + 1),
-        }
-        .into());
-    }
-    let harm = (0..h.len() / 4)
-        .map(|n| [[h[4 * n], h[4 * n + 1]], [h[4 * n + 2], h[4 * n + 3]]])
-        .collect();
-    Ok(Gait::fourier(omega, fixed::<2>("mean", &mean)?, harm)?)
+/// A failure inside PyO3 itself (building a dict), reported as a ValueError like the rest.
+fn py_failure(e: PyErr) -> CoreError {
+    CoreError(oddswim_core::Error::Numerical(e.to_string()))
 }
 
-fn integrator(method: &str, steps: usize, rtol: f64, atol: f64) -> CoreResult<Integrator> {
-    let m = match method {
-        "rk4" => Integrator::Rk4 { steps },
-        "dopri" => Integrator::Dopri { rtol, atol },
-        other => {
-            return Err(oddswim_core::Error::InvalidParameter {
-                name: "method",
-                requirement: "\"dopri\" or \"rk4\"",
-                value: format!("{other:?}"),
+/// A gait as the Python layer passes it: (omega, mean (2,), harmonics (H, 2, 2) flattened).
+#[derive(FromPyObject)]
+struct GaitSpec<'py>(f64, PyReadonlyArray1<'py, f64>, PyReadonlyArray1<'py, f64>);
+
+impl GaitSpec<'_> {
+    fn build(&self) -> CoreResult<Gait> {
+        let h = self.2.as_array();
+        if !h.len().is_multiple_of(4) {
+            return Err(oddswim_core::Error::BadLength {
+                what: "harmonics (flattened (H, 2, 2))",
+                got: h.len(),
+                expected: 4 * (h.len() / 4 + 1),
             }
-            .into())
+            .into());
         }
-    };
-    m.validate()?;
-    Ok(m)
+        let harm = (0..h.len() / 4)
+            .map(|n| [[h[4 * n], h[4 * n + 1]], [h[4 * n + 2], h[4 * n + 3]]])
+            .collect();
+        Ok(Gait::fourier(self.0, fixed::<2>("mean", &self.1)?, harm)?)
+    }
+}
+
+/// An integrator as the Python layer passes it: (method, steps, rtol, atol).
+#[derive(FromPyObject)]
+struct MethodSpec(String, usize, f64, f64);
+
+impl MethodSpec {
+    fn build(&self) -> CoreResult<Integrator> {
+        let MethodSpec(method, steps, rtol, atol) = self;
+        let m = match method.as_str() {
+            "rk4" => Integrator::Rk4 { steps: *steps },
+            "dopri" => Integrator::Dopri {
+                rtol: *rtol,
+                atol: *atol,
+            },
+            other => {
+                return Err(oddswim_core::Error::InvalidParameter {
+                    name: "method",
+                    requirement: "\"dopri\" or \"rk4\"",
+                    value: format!("{other:?}"),
+                }
+                .into())
+            }
+        };
+        m.validate()?;
+        Ok(m)
+    }
 }
 
 fn cycle_dict<'py>(py: Python<'py>, c: &SteadyCycle) -> PyResult<Bound<'py, PyDict>> {
@@ -428,12 +411,10 @@ fn cycle_dict<'py>(py: Python<'py>, c: &SteadyCycle) -> PyResult<Bound<'py, PyDi
 #[pyfunction]
 fn gait_u<'py>(
     py: Python<'py>,
-    omega: f64,
-    mean: PyReadonlyArray1<'py, f64>,
-    harmonics: PyReadonlyArray1<'py, f64>,
+    gait: GaitSpec<'py>,
     t: PyReadonlyArray1<'py, f64>,
 ) -> CoreResult<Bound<'py, PyArray2<f64>>> {
-    let g = gait_from(omega, mean, harmonics)?;
+    let g = gait.build()?;
     let t = t.as_array();
     Ok(Array2::from_shape_fn((t.len(), 2), |(i, j)| g.u(t[i])[j]).into_pyarray(py))
 }
