@@ -200,3 +200,15 @@ def test_cli_exact():
     r = subprocess.run(cli() + ["exact", "--nu", "2", "--k", "1", "--ko", "3/5"], capture_output=True, text=True,
                        check=True)
     assert r.stdout.strip() == "668046171592224/6103515625"
+
+
+def test_cli_through_the_python_extension():
+    # The command pip installs runs the same Rust CLI inside the extension module.
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "oddswim._cli", "exact", "--ko", "3/5"], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.strip() == "668046171592224/6103515625"
+    bad = subprocess.run([sys.executable, "-m", "oddswim._cli", "sigma", "--k", "-1"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "k must be positive" in bad.stderr
+    helped = subprocess.run([sys.executable, "-m", "oddswim._cli", "sigma", "--help"], capture_output=True, text=True)
+    assert helped.returncode == 0 and "--format" in helped.stdout

@@ -442,6 +442,12 @@ fn det_l_straight_exact(nu: &str, k: &str, ko: &str) -> CoreResult<(String, Stri
     Ok((d.numer().to_string(), d.denom().to_string()))
 }
 
+/// Run the Rust command line with these arguments (program name first); returns the exit status.
+#[pyfunction]
+fn cli_main(py: Python<'_>, args: Vec<String>) -> i32 {
+    py.detach(move || oddswim_cli::run_from(args))
+}
+
 #[pyfunction]
 fn bracket_column_names() -> Vec<&'static str> {
     oddswim_core::brackets::COLUMN_NAMES.to_vec()
@@ -453,6 +459,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(det_l_straight_exact, m)?)?;
     m.add_function(wrap_pyfunction!(bracket_column_names, m)?)?;
     m.add_function(wrap_pyfunction!(gait_u, m)?)?;
+    m.add_function(wrap_pyfunction!(cli_main, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

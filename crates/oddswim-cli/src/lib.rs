@@ -1,0 +1,172 @@
+//! `oddswim`: the command-line front of oddswim-core. It parses, calls and writes; no mathematics.
+//! The same entry point serves the `oddswim` binary and, through the Python extension, the
+//! `oddswim` command that `pip install` puts on the PATH.
+
+mod output;
+
+use clap::{Args, Parser, Subcommand};
+use num_rational::BigRational;
+use oddswim_core::Swimmer;
+use std::f64::consts::PI;
+use std::path::PathBuf;
+
+#[derive(Parser)]
+#[command(
+    name = "oddswim",
+    version,
+    about = "Geometric control of the odd-elastic Purcell swimmer"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Args, Clone, Copy)]
+struct ModelArgs {
+    /// Drag ratio eta/xi (> 0).
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
+    nu: f64,
+    /// Joint stiffness (> 0).
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    k: f64,
+    /// Odd modulus.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    ko: f64,
+}
+
+impl ModelArgs {
+    fn swimmer(&self) -> Result<Swimmer, String> {
+        Swimmer::new(self.nu, self.k, self.ko).map_err(|e| e.to_string())
+    }
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// det L over the shape torus [-pi, pi)^2 on an N x N grid.
+    Detl {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Points per axis.
+        #[arg(long, default_value_t = 256)]
+        grid: usize,
+        /// Output file: .npy (float64, shape (N, N), rows alpha_p1) or .csv (alpha_m1,alpha_p1,det_l).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Trace Sigma = {det L = 0} on the torus, with the bracket-generation certificate at every point.
+    Sigma {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Resolution of the seeding det L grid (points per axis).
+        #[arg(long, default_value_t = 256)]
+        grid: usize,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = output::Format::Csv)]
+        format: output::Format,
+        /// Write here instead of standard output.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// The exact det L at the straight shape for rational parameters, e.g. --ko 3/5.
+    Exact {
+        #[arg(long, default_value = "2")]
+        nu: String,
+        #[arg(long, default_value = "1")]
+        k: String,
+        #[arg(long, default_value = "0", allow_hyphen_values = true)]
+        ko: String,
+    },
+}
+
+fn torus_axis(n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| -PI + 2.0 * PI * i as f64 / n as f64)
+        .collect()
+}
+
+fn rational(name: &str, s: &str) -> Result<BigRational, String> {
+    s.trim()
+        .parse()
+        .map_err(|_| format!("--{name} must be a rational like 3/5, got {s:?}"))
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Detl { model, grid, out } => {
+            if !(2..=8192).contains(&grid) {
+                return Err(format!("--grid must be between 2 and 8192, got {grid}"));
+            }
+            let s = model.swimmer()?;
+            let axis = torus_axis(grid);
+            let bar = output::Progress::new("det L rows");
+            let values = output::grid_rows(&s, &axis, &|d| bar.update(d, grid))?;
+            bar.finish();
+            output::write_grid(&out, &axis, &values)?;
+            eprintln!("wrote {} ({grid} x {grid})", out.display());
+            Ok(())
+        }
+        Command::Sigma {
+            model,
+            grid,
+            format,
+            out,
+        } => {
+            if !(8..=8192).contains(&grid) {
+                return Err(format!("--grid must be between 8 and 8192, got {grid}"));
+            }
+            let s = model.swimmer()?;
+            let bar = output::Progress::new("tracing Sigma");
+            let t = oddswim_core::sigma::trace(&s.params, grid, &|d, n| bar.update(d, n))
+                .map_err(|e| e.to_string())?;
+            bar.finish();
+            let text = match format {
+                output::Format::Csv => output::sigma_csv(&t),
+                output::Format::Json => output::sigma_json(&t, &model.nu, &model.k, &model.ko),
+            };
+            let summary = output::sigma_summary(&t);
+            match out {
+                Some(path) => {
+                    std::fs::write(&path, text)
+                        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+                    output::emit(&format!("{summary}\n"))?;
+                }
+                None => {
+                    output::emit(&text)?;
+                    eprintln!("{summary}");
+                }
+            }
+            Ok(())
+        }
+        Command::Exact { nu, k, ko } => {
+            let p = oddswim_core::ParamsS::rational(
+                rational("nu", &nu)?,
+                rational("k", &k)?,
+                rational("ko", &ko)?,
+            )
+            .map_err(|e| e.to_string())?;
+            let d = oddswim_core::detl::det_l_straight_exact(&p).map_err(|e| e.to_string())?;
+            output::emit(&format!("{d}\n"))?;
+            Ok(())
+        }
+    }
+}
+
+/// Run the command line `args` (the program name first); returns the exit status:
+/// 0 on success, 2 for bad arguments or failed work (with a message on stderr).
+pub fn run_from(args: Vec<String>) -> i32 {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            // --help and --version land here too, with status 0.
+            let _ = e.print();
+            return e.exit_code();
+        }
+    };
+    match run(cli) {
+        Ok(()) => 0,
+        Err(msg) => {
+            eprintln!("error: {msg}");
+            2
+        }
+    }
+}
