@@ -212,3 +212,9 @@ def test_cli_through_the_python_extension():
     assert bad.returncode == 2 and "k must be positive" in bad.stderr
     helped = subprocess.run([sys.executable, "-m", "oddswim._cli", "sigma", "--help"], capture_output=True, text=True)
     assert helped.returncode == 0 and "--format" in helped.stdout
+
+
+def test_isotropic_drag_has_no_sigma_curve():
+    # det L vanishes on the whole torus at nu = 1; tracing reports it rather than tracing noise.
+    with pytest.raises(ValueError, match="whole torus"):
+        Swimmer(1.0, 1.0, 0.6).trace_sigma(grid=32)

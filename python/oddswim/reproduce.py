@@ -278,24 +278,46 @@ def table1_sign_reversal() -> Claim:
 
 
 @claim
-def isotropic_rotator() -> Claim:
+def isotropic_structure() -> Claim:
     from . import Gait
 
+    s = Swimmer(1.0, 1.0, 0.6)
+    rng = np.random.default_rng(3)
+    ranks = []
+    for a in rng.uniform(-np.pi, np.pi, (40, 2)):
+        sv = s.singular_values(a, 4)
+        ranks.append(int(np.sum(sv > 1e-10 * sv[0])))
+    g = Gait.fourier(OMEGA, [[[0, 0.3], [0.1, -0.3]], [[0.1, 0], [0, 0.1]]], mean=(0.1, 0.0))
+    t = np.linspace(0, 10, 51)
+    _, q = s.simulate(g, 10.0, q0=[0.2, -0.1, 0.4, 0, 0], t_eval=t)
+    cx = q[:, 0] + (np.cos(q[:, 2] + q[:, 4]) - np.cos(q[:, 2] + q[:, 3])) / 6
+    cy = q[:, 1] + (np.sin(q[:, 2] + q[:, 4]) - np.sin(q[:, 2] + q[:, 3])) / 6
+    drift = float(np.max(np.hypot(cx - cx[0], cy - cy[0])))
+    turn = float(np.max(np.abs(q[:, 2] - 0.4)))
+    ok = max(ranks) == 3 and drift < 1e-9 and turn > 1e-2
+    return Claim("Remark 4.4, Section 7", "at nu = 1 the odd swimmer cannot translate but can still turn",
+                 "the bracket structure degenerates; a pure rotator",
+                 f"rank of the degree-4 family = {sorted(set(ranks))} at 40 random shapes (det L = 0 on the whole torus); "
+                 f"the centroid of the links moves by {drift:.1e} over 10 time units of a generic gait while theta turns by {turn:.2f}",
+                 "reproduced" if ok else "differs",
+                 "with xi = eta the drag is -xi v at every point, so zero net force fixes the centroid exactly; "
+                 "the reachable set from a shape is 3-dimensional (shape and orientation)")
+
+
+@claim
+def isotropic_numbers() -> Claim:
     recip, _ = _gaits()
     c = Swimmer(1.0, 1.0, 0.6).steady_cycle(recip)
     tr = Swimmer(1.0, 1.0, 0.6).transient(recip, cycles=12)
-    g2 = Gait.fourier(OMEGA, [[[0, 0.3], [0, -0.3]], [[0.1, 0], [0, 0.1]]])
-    c2 = Swimmer(1.0, 1.0, 0.6).steady_cycle(g2)
-    c2_nu2 = Swimmer(2.0, 1.0, 0.6).steady_cycle(g2)
-    return Claim("Section 7, fig:rotator", "at nu = 1 the odd swimmer cannot translate but keeps turning: a pure rotator",
-                 "translation 2.6e-4 at chi = 0.6; rotation -7e-5 per cycle",
-                 f"single reciprocal input: |dx| {c.displacement:.1e}, dtheta {c.dtheta:.1e} per steady cycle, one-time rotation "
-                 f"{tr.one_time_rotation:+.3e}; with a second harmonic: |dx| {c2.displacement:.2e} ({c2.displacement / c2_nu2.displacement:.1e} "
-                 f"of its nu = 2 value), dtheta {c2.dtheta:+.2e} per cycle",
+    c0 = Swimmer(1.0, 1.0, 0.0).steady_cycle(recip)
+    return Claim("Section 7, fig:rotator", "nu = 1, single reciprocal input: translation and per-cycle rotation",
+                 "translation 2.6e-4 at chi = 0.6 (2.2e-4 at chi = 0); rotation -7e-5 per cycle, accumulating",
+                 f"chi = 0.6: |dx| {c.displacement:.1e}, dtheta {c.dtheta:.1e} per steady cycle, one-time rotation "
+                 f"{tr.one_time_rotation:+.3e}; chi = 0: |dx| {c0.displacement:.1e}",
                  "model disagrees",
-                 "under the paper's gait the swimmer neither translates nor turns per cycle at nu = 1 (the orientation "
-                 "oscillates, see fig_rotator.png); a gait without half-wave symmetry does turn while its translation nearly "
-                 "vanishes: the rotator exists, but not for this gait")
+                 "the gait is half-wave symmetric, so the reflection symmetry makes its steady rotation zero; the "
+                 "orientation oscillates about a fixed offset (fig_rotator.png) instead of accumulating; gaits without "
+                 "that symmetry do turn per cycle at nu = 1 (previous row)")
 
 
 def render(claims: List[Claim], seconds: float) -> str:

@@ -281,6 +281,13 @@ pub fn trace(
             }
         })
         .collect::<Result<_>>()?;
+    let largest = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if largest < ev.guard {
+        return Err(Error::Numerical(format!(
+            "det L vanishes on the whole torus to working precision (max |det L| = {largest:.1e}), so Sigma is not a curve; \
+             at nu = 1 (isotropic drag) this is exact: the brackets have rank 3 everywhere and the centroid cannot move"
+        )));
+    }
     let center = |i: usize, j: usize| -> Result<bool> {
         Ok(ev.value([axis[j] + 0.5 * h, axis[i] + 0.5 * h])? > 0.0)
     };

@@ -169,3 +169,18 @@ fn trace_rejects_bad_grids() {
     let p = Params::new(2.0, 1.0, 0.6).unwrap();
     assert!(trace(&p, 2, &|_, _| {}).is_err());
 }
+
+#[test]
+fn isotropic_drag_has_no_sigma_curve() {
+    // At nu = 1 det L vanishes identically (eq. (detL) has the factor (eta - xi)^2 at q_e, and
+    // the brackets have rank 3 at every shape): tracing says so instead of returning noise.
+    let p = Params::new(1.0, 1.0, 0.6).unwrap();
+    let err = trace(&p, 32, &|_, _| {}).unwrap_err().to_string();
+    assert!(err.contains("whole torus"), "{err}");
+    let s = Swimmer { params: p };
+    for a in [[0.8, -1.4], [2.0, 2.5], [-0.3, 0.1]] {
+        let sv = s.singular_values(a, 4).unwrap();
+        assert!(sv[3] / sv[0] < 1e-12, "{sv:?}");
+        assert!(sv[2] / sv[0] > 1e-4, "{sv:?}");
+    }
+}

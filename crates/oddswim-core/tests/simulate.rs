@@ -230,3 +230,48 @@ fn simulate_samples_and_validates() {
     assert!(simulate(&p, &g, [0.0; 5], 1.0, DOPRI, Some(&[0.5, 0.2])).is_err());
     assert!(Gait::reciprocal(0.3, -4.0, [1.0, -1.0]).is_err());
 }
+
+#[test]
+fn isotropic_drag_fixes_the_centroid() {
+    // With xi = eta every material point's drag is -xi v, so the zero net force fixes the centroid
+    // X + (e_+1 - e_-1)/6 of the three unit links, whatever the gait; only rotation is possible.
+    let p = Params::new(1.0, 1.0, 0.6).unwrap();
+    let gait = Gait::fourier(
+        OMEGA,
+        [0.1, 0.0],
+        vec![[[0.0, 0.3], [0.1, -0.3]], [[0.1, 0.0], [0.0, 0.1]]],
+    )
+    .unwrap();
+    let t: Vec<f64> = (0..=50).map(|i| i as f64 * 0.2).collect();
+    let traj = simulate(&p, &gait, [0.2, -0.1, 0.4, 0.0, 0.0], 10.0, DOPRI, Some(&t)).unwrap();
+    let centroid = |q: &[f64; 5]| {
+        let (em, ep) = (q[2] + q[3], q[2] + q[4]);
+        [
+            q[0] + (ep.cos() - em.cos()) / 6.0,
+            q[1] + (ep.sin() - em.sin()) / 6.0,
+        ]
+    };
+    let c0 = centroid(&traj.q[0]);
+    let mut turned = 0.0f64;
+    for q in &traj.q {
+        let c = centroid(q);
+        assert!(
+            (c[0] - c0[0]).abs() < 1e-10 && (c[1] - c0[1]).abs() < 1e-10,
+            "{c:?} vs {c0:?}"
+        );
+        turned = turned.max((q[2] - 0.4).abs());
+    }
+    assert!(turned > 1e-2, "the swimmer still turns: {turned}");
+    // At nu = 2 the centroid does move.
+    let moving = simulate(
+        &Params::new(2.0, 1.0, 0.6).unwrap(),
+        &gait,
+        [0.0; 5],
+        10.0,
+        DOPRI,
+        Some(&t),
+    )
+    .unwrap();
+    let c = centroid(moving.q.last().unwrap());
+    assert!(c[0].hypot(c[1]) > 1e-3);
+}
