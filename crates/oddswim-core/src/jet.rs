@@ -148,9 +148,6 @@ pub struct Jet<S, const NV: usize, const ORD: usize, const LEN: usize> {
     pub c: [S; LEN],
 }
 
-/// Jets in the two shape variables (alpha_-1, alpha_+1).
-pub type Jet2<S, const ORD: usize, const LEN: usize> = Jet<S, 2, ORD, LEN>;
-
 impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, ORD, LEN> {
     const LEN_OK: () = assert!(
         LEN == binomial(NV + ORD, NV),

@@ -9,7 +9,6 @@ use crate::scalar::Scalar;
 pub struct SmallLu<S, const N: usize> {
     lu: [[S; N]; N],
     perm: [usize; N],
-    sign_flips: usize,
 }
 
 /// Elimination with partial pivoting in place. A zero pivot stops it, except in the last column,
@@ -52,11 +51,7 @@ impl<S: Scalar, const N: usize> SmallLu<S, N> {
     pub fn new(mut a: [[S; N]; N]) -> Result<Self> {
         let mut perm: [usize; N] = std::array::from_fn(|i| i);
         match eliminate(&mut a, &mut perm) {
-            Some(flips) if N == 0 || !a[N - 1][N - 1].is_zero() => Ok(SmallLu {
-                lu: a,
-                perm,
-                sign_flips: flips,
-            }),
+            Some(_) if N == 0 || !a[N - 1][N - 1].is_zero() => Ok(SmallLu { lu: a, perm }),
             _ => Err(Error::Singular("small LU")),
         }
     }
@@ -78,18 +73,6 @@ impl<S: Scalar, const N: usize> SmallLu<S, N> {
         }
         x
     }
-
-    pub fn det(&self) -> S {
-        let mut d = S::one();
-        for i in 0..N {
-            d = d * self.lu[i][i].clone();
-        }
-        if self.sign_flips % 2 == 1 {
-            -d
-        } else {
-            d
-        }
-    }
 }
 
 /// Determinant of an N x N matrix given by rows (zero when elimination finds no pivot).
@@ -106,11 +89,6 @@ pub fn det<S: Scalar, const N: usize>(mut a: [[S; N]; N]) -> S {
         }
         None => S::zero(),
     }
-}
-
-/// The columns as rows: the transpose.
-pub fn transpose<S: Clone, const R: usize, const C: usize>(a: &[[S; C]; R]) -> [[S; R]; C] {
-    std::array::from_fn(|c| std::array::from_fn(|r| a[r][c].clone()))
 }
 
 #[cfg(test)]
@@ -131,7 +109,7 @@ mod tests {
         // A zero leading entry forces a row swap; the solution of [[0,1],[1,0]] x = (2,3) is (3,2).
         let lu = SmallLu::new([[0.0, 1.0], [1.0, 0.0]]).unwrap();
         assert_eq!(lu.solve(&[2.0, 3.0]), [3.0, 2.0]);
-        assert_eq!(lu.det(), -1.0);
+        assert_eq!(det([[0.0, 1.0], [1.0, 0.0]]), -1.0);
     }
 
     #[test]

@@ -56,7 +56,7 @@ impl Swimmer {
         Ok(g.map(|gi| t * Vector5::from(gi)))
     }
 
-    /// The drift f0 = -(B K)-weighted shape: f0 = -(alpha_-1 f1 + alpha_+1 f2).
+    /// The drift f0 = -(alpha_-1 f1 + alpha_+1 f2): the odd law puts it in the span of the controls.
     pub fn drift(&self, q: [f64; 5]) -> Result<Vector5<f64>> {
         let [f1, f2] = self.control_fields(q)?;
         Ok(-(q[3] * f1 + q[4] * f2))

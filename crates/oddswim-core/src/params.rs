@@ -36,15 +36,6 @@ impl Params {
         Ok(Params { nu, k, ko })
     }
 
-    /// The paper's Section 7 parameters: nu = 2, k = 1, and the given odd modulus.
-    pub fn paper(ko: f64) -> Params {
-        Params {
-            nu: 2.0,
-            k: 1.0,
-            ko,
-        }
-    }
-
     pub fn nu(&self) -> f64 {
         self.nu
     }
