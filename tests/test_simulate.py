@@ -154,3 +154,20 @@ def test_simulation_errors():
         s.transient(RECIP, cycles=0)
     with pytest.raises(ValueError, match="n must"):
         s.steady_orbit(RECIP, n=0)
+
+
+def test_lab_frame_and_transient_accessors():
+    s = Swimmer(2.0, 1.0, 0.6)
+    tr = s.transient(RECIP, cycles=12)
+    c = tr.steady
+    # The lab displacement of a cycle starting at orientation theta is R(theta) (dx, dy).
+    for theta in (0.0, 0.7, -2.0):
+        lab = c.lab_displacement(theta)
+        assert np.hypot(*lab) == pytest.approx(c.displacement, rel=1e-14)
+    np.testing.assert_allclose(c.lab_displacement(0.0), [c.dx, c.dy])
+    # Independently: simulate from the steady shape at orientation theta0 and compare one period.
+    theta0 = 0.7
+    t, q = s.simulate(RECIP, RECIP.period, q0=[0, 0, theta0, *c.alpha0], t_eval=[0, RECIP.period])
+    np.testing.assert_allclose(q[-1, :2], c.lab_displacement(theta0), atol=1e-10)
+    assert q[-1, 2] - theta0 == pytest.approx(c.dtheta, abs=1e-10)
+    assert tr.one_time_displacement == pytest.approx(np.hypot(*tr.one_time[:2]))
