@@ -11,31 +11,27 @@ use crate::jet::Jet;
 use crate::params::ParamsS;
 use crate::scalar::Scalar;
 
-/// J v = (-v_y, v_x, 0, 0, 0): the generator of rotations acting on the (x, y) block.
-fn rotate<S: Scalar, const ORD: usize, const LEN: usize>(
-    v: &FieldJet<S, ORD, LEN>,
-) -> FieldJet<S, ORD, LEN> {
-    let z = Jet::zero();
-    [-v[1].clone(), v[0].clone(), z.clone(), z.clone(), z]
-}
-
 pub fn bracket<S: Scalar, const ORD: usize, const LEN: usize>(
     x: &FieldJet<S, ORD, LEN>,
     y: &FieldJet<S, ORD, LEN>,
 ) -> FieldJet<S, ORD, LEN> {
-    let jx = rotate(x);
-    let jy = rotate(y);
-    let dy: [FieldJet<S, ORD, LEN>; 2] =
-        [y.clone().map(|c| c.deriv(0)), y.clone().map(|c| c.deriv(1))];
-    let dx: [FieldJet<S, ORD, LEN>; 2] =
-        [x.clone().map(|c| c.deriv(0)), x.clone().map(|c| c.deriv(1))];
     std::array::from_fn(|c| {
         let mut z = Jet::zero();
-        x[2].mul_add_into(&jy[c], &mut z);
-        (-y[2].clone()).mul_add_into(&jx[c], &mut z);
+        // X_theta (J Y)_c - Y_theta (J X)_c, with J v = (-v_y, v_x, 0, 0, 0)
+        match c {
+            0 => {
+                x[2].mul_sub_into(&y[1], &mut z);
+                y[2].mul_add_into(&x[1], &mut z);
+            }
+            1 => {
+                x[2].mul_add_into(&y[0], &mut z);
+                y[2].mul_sub_into(&x[0], &mut z);
+            }
+            _ => {}
+        }
         for a in 0..2 {
-            x[3 + a].mul_add_into(&dy[a][c], &mut z);
-            (-y[3 + a].clone()).mul_add_into(&dx[a][c], &mut z);
+            x[3 + a].mul_add_into(&y[c].deriv(a), &mut z);
+            y[3 + a].mul_sub_into(&x[c].deriv(a), &mut z);
         }
         z
     })
@@ -81,7 +77,8 @@ pub fn family_jets<S: Scalar, const ORD: usize, const LEN: usize>(
             degree - 1
         )));
     }
-    let mut cols = vec![g[0].clone(), g[1].clone()];
+    let mut cols = Vec::with_capacity(n);
+    cols.extend([g[0].clone(), g[1].clone()]);
     let b12 = bracket(&g[0], &g[1]);
     cols.push(b12.clone());
     if n >= 5 {

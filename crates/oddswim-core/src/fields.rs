@@ -23,16 +23,20 @@ pub fn field_jets<S: Scalar, const ORD: usize, const LEN: usize>(
     p: &ParamsS<S>,
     alpha: &[S; 2],
 ) -> Result<[FieldJet<S, ORD, LEN>; 2]> {
-    let r = r_loc_jet::<S, ORD, LEN>(&p.nu, alpha)?;
-    let mut a0: [[S; 5]; 5] = std::array::from_fn(|_| std::array::from_fn(|_| S::zero()));
-    let mut a_hi = r.clone();
-    for i in 0..5 {
-        for j in 0..5 {
-            a0[i][j] = -r[i][j].c[0].clone();
-            a_hi[i][j] = -r[i][j].clone();
-            a_hi[i][j].c[0] = S::zero();
-        }
-    }
+    // A = -R_loc, split in place into its value A0 and the rest A_hi.
+    let mut a_hi = r_loc_jet::<S, ORD, LEN>(&p.nu, alpha)?;
+    let a0: [[S; 5]; 5] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let e = &mut a_hi[i][j];
+            for v in e.c.iter_mut() {
+                *v = -std::mem::replace(v, S::zero());
+            }
+            std::mem::replace(&mut e.c[0], S::zero())
+        })
+    });
+    // Entries of A that do not depend on the shape (rows 4-5 mostly) have no A_hi part.
+    let zero_entry: [[bool; 5]; 5] =
+        std::array::from_fn(|i| std::array::from_fn(|j| a_hi[i][j].c.iter().all(|v| v.is_zero())));
     let lu = SmallLu::new(a0)?;
     let kmat = p.stiffness();
     let degree = Jet::<S, 2, ORD, LEN>::DEGREE;
@@ -54,8 +58,8 @@ pub fn field_jets<S: Scalar, const ORD: usize, const LEN: usize>(
             // [A_hi g]_d only sees the degrees of g below d, which are final by now.
             let mut prod: [Jet<S, 2, ORD, LEN>; 5] = std::array::from_fn(|_| Jet::zero());
             for (i, pi) in prod.iter_mut().enumerate() {
-                for j in 0..5 {
-                    a_hi[i][j].mul_add_into(&g[j], pi);
+                for j in (0..5).filter(|&j| !zero_entry[i][j]) {
+                    a_hi[i][j].mul_add_degree_into(&g[j], d, pi);
                 }
             }
             for m in (0..LEN).filter(|&m| degree[m] as usize == d) {

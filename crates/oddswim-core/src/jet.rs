@@ -119,6 +119,68 @@ const fn product_table<const NV: usize, const LEN: usize>(
     out
 }
 
+/// The product table in a form that loops fast: see [`product_triples`].
+pub struct Triples {
+    list: [(u16, u16, u16); MAX_TRIPLES],
+    len: usize,
+    starts: [usize; 16],
+    skip_constant: [usize; 16],
+}
+
+/// Capacity of the product-triple table (8 variables at order 2 need 153; 2 at order 3, 20).
+const MAX_TRIPLES: usize = 4096;
+
+/// Every product of monomials that stays within the order, as (i, j, index of the product),
+/// sorted by the degree of the product; `starts[d]..starts[d + 1]` are those of degree d.
+/// Degrees above 14 are not supported (far beyond any use here).
+const fn product_triples<const NV: usize, const LEN: usize>(
+    table: &[[u8; NV]; LEN],
+    ord: usize,
+) -> Triples {
+    let prod = product_table(table);
+    let deg = degrees(table);
+    let mut out = [(0u16, 0u16, 0u16); MAX_TRIPLES];
+    let mut starts = [0usize; 16];
+    let mut n = 0;
+    let mut d = 0;
+    while d <= ord {
+        starts[d] = n;
+        let mut i = 0;
+        while i < LEN {
+            let mut j = 0;
+            while j < LEN {
+                let k = prod[i][j];
+                if k != NONE && deg[k as usize] as usize == d {
+                    assert!(
+                        n < MAX_TRIPLES,
+                        "too many monomial products for the triple table"
+                    );
+                    out[n] = (i as u16, j as u16, k);
+                    n += 1;
+                }
+                j += 1;
+            }
+            i += 1;
+        }
+        d += 1;
+    }
+    starts[ord + 1] = n;
+    // Within a degree the triples with i = 0 (the constant monomial) come first, one per
+    // monomial of that degree.
+    let mut skip_constant = [0usize; 16];
+    let mut m = 0;
+    while m < LEN {
+        skip_constant[deg[m] as usize] += 1;
+        m += 1;
+    }
+    Triples {
+        list: out,
+        len: n,
+        starts,
+        skip_constant,
+    }
+}
+
 /// For each variable v and monomial m: the index of m + e_v (or NONE) and the exponent factor.
 const fn derivative_table<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],
@@ -155,14 +217,15 @@ impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, 
     );
     pub const EXPONENTS: [[u8; NV]; LEN] = exponents::<NV, LEN>(ORD);
     pub const DEGREE: [u8; LEN] = degrees(&Self::EXPONENTS);
-    const PRODUCT: [[u16; LEN]; LEN] = product_table(&Self::EXPONENTS);
+    // A reference, so the table is promoted to read-only data instead of copied at every use.
+    const TRIPLES: &'static Triples = &product_triples(&Self::EXPONENTS, ORD);
     const DERIV: [[(u16, u8); LEN]; NV] = derivative_table(&Self::EXPONENTS);
 
     #[inline]
     pub fn constant(value: S) -> Self {
         #[allow(clippy::let_unit_value)]
         let () = Self::LEN_OK;
-        let mut c: [S; LEN] = std::array::from_fn(|_| S::zero());
+        let mut c: [S; LEN] = S::zeros();
         c[0] = value;
         Jet { c }
     }
@@ -196,36 +259,40 @@ impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, 
     /// Truncated Cauchy product.
     pub fn mul_jet(&self, other: &Self) -> Self {
         let mut out = Self::zero();
-        for i in 0..LEN {
-            if self.c[i].is_zero() {
-                continue;
-            }
-            let room = ORD - Self::DEGREE[i] as usize;
-            for j in 0..LEN {
-                if Self::DEGREE[j] as usize > room {
-                    break; // graded order: every later monomial is at least as high
-                }
-                let k = Self::PRODUCT[i][j] as usize;
-                out.c[k] = out.c[k].clone() + self.c[i].clone() * other.c[j].clone();
-            }
-        }
+        self.mul_add_into(other, &mut out);
         out
     }
 
     /// Add self * other into acc (saves the temporary of `acc + self * other`).
+    #[inline]
     pub fn mul_add_into(&self, other: &Self, acc: &mut Self) {
-        for i in 0..LEN {
-            if self.c[i].is_zero() {
-                continue;
-            }
-            let room = ORD - Self::DEGREE[i] as usize;
-            for j in 0..LEN {
-                if Self::DEGREE[j] as usize > room {
-                    break;
-                }
-                let k = Self::PRODUCT[i][j] as usize;
-                acc.c[k] = acc.c[k].clone() + self.c[i].clone() * other.c[j].clone();
-            }
+        let t = Self::TRIPLES;
+        for &(i, j, k) in &t.list[..t.len] {
+            let (i, j, k) = (i as usize, j as usize, k as usize);
+            acc.c[k] = acc.c[k].clone() + self.c[i].clone() * other.c[j].clone();
+        }
+    }
+
+    /// Subtract self * other from acc.
+    #[inline]
+    pub fn mul_sub_into(&self, other: &Self, acc: &mut Self) {
+        let t = Self::TRIPLES;
+        for &(i, j, k) in &t.list[..t.len] {
+            let (i, j, k) = (i as usize, j as usize, k as usize);
+            acc.c[k] = acc.c[k].clone() - self.c[i].clone() * other.c[j].clone();
+        }
+    }
+
+    /// Add only the degree-d part of self * other into acc, for a `self` whose value is zero:
+    /// the products with its constant term (the first of each degree's triples, one per
+    /// monomial of degree d) are skipped.
+    #[inline]
+    pub fn mul_add_degree_into(&self, other: &Self, d: usize, acc: &mut Self) {
+        debug_assert!(self.c[0].is_zero());
+        let t = Self::TRIPLES;
+        for &(i, j, k) in &t.list[t.starts[d] + t.skip_constant[d]..t.starts[d + 1]] {
+            let (i, j, k) = (i as usize, j as usize, k as usize);
+            acc.c[k] = acc.c[k].clone() + self.c[i].clone() * other.c[j].clone();
         }
     }
 

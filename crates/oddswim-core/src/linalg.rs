@@ -9,6 +9,8 @@ use crate::scalar::Scalar;
 pub struct SmallLu<S, const N: usize> {
     lu: [[S; N]; N],
     perm: [usize; N],
+    /// 1 / pivot, so that every solve multiplies instead of dividing.
+    inv_pivot: [S; N],
 }
 
 /// Elimination with partial pivoting in place. A zero pivot stops it, except in the last column,
@@ -51,7 +53,14 @@ impl<S: Scalar, const N: usize> SmallLu<S, N> {
     pub fn new(mut a: [[S; N]; N]) -> Result<Self> {
         let mut perm: [usize; N] = std::array::from_fn(|i| i);
         match eliminate(&mut a, &mut perm) {
-            Some(_) if N == 0 || !a[N - 1][N - 1].is_zero() => Ok(SmallLu { lu: a, perm }),
+            Some(_) if N == 0 || !a[N - 1][N - 1].is_zero() => {
+                let inv_pivot = std::array::from_fn(|i| S::one() / a[i][i].clone());
+                Ok(SmallLu {
+                    lu: a,
+                    perm,
+                    inv_pivot,
+                })
+            }
             _ => Err(Error::Singular("small LU")),
         }
     }
@@ -69,7 +78,7 @@ impl<S: Scalar, const N: usize> SmallLu<S, N> {
                 let v = self.lu[r][c].clone() * x[c].clone();
                 x[r] = x[r].clone() - v;
             }
-            x[r] = x[r].clone() / self.lu[r][r].clone();
+            x[r] = x[r].clone() * self.inv_pivot[r].clone();
         }
         x
     }

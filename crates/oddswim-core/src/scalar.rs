@@ -28,6 +28,10 @@ pub trait Scalar:
     fn is_zero(&self) -> bool;
     /// sin and cos of this value; the rational type only accepts 0.
     fn sin_cos(&self) -> Result<(Self, Self)>;
+    /// An array of zeros (f64 overrides this with a plain fill).
+    fn zeros<const N: usize>() -> [Self; N] {
+        std::array::from_fn(|_| Self::zero())
+    }
     /// Magnitude used to choose pivots; any monotone proxy of |x| will do.
     fn magnitude(&self) -> f64 {
         self.to_f64().abs()
@@ -46,6 +50,10 @@ impl Scalar for f64 {
     #[inline]
     fn from_i64(n: i64) -> f64 {
         n as f64
+    }
+    #[inline]
+    fn zeros<const N: usize>() -> [f64; N] {
+        [0.0; N]
     }
     #[inline]
     fn to_f64(&self) -> f64 {
