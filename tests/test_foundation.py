@@ -259,3 +259,15 @@ def test_repr_and_properties():
     s = Swimmer(2.0, 2.0, 1.0)
     assert (s.nu, s.k, s.ko, s.chi) == (2.0, 2.0, 1.0, 0.5)
     assert "Swimmer(nu=2.0" in repr(s)
+
+
+def test_det_l_gradient_matches_central_differences():
+    s = Swimmer(2.0, 1.0, 0.6)
+    for a in RNG.uniform(-3, 3, (8, 2)):
+        d, g = s.det_l_gradient(a)
+        assert d == pytest.approx(s.det_l(a), rel=1e-12, abs=1e-9)
+        h = 1e-5
+        fd = [(s.det_l(a + h * e) - s.det_l(a - h * e)) / (2 * h) for e in np.eye(2)]
+        np.testing.assert_allclose(g, fd, rtol=1e-6, atol=1e-6 * np.abs(fd).max())
+    with pytest.raises(ValueError, match="alpha"):
+        s.det_l_gradient([0.0])

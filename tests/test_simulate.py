@@ -171,3 +171,11 @@ def test_lab_frame_and_transient_accessors():
     np.testing.assert_allclose(q[-1, :2], c.lab_displacement(theta0), atol=1e-10)
     assert q[-1, 2] - theta0 == pytest.approx(c.dtheta, abs=1e-10)
     assert tr.one_time_displacement == pytest.approx(np.hypot(*tr.one_time[:2]))
+
+
+def test_every_simulation_method_rejects_a_non_gait():
+    s = Swimmer()
+    for call in (lambda: s.steady_cycle("gait"), lambda: s.steady_orbit(None), lambda: s.transient(3.0),
+                 lambda: s.simulate([1, 2], 1.0)):
+        with pytest.raises(ValueError, match="gait must be an oddswim.Gait"):
+            call()

@@ -158,6 +158,10 @@ class Swimmer:
         """det L(alpha) = det(f1, f2, [f1,f2], [f1,[f1,f2]], [f2,[f1,f2]]); independent of theta."""
         return self._core.det_l(_vector("alpha", alpha, 2))
 
+    def det_l_gradient(self, alpha) -> tuple[float, np.ndarray]:
+        """det L and its exact gradient in (alpha_m1, alpha_p1), from order-3 jets."""
+        return self._core.det_l_gradient(_vector("alpha", alpha, 2))
+
     def det_l_dd(self, alpha) -> tuple[float, float]:
         """det L in double-double arithmetic, as its two words (hi, lo)."""
         return self._core.det_l_dd(_vector("alpha", alpha, 2))
@@ -206,6 +210,12 @@ class Swimmer:
     # ------------------------------------------------------------ nonlinear simulation
 
     @staticmethod
+    def _gait(gait) -> Gait:
+        if not isinstance(gait, Gait):
+            raise ValueError(f"gait must be an oddswim.Gait, got {type(gait).__name__}")
+        return gait
+
+    @staticmethod
     def _method(method: str, steps: int, rtol: float, atol: float):
         if method not in ("dopri", "rk4"):
             raise ValueError(f'method must be "dopri" or "rk4", got {method!r}')
@@ -223,8 +233,7 @@ class Swimmer:
         is returned. Returns (t, q) with q of shape (len(t), 5). Runs longer than 200 periods show
         a progress bar (``progress=False`` turns it off).
         """
-        if not isinstance(gait, Gait):
-            raise ValueError(f"gait must be an oddswim.Gait, got {type(gait).__name__}")
+        gait = self._gait(gait)
         t_end = float(t_end)
         if not np.isfinite(t_end) or t_end <= 0:
             raise ValueError(f"t_end must be positive and finite, got {t_end}")
@@ -269,14 +278,14 @@ class Swimmer:
                      atol: float = 1e-14) -> SteadyCycle:
         """The steady periodic orbit (Newton on the one-period shape map, Jacobian from the
         variational equations) and its per-cycle statistics."""
-        if not isinstance(gait, Gait):
-            raise ValueError(f"gait must be an oddswim.Gait, got {type(gait).__name__}")
+        gait = self._gait(gait)
         return SteadyCycle._from(self._core.steady_cycle(gait._args(), self._method(method, steps, rtol, atol)))
 
     def steady_orbit(self, gait: Gait, n: int = 256, method: str = "dopri", steps: int = 2000,
                      rtol: float = 1e-12, atol: float = 1e-14) -> np.ndarray:
         """The steady orbit over one period at n + 1 equally spaced times, starting at placement 0:
         rows (t, x, y, theta, alpha_m1, alpha_p1)."""
+        gait = self._gait(gait)
         if isinstance(n, bool) or int(n) != n or n < 1:
             raise ValueError(f"n must be a positive integer, got {n!r}")
         return self._core.steady_orbit(gait._args(), self._method(method, steps, rtol, atol), int(n))
@@ -285,6 +294,7 @@ class Swimmer:
                   rtol: float = 1e-12, atol: float = 1e-14) -> Transient:
         """The start-up transient from the straight shape at rest over ``cycles`` periods: the
         one-time rotation and displacement, and the cycles it takes to converge."""
+        gait = self._gait(gait)
         if isinstance(cycles, bool) or int(cycles) != cycles or cycles < 1:
             raise ValueError(f"cycles must be a positive integer, got {cycles!r}")
         d = self._core.transient(gait._args(), int(cycles), self._method(method, steps, rtol, atol))

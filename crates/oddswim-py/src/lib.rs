@@ -165,6 +165,19 @@ impl PySwimmer {
         Ok(self.inner.det_l(fixed::<2>("alpha", &alpha)?)?)
     }
 
+    /// det L and its exact gradient from order-3 jets.
+    fn det_l_gradient<'py>(
+        &self,
+        py: Python<'py>,
+        alpha: PyReadonlyArray1<'py, f64>,
+    ) -> CoreResult<(f64, Bound<'py, PyArray1<f64>>)> {
+        let a = fixed::<2>("alpha", &alpha)?;
+        self.inner.det_l(a)?; // validates alpha
+        let (d, g) =
+            oddswim_core::detl::det_l_with_gradient(&self.inner.params.to_scalar::<f64>(), &a)?;
+        Ok((d, g.to_vec().into_pyarray(py)))
+    }
+
     /// det L in double-double, returned as its two f64 words (hi, lo).
     fn det_l_dd(&self, alpha: PyReadonlyArray1<'_, f64>) -> CoreResult<(f64, f64)> {
         let d = oddswim_core::detl::det_l_dd(&self.inner.params, fixed::<2>("alpha", &alpha)?)?;
