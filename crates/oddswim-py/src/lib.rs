@@ -148,14 +148,7 @@ impl PySwimmer {
                 order,
                 step: step.unwrap_or_else(|| oddswim_core::fd::default_step(order, degree)),
             },
-            other => {
-                return Err(oddswim_core::Error::InvalidParameter {
-                    name: "method",
-                    requirement: "\"jet\" or \"fd\"",
-                    value: format!("{other:?}"),
-                }
-                .into())
-            }
+            other => return Err(unknown_method("\"jet\" or \"fd\"", other)),
         };
         let cols = self.inner.bracket_matrix(alpha, degree, method)?;
         Ok(columns_to_array(&cols).into_pyarray(py))
@@ -345,6 +338,14 @@ impl PySwimmer {
     }
 }
 
+fn unknown_method(allowed: &'static str, got: &str) -> CoreError {
+    CoreError(oddswim_core::Error::InvalidParameter {
+        name: "method",
+        requirement: allowed,
+        value: format!("{got:?}"),
+    })
+}
+
 /// A failure inside PyO3 itself (building a dict), reported as a ValueError like the rest.
 fn py_failure(e: PyErr) -> CoreError {
     CoreError(oddswim_core::Error::Numerical(e.to_string()))
@@ -385,14 +386,7 @@ impl MethodSpec {
                 rtol: *rtol,
                 atol: *atol,
             },
-            other => {
-                return Err(oddswim_core::Error::InvalidParameter {
-                    name: "method",
-                    requirement: "\"dopri\" or \"rk4\"",
-                    value: format!("{other:?}"),
-                }
-                .into())
-            }
+            other => return Err(unknown_method("\"dopri\" or \"rk4\"", other)),
         };
         m.validate()?;
         Ok(m)
