@@ -271,3 +271,9 @@ def test_det_l_gradient_matches_central_differences():
         np.testing.assert_allclose(g, fd, rtol=1e-6, atol=1e-6 * np.abs(fd).max())
     with pytest.raises(ValueError, match="alpha"):
         s.det_l_gradient([0.0])
+
+
+def test_det_l_grid_progress_blocks_give_identical_values():
+    s = Swimmer(2.0, 1.0, 0.6)
+    am, ap = np.linspace(-3, 3, 50), np.linspace(-3, 3, 41)
+    np.testing.assert_array_equal(s.det_l_grid(am, ap, progress=True), s.det_l_grid(am, ap, progress=False))

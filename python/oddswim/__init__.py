@@ -166,10 +166,23 @@ class Swimmer:
         """det L in double-double arithmetic, as its two words (hi, lo)."""
         return self._core.det_l_dd(_vector("alpha", alpha, 2))
 
-    def det_l_grid(self, alpha_m1, alpha_p1) -> np.ndarray:
+    def det_l_grid(self, alpha_m1, alpha_p1, progress: Optional[bool] = None) -> np.ndarray:
         """det L on a grid, shape (len(alpha_p1), len(alpha_m1)): entry [i, j] is at
-        (alpha_m1[j], alpha_p1[i]). Runs in parallel with the GIL released."""
-        return self._core.det_l_grid(_axis("alpha_m1", alpha_m1), _axis("alpha_p1", alpha_p1))
+        (alpha_m1[j], alpha_p1[i]). Runs in parallel with the GIL released. Grids of more than
+        4 million points show a progress bar (``progress=False`` turns it off); the values are
+        the same either way, point by point."""
+        am, ap = _axis("alpha_m1", alpha_m1), _axis("alpha_p1", alpha_p1)
+        if progress is None:
+            progress = am.size * ap.size > 4_000_000
+        if not progress:
+            return self._core.det_l_grid(am, ap)
+        from tqdm import tqdm
+
+        out = np.empty((ap.size, am.size))
+        rows = max(1, 1_000_000 // am.size)
+        for i in tqdm(range(0, ap.size, rows), desc="det L", unit="block"):
+            out[i:i + rows] = self._core.det_l_grid(am, ap[i:i + rows])
+        return out
 
     def sigma_point(self, a, b, tol: float = 0.0) -> np.ndarray:
         """A point of Sigma = {det L = 0} by bisection on the segment from shape ``a`` to ``b``.
