@@ -273,7 +273,8 @@ def test_det_l_gradient_matches_central_differences():
         s.det_l_gradient([0.0])
 
 
-def test_det_l_grid_progress_blocks_give_identical_values():
+def test_det_l_grid_progress_blocks_give_identical_values(monkeypatch):
+    monkeypatch.setattr(oddswim, "_GRID_BLOCK", 200)  # 4 rows per block: 11 blocks
     s = Swimmer(2.0, 1.0, 0.6)
     am, ap = np.linspace(-3, 3, 50), np.linspace(-3, 3, 41)
     np.testing.assert_array_equal(s.det_l_grid(am, ap, progress=True), s.det_l_grid(am, ap, progress=False))

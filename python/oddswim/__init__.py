@@ -32,6 +32,9 @@ BRACKET_COLUMNS: tuple[str, ...] = tuple(_core.bracket_column_names())
 
 RationalLike = Union[int, Fraction, str]
 
+# Points per call when det_l_grid reports progress.
+_GRID_BLOCK = 1_000_000
+
 
 def _vector(name: str, value, n: int) -> np.ndarray:
     arr = np.asarray(value, dtype=np.float64)
@@ -179,7 +182,7 @@ class Swimmer:
         from tqdm import tqdm
 
         out = np.empty((ap.size, am.size))
-        rows = max(1, 1_000_000 // am.size)
+        rows = max(1, _GRID_BLOCK // am.size)
         for i in tqdm(range(0, ap.size, rows), desc="det L", unit="block"):
             out[i:i + rows] = self._core.det_l_grid(am, ap[i:i + rows])
         return out
