@@ -114,11 +114,12 @@ mod tests {
     }
 
     #[test]
-    fn solve_needs_pivoting() {
+    fn solve_needs_pivoting() -> Result<()> {
         // A zero leading entry forces a row swap; the solution of [[0,1],[1,0]] x = (2,3) is (3,2).
-        let lu = SmallLu::new([[0.0, 1.0], [1.0, 0.0]]).unwrap();
+        let lu = SmallLu::new([[0.0, 1.0], [1.0, 0.0]])?;
         assert_eq!(lu.solve(&[2.0, 3.0]), [3.0, 2.0]);
         assert_eq!(det([[0.0, 1.0], [1.0, 0.0]]), -1.0);
+        Ok(())
     }
 
     #[test]

@@ -303,7 +303,7 @@ mod tests {
     }
 
     #[test]
-    fn dopri_meets_its_tolerance() {
+    fn dopri_meets_its_tolerance() -> Result<()> {
         let mut n = 0;
         let y = dopri(
             &mut harmonic,
@@ -313,10 +313,10 @@ mod tests {
             1e-10,
             1e-12,
             &mut |_| n += 1,
-        )
-        .unwrap();
+        )?;
         assert!((y[0] - 10f64.sin()).abs() < 1e-8);
         assert!(n > 10);
+        Ok(())
     }
 
     #[test]
