@@ -293,9 +293,16 @@ pub fn trace(
     };
     let adj = link_crossings(&values, n, &center)?;
 
-    // Walk the cycles of the crossing graph; every node has degree 2 on the torus.
+    // Walk the cycles of the crossing graph. On the periodic grid every crossing edge lies in two
+    // cells and each cell links it once, so every node has degree 2 and every walk closes.
+    if let Some(bad) = adj.iter().position(|a| !a.is_empty() && a.len() != 2) {
+        return Err(Error::Numerical(format!(
+            "crossing {bad} has {} links, expected 2",
+            adj[bad].len()
+        )));
+    }
     let mut seen = vec![false; adj.len()];
-    let mut cycles: Vec<(Vec<usize>, bool)> = Vec::new();
+    let mut cycles: Vec<Vec<usize>> = Vec::new();
     for start in 0..adj.len() {
         if seen[start] || adj[start].is_empty() {
             continue;
@@ -303,36 +310,23 @@ pub fn trace(
         let mut cyc = vec![start];
         seen[start] = true;
         let (mut prev, mut cur) = (start, adj[start][0]);
-        let mut closed = false;
-        loop {
-            if cur == start {
-                closed = true;
-                break;
-            }
-            if seen[cur] {
-                break;
-            }
+        while cur != start {
             seen[cur] = true;
             cyc.push(cur);
-            let next = adj[cur]
-                .iter()
-                .copied()
-                .find(|&v| v != prev)
-                .or_else(|| adj[cur].first().copied());
-            match next {
-                Some(v) if adj[cur].len() >= 2 || v != prev => {
-                    prev = cur;
-                    cur = v;
-                }
-                _ => break,
-            }
+            // A pair linked twice (a loop through two cells) has adj = [prev, prev]: take either.
+            let next = if adj[cur][0] != prev {
+                adj[cur][0]
+            } else {
+                adj[cur][1]
+            };
+            (prev, cur) = (cur, next);
         }
-        cycles.push((cyc, closed && adj[start].len() == 2));
+        cycles.push(cyc);
     }
 
     // Refine every crossing (in parallel; each point is independent, so the result does not
     // depend on the thread count) and certify it.
-    let total: usize = cycles.iter().map(|c| c.0.len()).sum();
+    let total: usize = cycles.iter().map(Vec::len).sum();
     let done = AtomicUsize::new(0);
     let swimmer = Swimmer { params: *p };
     let edge_of = |id: usize| -> ([f64; 2], [f64; 2]) {
@@ -401,13 +395,13 @@ pub fn trace(
         ))
     };
     let mut curves = Vec::with_capacity(cycles.len());
-    for (cyc, closed) in &cycles {
+    for cyc in &cycles {
         let pts: Vec<_> = cyc
             .par_iter()
             .map(|&id| refine(id))
             .collect::<Result<_>>()?;
         let mut c = SigmaCurve {
-            closed: *closed,
+            closed: true, // every walk of the degree-2 crossing graph closes
             ..Default::default()
         };
         for (pt, s3, s4) in pts {
