@@ -371,16 +371,10 @@ pub fn trace(
         let to5 = |v: Vec<f64>| -> [f64; 5] {
             std::array::from_fn(|i| v.get(i).copied().unwrap_or(f64::NAN))
         };
-        let sv3 = to5(singular_values(&swimmer.bracket_matrix(
-            pt.alpha,
-            3,
-            Method::Jet,
-        )?)?);
-        let sv4 = to5(singular_values(&swimmer.bracket_matrix(
-            pt.alpha,
-            4,
-            Method::Jet,
-        )?)?);
+        // The degree-3 family is the first five columns of the degree-4 one: one jet pass.
+        let cols = swimmer.bracket_matrix(pt.alpha, 4, Method::Jet)?;
+        let sv3 = to5(singular_values(&cols[..5])?);
+        let sv4 = to5(singular_values(&cols)?);
         let d = done.fetch_add(1, Ordering::Relaxed) + 1;
         if d % 64 == 0 || d == total {
             progress(d, total);

@@ -348,12 +348,17 @@ fn one_cycle(
     rhs.check(r)
 }
 
+/// The shape at t = 0 on the steady orbit, and Newton's iteration count: Newton starts from one
+/// period of relaxation from the straight shape.
+fn steady_shape(p: &ParamsS<f64>, gait: &Gait, method: Integrator) -> Result<([f64; 2], usize)> {
+    let (start, _) = shape_map(p, gait, [0.0, 0.0], method)?;
+    fixed_point(p, gait, start, method)
+}
+
 /// The steady periodic orbit of the gait and its per-cycle statistics.
 pub fn steady_cycle(p: &Params, gait: &Gait, method: Integrator) -> Result<SteadyCycle> {
     let ps = p.to_scalar::<f64>();
-    // Start Newton from one period of relaxation from the straight shape.
-    let (start, _) = shape_map(&ps, gait, [0.0, 0.0], method)?;
-    let (alpha0, iterations) = fixed_point(&ps, gait, start, method)?;
+    let (alpha0, iterations) = steady_shape(&ps, gait, method)?;
     // The statistics pass integrates the full period, so it also gives the fixed-point residual.
     let y = one_cycle(&ps, gait, alpha0, method)?;
     let residual = (y[3] - alpha0[0]).hypot(y[4] - alpha0[1]);
@@ -380,14 +385,14 @@ pub fn steady_orbit(
     method: Integrator,
     n: usize,
 ) -> Result<Vec<[f64; 6]>> {
-    let c = steady_cycle(p, gait, method)?;
+    let (alpha0, _) = steady_shape(&p.to_scalar::<f64>(), gait, method)?;
     let t: Vec<f64> = (0..=n)
         .map(|i| gait.period() * i as f64 / n as f64)
         .collect();
     let traj = simulate(
         p,
         gait,
-        [0.0, 0.0, 0.0, c.alpha0[0], c.alpha0[1]],
+        [0.0, 0.0, 0.0, alpha0[0], alpha0[1]],
         gait.period(),
         method,
         Some(&t),
