@@ -70,7 +70,6 @@ impl Swimmer {
         method: Method,
     ) -> Result<Vec<[f64; 5]>> {
         check_alpha(&alpha)?;
-        brackets::family_size(degree)?;
         match method {
             Method::Jet => brackets::family(&self.params.to_scalar::<f64>(), &alpha, degree),
             Method::FiniteDifference { order, step } => crate::fd::family_fd(
