@@ -15,22 +15,22 @@ Conventions (see README):
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import Optional, Union
+from typing import Optional
 
 import dataclasses
 
 import numpy as np
 
 from . import _core
+from ._rational import RationalLike, as_fraction, fraction_pair, from_pair
 from .gait import Gait, SteadyCycle, Transient
 
-__all__ = ["Swimmer", "Gait", "SteadyCycle", "Transient", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
+__all__ = ["Swimmer", "Gait", "structure", "cost", "SteadyCycle", "Transient", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
 __version__: str = _core.__version__
 
 #: Column labels of :meth:`Swimmer.bracket_matrix` (degree 4 uses all nine).
 BRACKET_COLUMNS: tuple[str, ...] = tuple(_core.bracket_column_names())
 
-RationalLike = Union[int, Fraction, str]
 
 # Points per call when det_l_grid reports progress.
 _GRID_BLOCK = 1_000_000
@@ -334,24 +334,14 @@ def _phase_shift(gait: Gait, t0: float):
     return h, gait.mean
 
 
-def _as_fraction(name: str, value: RationalLike) -> Fraction:
-    if isinstance(value, bool):
-        raise ValueError(f"{name} must be an int, a Fraction or a string like '3/5', got {value!r}")
-    if isinstance(value, (int, Fraction)):
-        return Fraction(value)
-    if isinstance(value, str):
-        try:
-            return Fraction(value.strip())
-        except (ValueError, ZeroDivisionError):
-            raise ValueError(f"{name} must be a rational like '3/5', got {value!r}") from None
-    raise ValueError(f"{name} must be an int, a Fraction or a string like '3/5', got {value!r}")
-
-
 def det_l_straight_exact(nu: RationalLike, k: RationalLike, ko: RationalLike) -> Fraction:
     """The exact det L at the straight shape, for rational nu > 0, k > 0 and ko.
 
     Computed by the same jets as :meth:`Swimmer.det_l`, in exact rational arithmetic.
     """
-    fr = [_as_fraction(n, v) for n, v in (("nu", nu), ("k", k), ("ko", ko))]
-    num, den = _core.det_l_straight_exact(*(f"{f.numerator}/{f.denominator}" for f in fr))
-    return Fraction(int(num), int(den))
+    fr = [as_fraction(n, v) for n, v in (("nu", nu), ("k", k), ("ko", ko))]
+    return from_pair(_core.det_l_straight_exact(*fraction_pair(*fr)))
+
+
+# Analysis modules sit above Swimmer; imported last so that they can use it.
+from . import cost, structure  # noqa: E402

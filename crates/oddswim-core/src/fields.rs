@@ -10,7 +10,7 @@ use crate::error::Result;
 use crate::jet::Jet;
 use crate::linalg::SmallLu;
 use crate::params::ParamsS;
-use crate::resistance::r_loc_jet;
+use crate::resistance::r_loc_of;
 use crate::scalar::Scalar;
 
 /// A vector field at theta = 0 as five jets in (alpha_-1, alpha_+1).
@@ -23,8 +23,19 @@ pub fn field_jets<S: Scalar, const ORD: usize, const LEN: usize>(
     p: &ParamsS<S>,
     alpha: &[S; 2],
 ) -> Result<[FieldJet<S, ORD, LEN>; 2]> {
+    let a = Jet::<S, 2, ORD, LEN>::variable(0, alpha[0].clone());
+    let b = Jet::<S, 2, ORD, LEN>::variable(1, alpha[1].clone());
+    field_jets_of(p, &a, &b)
+}
+
+/// g1, g2 at the shape (a, b) given as jets in any variables (the composition g(alpha(.))).
+pub fn field_jets_of<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize>(
+    p: &ParamsS<S>,
+    a: &Jet<S, NV, ORD, LEN>,
+    b: &Jet<S, NV, ORD, LEN>,
+) -> Result<[[Jet<S, NV, ORD, LEN>; 5]; 2]> {
     // A = -R_loc, split in place into its value A0 and the rest A_hi.
-    let mut a_hi = r_loc_jet::<S, ORD, LEN>(&p.nu, alpha)?;
+    let mut a_hi = r_loc_of::<S, NV, ORD, LEN>(&p.nu, a, b)?;
     let a0: [[S; 5]; 5] = std::array::from_fn(|i| {
         std::array::from_fn(|j| {
             let e = &mut a_hi[i][j];
@@ -39,8 +50,8 @@ pub fn field_jets<S: Scalar, const ORD: usize, const LEN: usize>(
         std::array::from_fn(|i| std::array::from_fn(|j| a_hi[i][j].c.iter().all(|v| v.is_zero())));
     let lu = SmallLu::new(a0)?;
     let kmat = p.stiffness();
-    let degree = Jet::<S, 2, ORD, LEN>::DEGREE;
-    let mut out: [FieldJet<S, ORD, LEN>; 2] =
+    let degree = Jet::<S, NV, ORD, LEN>::DEGREE;
+    let mut out: [[Jet<S, NV, ORD, LEN>; 5]; 2] =
         std::array::from_fn(|_| std::array::from_fn(|_| Jet::zero()));
     for (col, g) in out.iter_mut().enumerate() {
         let b: [S; 5] = [
@@ -56,7 +67,7 @@ pub fn field_jets<S: Scalar, const ORD: usize, const LEN: usize>(
         }
         for d in 1..=ORD {
             // [A_hi g]_d only sees the degrees of g below d, which are final by now.
-            let mut prod: [Jet<S, 2, ORD, LEN>; 5] = std::array::from_fn(|_| Jet::zero());
+            let mut prod: [Jet<S, NV, ORD, LEN>; 5] = std::array::from_fn(|_| Jet::zero());
             for (i, pi) in prod.iter_mut().enumerate() {
                 for j in (0..5).filter(|&j| !zero_entry[i][j]) {
                     a_hi[i][j].mul_add_degree_into(&g[j], d, pi);

@@ -27,60 +27,103 @@ const fn binomial(n: usize, k: usize) -> usize {
 /// Exponent vectors in graded order: degree by degree, and within a degree in base-(ORD+1)
 /// counting order of the exponent vector.
 const fn exponents<const NV: usize, const LEN: usize>(ord: usize) -> [[u8; NV]; LEN] {
+    // Every vector of total degree <= ord in increasing code order: an odometer that, when a
+    // digit pushes the sum past ord, clears it and carries (every code it skips is infeasible).
+    let mut all = [[0u8; NV]; LEN];
+    let mut e = [0u8; NV];
+    let mut n = 0usize;
+    loop {
+        all[n] = e;
+        n += 1;
+        if n == LEN {
+            break;
+        }
+        let mut v = 0;
+        loop {
+            e[v] += 1;
+            let mut sum = 0usize;
+            let mut w = 0;
+            while w < NV {
+                sum += e[w] as usize;
+                w += 1;
+            }
+            if sum <= ord {
+                break;
+            }
+            e[v] = 0;
+            v += 1;
+        }
+    }
+    // A stable counting sort by degree.
     let mut out = [[0u8; NV]; LEN];
     let mut idx = 0usize;
-    let base = ord + 1;
-    let mut total = 1usize;
-    let mut v = 0;
-    while v < NV {
-        total *= base;
-        v += 1;
-    }
     let mut d = 0usize;
     while d <= ord {
-        let mut code = 0usize;
-        while code < total {
-            let mut e = [0u8; NV];
-            let mut c = code;
+        let mut i = 0;
+        while i < LEN {
             let mut sum = 0usize;
-            let mut v = 0;
-            while v < NV {
-                e[v] = (c % base) as u8;
-                sum += c % base;
-                c /= base;
-                v += 1;
+            let mut w = 0;
+            while w < NV {
+                sum += all[i][w] as usize;
+                w += 1;
             }
             if sum == d {
-                out[idx] = e;
+                out[idx] = all[i];
                 idx += 1;
             }
-            code += 1;
+            i += 1;
         }
         d += 1;
     }
     out
 }
 
+/// Position of exponent vector `e` in `table`, by binary search: the table is sorted by
+/// (total degree, base-(ORD+1) code), so the search costs log(LEN) comparisons instead of LEN
+/// (which keeps the compile-time tables of jets in 8-10 variables cheap to build).
 const fn index_of<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],
     e: &[u16; NV],
+    ord: usize,
 ) -> u16 {
-    let mut i = 0;
-    while i < LEN {
-        let mut same = true;
+    let key = sort_key(e, ord);
+    let (mut lo, mut hi) = (0usize, LEN);
+    while lo < hi {
+        let mid = (lo + hi) / 2;
+        let mut m = [0u16; NV];
         let mut v = 0;
         while v < NV {
-            if table[i][v] as u16 != e[v] {
-                same = false;
-            }
+            m[v] = table[mid][v] as u16;
             v += 1;
         }
-        if same {
-            return i as u16;
+        let k = sort_key(&m, ord);
+        if k == key {
+            return mid as u16;
+        } else if k < key {
+            lo = mid + 1;
+        } else {
+            hi = mid;
         }
-        i += 1;
     }
     NONE
+}
+
+/// (degree, code) packed into one integer; exponents above ORD have no index (they are
+/// beyond the truncation), and get a key no table entry has.
+const fn sort_key<const NV: usize>(e: &[u16; NV], ord: usize) -> u128 {
+    let base = (ord + 1) as u128;
+    let (mut deg, mut code, mut scale) = (0u128, 0u128, 1u128);
+    let mut v = 0;
+    while v < NV {
+        if e[v] as usize > ord {
+            return u128::MAX;
+        }
+        deg += e[v] as u128;
+        code += e[v] as u128 * scale;
+        scale *= base;
+        v += 1;
+    }
+    deg * scale + code
 }
 
 const fn degrees<const NV: usize, const LEN: usize>(table: &[[u8; NV]; LEN]) -> [u8; LEN] {
@@ -97,26 +140,20 @@ const fn degrees<const NV: usize, const LEN: usize>(table: &[[u8; NV]; LEN]) -> 
     out
 }
 
-const fn product_table<const NV: usize, const LEN: usize>(
+/// The index of the product of monomials i and j (NONE beyond the order).
+const fn product_index<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],
-) -> [[u16; LEN]; LEN] {
-    let mut out = [[NONE; LEN]; LEN];
-    let mut i = 0;
-    while i < LEN {
-        let mut j = 0;
-        while j < LEN {
-            let mut e = [0u16; NV];
-            let mut v = 0;
-            while v < NV {
-                e[v] = table[i][v] as u16 + table[j][v] as u16;
-                v += 1;
-            }
-            out[i][j] = index_of(table, &e);
-            j += 1;
-        }
-        i += 1;
+    i: usize,
+    j: usize,
+    ord: usize,
+) -> u16 {
+    let mut e = [0u16; NV];
+    let mut v = 0;
+    while v < NV {
+        e[v] = table[i][v] as u16 + table[j][v] as u16;
+        v += 1;
     }
-    out
+    index_of(table, &e, ord)
 }
 
 /// The product table in a form that loops fast: see [`product_triples`].
@@ -127,7 +164,7 @@ pub struct Triples {
     skip_constant: [usize; 16],
 }
 
-/// Capacity of the product-triple table (8 variables at order 2 need 153; 2 at order 3, 20).
+/// Capacity of the product-triple table (8 variables at order 2 need 153; 10 at order 3, 1771).
 const MAX_TRIPLES: usize = 4096;
 
 /// Every product of monomials that stays within the order, as (i, j, index of the product),
@@ -137,7 +174,6 @@ const fn product_triples<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],
     ord: usize,
 ) -> Triples {
-    let prod = product_table(table);
     let deg = degrees(table);
     let mut out = [(0u16, 0u16, 0u16); MAX_TRIPLES];
     let mut starts = [0usize; 16];
@@ -149,8 +185,13 @@ const fn product_triples<const NV: usize, const LEN: usize>(
         while i < LEN {
             let mut j = 0;
             while j < LEN {
-                let k = prod[i][j];
-                if k != NONE && deg[k as usize] as usize == d {
+                // Only pairs whose degrees add up to d need the (binary) search.
+                let k = if deg[i] as usize + deg[j] as usize == d {
+                    product_index(table, i, j, ord)
+                } else {
+                    NONE
+                };
+                if k != NONE {
                     assert!(
                         n < MAX_TRIPLES,
                         "too many monomial products for the triple table"
@@ -184,6 +225,7 @@ const fn product_triples<const NV: usize, const LEN: usize>(
 /// For each variable v and monomial m: the index of m + e_v (or NONE) and the exponent factor.
 const fn derivative_table<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],
+    ord: usize,
 ) -> [[(u16, u8); LEN]; NV] {
     let mut out = [[(NONE, 0u8); LEN]; NV];
     let mut v = 0;
@@ -197,7 +239,7 @@ const fn derivative_table<const NV: usize, const LEN: usize>(
                 w += 1;
             }
             e[v] += 1;
-            out[v][m] = (index_of(table, &e), table[m][v] + 1);
+            out[v][m] = (index_of(table, &e, ord), table[m][v] + 1);
             m += 1;
         }
         v += 1;
@@ -219,7 +261,7 @@ impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, 
     pub const DEGREE: [u8; LEN] = degrees(&Self::EXPONENTS);
     // A reference, so the table is promoted to read-only data instead of copied at every use.
     const TRIPLES: &'static Triples = &product_triples(&Self::EXPONENTS, ORD);
-    const DERIV: [[(u16, u8); LEN]; NV] = derivative_table(&Self::EXPONENTS);
+    const DERIV: [[(u16, u8); LEN]; NV] = derivative_table(&Self::EXPONENTS, ORD);
 
     #[inline]
     pub fn constant(value: S) -> Self {
@@ -348,6 +390,47 @@ impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, 
             sum = sum + power.clone();
         }
         sum.scale(&inv_a)
+    }
+
+    /// The highest total degree with a non-zero coefficient (None for the zero jet).
+    pub fn max_degree(&self) -> Option<usize> {
+        (0..LEN)
+            .filter(|&m| !self.c[m].is_zero())
+            .map(|m| Self::DEGREE[m] as usize)
+            .max()
+    }
+
+    /// This polynomial with every variable v replaced by the jet `args[v]`, truncated at ORD.
+    /// The arguments need zero values (a composition of jets about the same base point), so
+    /// that no degree is lost to the truncation.
+    pub fn compose(&self, args: &[Self; NV]) -> Self {
+        debug_assert!(args.iter().all(|a| a.c[0].is_zero()));
+        // powers[v][e] = args[v]^e, for e = 0..=ORD.
+        let powers: Vec<Vec<Self>> = args
+            .iter()
+            .map(|a| {
+                let mut p = vec![Self::constant(S::one())];
+                for e in 1..=ORD {
+                    let next = p[e - 1].mul_jet(a);
+                    p.push(next);
+                }
+                p
+            })
+            .collect();
+        let mut out = Self::zero();
+        for m in 0..LEN {
+            if self.c[m].is_zero() {
+                continue;
+            }
+            let mut term = Self::constant(self.c[m].clone());
+            for (v, &e) in Self::EXPONENTS[m].iter().enumerate() {
+                if e > 0 {
+                    term = term.mul_jet(&powers[v][e as usize]);
+                }
+            }
+            out = out + term;
+        }
+        out
     }
 
     /// The gradient: coefficients of the degree-1 monomials.

@@ -7,6 +7,7 @@
 #![allow(clippy::needless_range_loop)] // index loops mirror the formulas
 
 pub mod brackets;
+pub mod cost;
 pub mod dd;
 pub mod detl;
 pub mod error;
@@ -22,6 +23,7 @@ pub mod resistance;
 pub mod scalar;
 pub mod sigma;
 pub mod simulate;
+pub mod structure;
 pub mod svd;
 
 pub use dd::DD;

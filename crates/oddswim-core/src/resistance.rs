@@ -15,9 +15,19 @@ pub fn r_loc_jet<S: Scalar, const ORD: usize, const LEN: usize>(
     nu: &S,
     alpha: &[S; 2],
 ) -> Result<[[Jet<S, 2, ORD, LEN>; 5]; 5]> {
-    type J<S, const O: usize, const L: usize> = Jet<S, 2, O, L>;
-    let a = J::<S, ORD, LEN>::variable(0, alpha[0].clone());
-    let b = J::<S, ORD, LEN>::variable(1, alpha[1].clone());
+    let a = Jet::<S, 2, ORD, LEN>::variable(0, alpha[0].clone());
+    let b = Jet::<S, 2, ORD, LEN>::variable(1, alpha[1].clone());
+    r_loc_of(nu, &a, &b)
+}
+
+/// R_loc at the shape (a, b) given as jets in any variables: the same closed form composed with
+/// a, b (jets of the shape along a gait family, or in adapted coordinates).
+pub fn r_loc_of<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize>(
+    nu: &S,
+    a: &Jet<S, NV, ORD, LEN>,
+    b: &Jet<S, NV, ORD, LEN>,
+) -> Result<[[Jet<S, NV, ORD, LEN>; 5]; 5]> {
+    type J<S, const N: usize, const O: usize, const L: usize> = Jet<S, N, O, L>;
     let two = S::from_i64(2);
     let (sa, ca) = a.sin_cos()?;
     let (sb, cb) = b.sin_cos()?;
@@ -25,7 +35,7 @@ pub fn r_loc_jet<S: Scalar, const ORD: usize, const LEN: usize>(
     let (s2b, c2b) = b.scale(&two).sin_cos()?;
 
     let q = |n: i64, d: i64| S::from_i64(n) / S::from_i64(d);
-    let c = |v: S| J::<S, ORD, LEN>::constant(v);
+    let c = |v: S| J::<S, NV, ORD, LEN>::constant(v);
     let nu = nu.clone();
     let nm1 = nu.clone() - S::one();
     let half_nm1 = nm1.clone() * q(1, 2);
@@ -51,7 +61,7 @@ pub fn r_loc_jet<S: Scalar, const ORD: usize, const LEN: usize>(
     let r35 = c(-(nu.clone() * q(1, 3))) - cb.scale(&(nu.clone() * q(1, 4)));
     let r44 = c(-(nu.clone() * q(1, 3)));
     let r55 = r44.clone();
-    let z = J::<S, ORD, LEN>::zero();
+    let z = J::<S, NV, ORD, LEN>::zero();
     Ok([
         [
             r11.clone(),

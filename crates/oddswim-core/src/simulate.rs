@@ -348,6 +348,21 @@ fn one_cycle(
     rhs.check(r)
 }
 
+/// One period of the gait from the shape alpha0 at placement zero, with no steady-state search:
+/// (x, y, theta, alpha_m1, alpha_p1, signed shape area) at t = T.
+pub fn one_period(
+    p: &Params,
+    gait: &Gait,
+    alpha0: [f64; 2],
+    method: Integrator,
+) -> Result<[f64; 6]> {
+    check_finite("alpha_m1", alpha0[0])?;
+    check_finite("alpha_p1", alpha0[1])?;
+    method.validate()?;
+    let y = one_cycle(&p.to_scalar::<f64>(), gait, alpha0, method)?;
+    Ok([y[0], y[1], y[2], y[3], y[4], y[5]])
+}
+
 /// The shape at t = 0 on the steady orbit, and Newton's iteration count: Newton starts from one
 /// period of relaxation from the straight shape.
 fn steady_shape(p: &ParamsS<f64>, gait: &Gait, method: Integrator) -> Result<([f64; 2], usize)> {

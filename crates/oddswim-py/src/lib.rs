@@ -13,7 +13,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 /// Core errors become ValueError, with the core's message (which names the value).
-struct CoreError(oddswim_core::Error);
+pub(crate) struct CoreError(pub(crate) oddswim_core::Error);
 
 impl From<CoreError> for PyErr {
     fn from(e: CoreError) -> PyErr {
@@ -27,9 +27,11 @@ impl From<oddswim_core::Error> for CoreError {
     }
 }
 
-type CoreResult<T> = Result<T, CoreError>;
+pub(crate) type CoreResult<T> = Result<T, CoreError>;
 
-fn fixed<const N: usize>(
+mod analysis;
+
+pub(crate) fn fixed<const N: usize>(
     what: &'static str,
     a: &PyReadonlyArray1<'_, f64>,
 ) -> CoreResult<[f64; N]> {
@@ -51,8 +53,8 @@ fn columns_to_array(cols: &[[f64; 5]]) -> Array2<f64> {
 
 /// The odd-elastic three-link swimmer with drag ratio nu, stiffness k and odd modulus ko.
 #[pyclass(name = "Swimmer", module = "oddswim._core", frozen)]
-struct PySwimmer {
-    inner: CoreSwimmer,
+pub(crate) struct PySwimmer {
+    pub(crate) inner: CoreSwimmer,
 }
 
 #[pymethods]
@@ -347,16 +349,16 @@ fn unknown_method(allowed: &'static str, got: &str) -> CoreError {
 }
 
 /// A failure inside PyO3 itself (building a dict), reported as a ValueError like the rest.
-fn py_failure(e: PyErr) -> CoreError {
+pub(crate) fn py_failure(e: PyErr) -> CoreError {
     CoreError(oddswim_core::Error::Numerical(e.to_string()))
 }
 
 /// A gait as the Python layer passes it: (omega, mean (2,), harmonics (H, 2, 2) flattened).
 #[derive(FromPyObject)]
-struct GaitSpec<'py>(f64, PyReadonlyArray1<'py, f64>, PyReadonlyArray1<'py, f64>);
+pub(crate) struct GaitSpec<'py>(f64, PyReadonlyArray1<'py, f64>, PyReadonlyArray1<'py, f64>);
 
 impl GaitSpec<'_> {
-    fn build(&self) -> CoreResult<Gait> {
+    pub(crate) fn build(&self) -> CoreResult<Gait> {
         let h = self.2.as_array();
         if !h.len().is_multiple_of(4) {
             return Err(oddswim_core::Error::BadLength {
@@ -375,10 +377,10 @@ impl GaitSpec<'_> {
 
 /// An integrator as the Python layer passes it: (method, steps, rtol, atol).
 #[derive(FromPyObject)]
-struct MethodSpec(String, usize, f64, f64);
+pub(crate) struct MethodSpec(String, usize, f64, f64);
 
 impl MethodSpec {
-    fn build(&self) -> CoreResult<Integrator> {
+    pub(crate) fn build(&self) -> CoreResult<Integrator> {
         let MethodSpec(method, steps, rtol, atol) = self;
         let m = match method.as_str() {
             "rk4" => Integrator::Rk4 { steps: *steps },
@@ -426,7 +428,7 @@ fn gait_u<'py>(
     Ok(Array2::from_shape_fn((t.len(), 2), |(i, j)| g.u(t[i])[j]).into_pyarray(py))
 }
 
-fn parse_rational(name: &'static str, s: &str) -> CoreResult<BigRational> {
+pub(crate) fn parse_rational(name: &'static str, s: &str) -> CoreResult<BigRational> {
     s.trim().parse::<BigRational>().map_err(|_| {
         oddswim_core::Error::InvalidParameter {
             name,
@@ -467,6 +469,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(bracket_column_names, m)?)?;
     m.add_function(wrap_pyfunction!(gait_u, m)?)?;
     m.add_function(wrap_pyfunction!(cli_main, m)?)?;
+    analysis::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -1,0 +1,240 @@
+//! Structure and cost (Sections 3, 5, 6 and Appendix B): conversions only. Exact results come
+//! back as (numerator, denominator) decimal strings, which Python turns into Fractions.
+
+use crate::{
+    fixed, parse_rational, py_failure, CoreError, CoreResult, GaitSpec, MethodSpec, PySwimmer,
+};
+use num_rational::BigRational;
+use numpy::ndarray::{Array2, Array3};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
+use oddswim_core::structure::{self, PolyField};
+use oddswim_core::{cost, ParamsS, Scalar};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+type Frac = (String, String);
+
+fn frac(q: &BigRational) -> Frac {
+    (q.numer().to_string(), q.denom().to_string())
+}
+
+fn rational_params(nu: &str, k: &str, ko: &str) -> CoreResult<ParamsS<BigRational>> {
+    Ok(ParamsS::rational(
+        parse_rational("nu", nu)?,
+        parse_rational("k", k)?,
+        parse_rational("ko", ko)?,
+    )?)
+}
+
+/// Non-zero terms of a polynomial field: (component 1..5, exponents of y1..y5, coefficient).
+fn terms(f: &PolyField) -> Vec<(usize, [u8; 5], Frac)> {
+    let mut out = vec![];
+    for (j, comp) in f.iter().enumerate() {
+        for (m, e) in structure::Poly::EXPONENTS.iter().enumerate() {
+            if !Scalar::is_zero(&comp.c[m]) {
+                out.push((j + 1, *e, frac(&comp.c[m])));
+            }
+        }
+    }
+    out
+}
+
+/// Growth vector at a shape: (ranks of the 2-, 3-, 5- and 9-column families, their singular values).
+#[pyfunction]
+fn growth_vector(
+    sw: &PySwimmer,
+    alpha: PyReadonlyArray1<'_, f64>,
+    rel_tol: f64,
+) -> CoreResult<([usize; 4], Vec<Vec<f64>>)> {
+    let g = structure::growth_vector(&sw.inner.params, fixed::<2>("alpha", &alpha)?, rel_tol)?;
+    Ok((g.ranks, g.singular_values.to_vec()))
+}
+
+/// The exact annihilator of span{f1, f2, [f1,f2]} at q_e: two rows of five fractions.
+#[pyfunction]
+fn abnormal_basis_exact(nu: &str, k: &str, ko: &str) -> CoreResult<Vec<Vec<Frac>>> {
+    let b = structure::abnormal_basis_exact(&rational_params(nu, k, ko)?)?;
+    Ok(b.iter().map(|row| row.iter().map(frac).collect()).collect())
+}
+
+/// [f0, f1] and [f0, f2] at a shape, as the columns of a (5, 2) array.
+#[pyfunction]
+fn drift_brackets<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    alpha: PyReadonlyArray1<'py, f64>,
+) -> CoreResult<Bound<'py, PyArray2<f64>>> {
+    let a = fixed::<2>("alpha", &alpha)?;
+    sw.inner.det_l(a)?; // validates alpha
+    let b = structure::drift_brackets(&sw.inner.params.to_scalar::<f64>(), &a)?;
+    Ok(Array2::from_shape_fn((5, 2), |(i, j)| b[j][i]).into_pyarray(py))
+}
+
+/// The nilpotent approximation at q_e, exactly, with the brackets of the given words.
+#[pyfunction]
+fn nilpotent_exact<'py>(
+    py: Python<'py>,
+    nu: &str,
+    k: &str,
+    ko: &str,
+    words: Vec<Vec<usize>>,
+) -> CoreResult<Bound<'py, PyDict>> {
+    let p = rational_params(nu, k, ko)?;
+    let n = py.detach(|| structure::nilpotent(&p))?;
+    let brackets = words
+        .iter()
+        .map(|w| structure::word_bracket(&n.hat, w).map(|f| terms(&f)))
+        .collect::<oddswim_core::Result<Vec<_>>>()?;
+    let free = [vec![1], vec![2], vec![1, 2], vec![1, 1, 2], vec![2, 1, 2]]
+        .map(|w| structure::word_bracket(&n.hat, &w));
+    let [a, b, c, d, e] = free;
+    let det0 = structure::det_at_origin(&[a?, b?, c?, d?, e?]);
+    let out = PyDict::new(py);
+    let l: Vec<Vec<Frac>> = n.l.iter().map(|r| r.iter().map(frac).collect()).collect();
+    let set = |key: &str, v: Bound<'py, PyAny>| out.set_item(key, v).map_err(py_failure);
+    set("L", l.into_pyobject(py).map_err(py_failure)?.into_any())?;
+    for (key, fields) in [("adapted", &n.adapted), ("hat", &n.hat)] {
+        let t: Vec<_> = fields.iter().map(terms).collect();
+        set(key, t.into_pyobject(py).map_err(py_failure)?.into_any())?;
+    }
+    set(
+        "brackets",
+        brackets.into_pyobject(py).map_err(py_failure)?.into_any(),
+    )?;
+    set(
+        "det_at_origin",
+        frac(&det0)
+            .into_pyobject(py)
+            .map_err(py_failure)?
+            .into_any(),
+    )?;
+    Ok(out)
+}
+
+/// Phi(alpha) in f64.
+#[pyfunction]
+fn phi(sw: &PySwimmer, alpha: PyReadonlyArray1<'_, f64>) -> CoreResult<f64> {
+    let a = fixed::<2>("alpha", &alpha)?;
+    sw.inner.det_l(a)?; // validates alpha
+    Ok(cost::phi(&sw.inner.params.to_scalar::<f64>(), &a)?)
+}
+
+/// Phi at the straight shape, exactly.
+#[pyfunction]
+fn phi_exact(nu: &str, k: &str, ko: &str) -> CoreResult<Frac> {
+    let zero = <BigRational as Scalar>::zero();
+    Ok(frac(&cost::phi(
+        &rational_params(nu, k, ko)?,
+        &[zero.clone(), zero],
+    )?))
+}
+
+/// The reconstruction curvature at a shape: dict of d_a, bracket, total, each (x, y, theta).
+#[pyfunction]
+fn reconstruction_curvature<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    alpha: PyReadonlyArray1<'py, f64>,
+) -> CoreResult<Bound<'py, PyDict>> {
+    let a = fixed::<2>("alpha", &alpha)?;
+    sw.inner.det_l(a)?; // validates alpha
+    let c = cost::reconstruction_curvature(&sw.inner.params.to_scalar::<f64>(), &a)?;
+    let d = PyDict::new(py);
+    for (k, v) in [("d_a", c.d_a), ("bracket", c.bracket), ("total", c.total)] {
+        d.set_item(k, v.to_vec()).map_err(py_failure)?;
+    }
+    Ok(d)
+}
+
+/// The reconstruction curvature at the straight shape, exactly.
+#[pyfunction]
+fn curvature_exact(nu: &str, k: &str, ko: &str) -> CoreResult<Vec<Vec<Frac>>> {
+    let zero = <BigRational as Scalar>::zero();
+    let c = cost::reconstruction_curvature(&rational_params(nu, k, ko)?, &[zero.clone(), zero])?;
+    Ok([c.d_a, c.bracket, c.total]
+        .iter()
+        .map(|v| v.iter().map(frac).collect())
+        .collect())
+}
+
+/// The one-period map's expansion in the gait coefficients: a dict with n, order, period,
+/// steady and components {name: (linear (n,), quadratic (n, n), cubic (n, n, n) or None)}.
+#[pyfunction]
+fn period_forms<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    omega: f64,
+    harmonics: usize,
+    order: usize,
+    steady: bool,
+    method: MethodSpec,
+) -> CoreResult<Bound<'py, PyDict>> {
+    let (m, params) = (method.build()?, sw.inner.params);
+    let f = py.detach(move || cost::period_forms(&params, omega, harmonics, order, steady, m))?;
+    let n = f.n;
+    let d = PyDict::new(py);
+    let comps = PyDict::new(py);
+    let shape_err =
+        |e: numpy::ndarray::ShapeError| CoreError(oddswim_core::Error::Numerical(e.to_string()));
+    for (name, form) in cost::COMPONENTS.iter().zip(&f.components) {
+        let q = Array2::from_shape_vec((n, n), form.quadratic.clone()).map_err(shape_err)?;
+        let cubic = if form.cubic.is_empty() {
+            None
+        } else {
+            Some(
+                Array3::from_shape_vec((n, n, n), form.cubic.clone())
+                    .map_err(shape_err)?
+                    .into_pyarray(py),
+            )
+        };
+        comps
+            .set_item(
+                *name,
+                (
+                    form.linear.clone().into_pyarray(py),
+                    q.into_pyarray(py),
+                    cubic,
+                ),
+            )
+            .map_err(py_failure)?;
+    }
+    d.set_item("components", comps).map_err(py_failure)?;
+    d.set_item("n", n).map_err(py_failure)?;
+    d.set_item("order", f.order).map_err(py_failure)?;
+    d.set_item("period", f.period).map_err(py_failure)?;
+    d.set_item("steady", f.steady).map_err(py_failure)?;
+    Ok(d)
+}
+
+/// One period of a gait from alpha0 at placement zero: (x, y, theta, alpha_m1, alpha_p1, area).
+#[pyfunction]
+fn one_period<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    gait: GaitSpec<'py>,
+    alpha0: PyReadonlyArray1<'py, f64>,
+    method: MethodSpec,
+) -> CoreResult<Bound<'py, PyArray1<f64>>> {
+    let (g, m, a0) = (
+        gait.build()?,
+        method.build()?,
+        fixed::<2>("alpha0", &alpha0)?,
+    );
+    let params = sw.inner.params;
+    let y = py.detach(move || oddswim_core::simulate::one_period(&params, &g, a0, m))?;
+    Ok(y.to_vec().into_pyarray(py))
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(growth_vector, m)?)?;
+    m.add_function(wrap_pyfunction!(abnormal_basis_exact, m)?)?;
+    m.add_function(wrap_pyfunction!(drift_brackets, m)?)?;
+    m.add_function(wrap_pyfunction!(nilpotent_exact, m)?)?;
+    m.add_function(wrap_pyfunction!(phi, m)?)?;
+    m.add_function(wrap_pyfunction!(phi_exact, m)?)?;
+    m.add_function(wrap_pyfunction!(reconstruction_curvature, m)?)?;
+    m.add_function(wrap_pyfunction!(curvature_exact, m)?)?;
+    m.add_function(wrap_pyfunction!(period_forms, m)?)?;
+    m.add_function(wrap_pyfunction!(one_period, m)?)?;
+    Ok(())
+}
