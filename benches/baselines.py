@@ -15,7 +15,7 @@ import numpy as np
 
 def minus_r(nu: float, theta, am, ap):
     """-R(q) for arrays of theta, alpha_m1, alpha_p1 (broadcast), shape (..., 5, 5), from the
-    link-by-link Gram integrals of eq. (Rassembly) with READING.md's kinematics."""
+    link-by-link Gram integrals of eq. (Rassembly) with docs/conventions.md's kinematics."""
     theta, am, ap = np.broadcast_arrays(np.asarray(theta, float), np.asarray(am, float), np.asarray(ap, float))
     shape = theta.shape
     out = np.zeros(shape + (5, 5))

@@ -1,5 +1,5 @@
 """The foundation from Python: every API function, its error paths, and checks whose expected
-values come from the paper, READING.md, exact rationals or an independent implementation."""
+values come from the paper, docs/conventions.md, exact rationals or an independent implementation."""
 
 import os
 import subprocess
@@ -81,7 +81,7 @@ def test_drift_identity():
 
 
 def test_first_bracket_is_three_e_x_at_straight_shape():
-    # READING.md: [f1,f2] = 3 e_x exactly for nu = 2, k = 1, ko = 0.
+    # docs/conventions.md: [f1,f2] = 3 e_x exactly for nu = 2, k = 1, ko = 0.
     b = Swimmer(2.0, 1.0, 0.0).bracket_matrix([0.0, 0.0], degree=3)
     assert b.shape == (5, 5)
     np.testing.assert_allclose(b[:, 2], [3, 0, 0, 0, 0], atol=1e-13)

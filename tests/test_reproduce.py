@@ -12,13 +12,17 @@ def test_reproduce_writes_report_and_figures(tmp_path):
     r = subprocess.run([sys.executable, "-m", "oddswim", "reproduce", "--out", str(out), "--grid", "64"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    for name in ("REPORT.md", "fig_detL.png", "fig_num.png", "fig_rotator.png"):
+    for name in ("REPORT.md", "fig_detL.png", "fig_num.png", "fig_rotator.png", "fig_cost.png"):
         assert (out / name).stat().st_size > 1000, name
     rows = [line for line in (out / "REPORT.md").read_text().splitlines() if line.startswith("| ") and "**" in line]
     assert len(rows) == len(reproduce.CLAIMS)
     verdicts = [line.split("**")[1] for line in rows]
     assert "differs" not in verdicts, rows
-    assert verdicts.count("model disagrees") == 4  # scallop row, rotation column, nu = 1 numbers, a = 9.6
+    # scallop row, rotation column, nu = 1 numbers, a = 9.6; metric scaling, F = 0, full-C0 closed form,
+    # Table 2 for x and for the turn
+    assert verdicts.count("model disagrees") == 9
+    # Appendix B: k_o -> -k_o in six components (one with a further sign), and the caption's 0.66
+    assert verdicts.count("misprint") == 7
 
 
 def test_reproduce_rejects_bad_arguments():

@@ -16,7 +16,7 @@ import baselines
 import oddswim
 from oddswim import Swimmer
 
-A_READING = 1.05346493555732  # READING.md, nu = 2, Appendix A coordinates, on the anti-diagonal
+A_CONVENTIONS = 1.05346493555732  # docs/conventions.md, nu = 2, Appendix A coordinates, on the anti-diagonal
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
@@ -25,20 +25,20 @@ def test_sigma_point_on_antidiagonal(ko):
     s = Swimmer(2.0, 1.0, ko)
     a = s.sigma_point([0.9, -0.9], [1.2, -1.2])
     assert a.shape == (2,)
-    assert abs(a[0] - A_READING) < 1e-11 and a[1] == -a[0]
+    assert abs(a[0] - A_CONVENTIONS) < 1e-11 and a[1] == -a[0]
     alpha, residual, grad = s.sigma_point_info([0.9, -0.9], [1.2, -1.2])
     assert abs(residual) < 1e-12 * grad
 
 
 def test_sigma_is_not_on_the_diagonal_at_the_paper_value():
-    # READING.md: in Appendix A coordinates the paper's point is on the anti-diagonal.
+    # docs/conventions.md: in Appendix A coordinates the paper's point is on the anti-diagonal.
     s = Swimmer(2.0, 1.0, 0.0)
-    assert s.det_l([A_READING, A_READING]) < -100  # clearly negative: not on Sigma
+    assert s.det_l([A_CONVENTIONS, A_CONVENTIONS]) < -100  # clearly negative: not on Sigma
 
 
 def test_paper_singular_values_at_chi_0_6():
     s = Swimmer(2.0, 1.0, 0.6)
-    a = [A_READING, -A_READING]
+    a = [A_CONVENTIONS, -A_CONVENTIONS]
     s3, s4 = s.singular_values(a, 3), s.singular_values(a, 4)
     # Remark 4.3's printed values, each to within one unit of its last digit.
     for got, (v, unit) in zip(s3, [(1.7e2, 10), (29, 1), (8.6, 0.1), (1.8, 0.1)]):
@@ -51,8 +51,8 @@ def test_paper_singular_values_at_chi_0_6():
 def test_singular_values_agree_with_mpmath_baseline():
     # Independent: mpmath, 30 digits, nested central differences (the paper's method).
     s = Swimmer(2.0, 1.0, 0.0)
-    ref = baselines.singular_values_mpmath(2.0, 1.0, 0.0, A_READING, -A_READING, dps=30, degree=3)
-    np.testing.assert_allclose(s.singular_values([A_READING, -A_READING], 3)[:4], ref[:4], rtol=1e-9)
+    ref = baselines.singular_values_mpmath(2.0, 1.0, 0.0, A_CONVENTIONS, -A_CONVENTIONS, dps=30, degree=3)
+    np.testing.assert_allclose(s.singular_values([A_CONVENTIONS, -A_CONVENTIONS], 3)[:4], ref[:4], rtol=1e-9)
 
 
 @pytest.fixture(scope="module")

@@ -72,7 +72,7 @@ def test_half_wave_gait_has_no_steady_rotation_but_a_transient_one():
 
 
 def test_reflection_symmetry_of_the_orbit():
-    # READING.md: the mirror (x, y, theta, alpha, u) -> (x, -y, -theta, -alpha, -u).
+    # docs/conventions.md: the mirror (x, y, theta, alpha, u) -> (x, -y, -theta, -alpha, -u).
     s = Swimmer(2.0, 1.0, 0.6)
     g = Gait.fourier(OMEGA, [[[0, 0.3], [0.1, -0.3]], [[0.1, 0], [0, 0.1]]])
     a, b = s.steady_cycle(g), s.steady_cycle(g.mirrored())

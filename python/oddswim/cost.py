@@ -24,6 +24,7 @@ a zero-mean gait is J = (1/2) int_0^T |u|^2 dt = (T/4) |c|^2.
 from __future__ import annotations
 
 import dataclasses
+import os
 from fractions import Fraction
 from typing import Dict, Optional, Sequence, Tuple
 
@@ -41,6 +42,15 @@ __all__ = ["phi", "phi_exact", "phi0_paper", "Curvature", "reconstruction_curvat
 COMPONENTS: Tuple[str, ...] = ("x", "y", "theta", "area")
 
 _J = np.array([[0.0, 1.0], [-1.0, 0.0]])
+
+
+def _map(fn, values) -> list:
+    """fn over values on a thread per core: the expansions release the GIL, and each value is
+    computed on its own, so the results do not depend on the number of threads."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=max(1, os.cpu_count() or 1)) as pool:
+        return list(pool.map(fn, values))
 
 
 def _swimmer(swimmer) -> Swimmer:
@@ -238,7 +248,7 @@ class SmallAmplitude:
 
 
 def small_amplitude(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: bool = False, order: int = 2,
-                    method: str = "dopri", steps: int = 2000, rtol: float = 1e-12, atol: float = 1e-14) -> SmallAmplitude:
+                    method: str = "dopri", steps: int = 2000, rtol: float = 1e-12, atol: float = 1e-12) -> SmallAmplitude:
     """Expand the one-period map in the gait coefficients c to ``order`` (2, or 3 for the cubic
     forms), with jets in c carried through the integrator (``method`` ``"dopri"`` with
     ``rtol``/``atol`` or ``"rk4"`` with ``steps`` per period). See :class:`SmallAmplitude`.
@@ -265,12 +275,12 @@ def table2(nu: float, k: float, omega: float, chis, component: str = "x", harmon
     eigenvalue of Q restricted to the admissible gaits (``magnitude=True``: the largest |eigenvalue|,
     a target of either sign). ``method`` keywords go to :func:`small_amplitude`."""
     chis = _chis(chis)
-    mus = []
-    for chi in np.concatenate([[0.0], chis]):
-        sa = small_amplitude(Swimmer(nu, k, chi * k), omega, harmonics, steady, **method)
-        lo, hi = sa.mu(component)
-        mus.append(max(abs(lo), abs(hi)) if magnitude else hi)
-    mus = np.array(mus)
+
+    def mu(chi):
+        lo, hi = small_amplitude(Swimmer(nu, k, chi * k), omega, harmonics, steady, **method).mu(component)
+        return max(abs(lo), abs(hi)) if magnitude else hi
+
+    mus = np.array(_map(mu, np.concatenate([[0.0], chis])))
     if mus[0] <= 0:
         raise ValueError(f"the {component} form has no positive direction at chi = 0 (mu = {mus[0]:.3g}); "
                          "use magnitude=True or another component")
@@ -353,5 +363,6 @@ def turn(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: bool = Fals
 
 def turn_table(nu: float, k: float, omega: float, chis, harmonics: int = 2, steady: bool = False, **kw) -> np.ndarray:
     """J*(chi)/J*(0) for a fixed small turn: (tau(0)/tau(chi))^(2/3)."""
-    taus = [turn(Swimmer(nu, k, chi * k), omega, harmonics, steady, **kw).tau for chi in np.concatenate([[0.0], _chis(chis)])]
+    taus = _map(lambda chi: turn(Swimmer(nu, k, chi * k), omega, harmonics, steady, **kw).tau,
+                np.concatenate([[0.0], _chis(chis)]))
     return np.array([(taus[0] / t) ** (2.0 / 3.0) for t in taus[1:]])

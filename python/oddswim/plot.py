@@ -19,13 +19,16 @@ def _figure(**kw) -> "Figure":
     return Figure(**kw)
 
 
-def det_l_heatmap(swimmer: "Swimmer", n: int = 256, curves: Optional[Sequence] = None, decades: float = 4.0) -> "Figure":
+def det_l_heatmap(swimmer: "Swimmer", n: int = 256, curves: Optional[Sequence] = None, decades: float = 4.0,
+                  weak_drift=None) -> "Figure":
     """det L over the shape torus [-pi, pi)^2, like the paper's fig:detL.
 
     The colour scale is symmetric-logarithmic over ``decades`` decades below the maximum: red for
     det L > 0, blue for det L < 0. ``curves`` (a list of (m, 2) arrays of (alpha_m1, alpha_p1), or
     of objects with a ``points`` attribute) are drawn in black; by default they are Sigma as traced
-    by :meth:`Swimmer.trace_sigma` when available, never a contour of the grid.
+    by :meth:`Swimmer.trace_sigma` when available, never a contour of the grid. ``weak_drift``
+    (a 2 x 2 weight W, or True for W = I) draws the boundary alpha^T W alpha = 1 of the weak-drift
+    domain of Proposition prop:indicatrix, dashed.
     """
     from matplotlib.colors import SymLogNorm
 
@@ -50,6 +53,16 @@ def det_l_heatmap(swimmer: "Swimmer", n: int = 256, curves: Optional[Sequence] =
         jumps = np.where(np.abs(np.diff(pts, axis=0)).max(axis=1) > np.pi)[0] + 1
         for seg in np.split(pts, jumps):
             ax.plot(seg[:, 0], seg[:, 1], color="black", lw=1.4)
+    if weak_drift is not None and weak_drift is not False:
+        from .structure import _weight_matrix
+
+        w = _weight_matrix(None if weak_drift is True else weak_drift)
+        # The ellipse alpha^T W alpha = 1: alpha = W^{-1/2} (cos t, sin t).
+        vals, vecs = np.linalg.eigh(w)
+        t = np.linspace(0, 2 * np.pi, 400)
+        ell = vecs @ np.diag(vals ** -0.5) @ np.vstack([np.cos(t), np.sin(t)])
+        ax.plot(ell[0], ell[1], color="0.2", lw=1.2, ls="--", label=r"$\alpha^T W \alpha = 1$ (weak drift)")
+        ax.legend(loc="upper right", fontsize=8)
     ax.set_xlim(-np.pi, np.pi)
     ax.set_ylim(-np.pi, np.pi)
     ax.set_xlabel(r"$\alpha_{-1}$")
@@ -66,7 +79,7 @@ def simulation_figure(nu: float = 2.0, eps: float = 0.3, omega: float = 4.0, chi
     from the straight shape at rest over ``cycles`` periods. Right: steady per-cycle displacement
     and area, and the one-time (transient) rotation, against chi in ``growth``. The steady
     per-cycle rotation of this half-wave-symmetric gait is zero by the reflection symmetry, so it is
-    not plotted (READING.md).
+    not plotted (docs/conventions.md).
     """
     from . import Gait, Swimmer
 
@@ -123,4 +136,43 @@ def rotator_figure(chi: float = 0.6, eps: float = 0.3, omega: float = 4.0, cycle
     ax_t.set(xlabel="t", ylabel=r"$\vartheta(t)$", title="orientation")
     ax_d.legend()
     ax_t.legend()
+    return fig
+
+
+def cost_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Optional[Sequence[float]] = None,
+                turn_chis: Sequence[float] = (0.0, 0.3, 0.6, 1.0)) -> "Figure":
+    """Small-amplitude optimal cost J*(chi)/J*(0) on the full model, against the closed forms and
+    the paper's Table 2.
+
+    Curves: a fixed forward displacement (+x) and a displacement of either sign (|x|) from rest
+    on closed gaits; a fixed turn (cubic order, steady orbit and from rest, at ``turn_chis`` and
+    their negatives, since the turn's cost is even in chi); eq. (closedform) with a = 9.6 and the
+    spectral-radius form with the model's full C0. Markers: Table 2 and its caption.
+    """
+    from . import Swimmer, cost, paper
+
+    chis = np.linspace(-1, 1, 21) if chis is None else np.asarray(chis, dtype=float)
+    fig = _figure(figsize=(7.2, 4.8))
+    ax = fig.add_subplot()
+    ax.plot(chis, cost.table2(nu, k, omega, chis), color="C0", lw=2, label="full model, fixed +x (from rest, ker B)")
+    ax.plot(chis, cost.table2(nu, k, omega, chis, magnitude=True), color="C0", lw=1.2, ls="--",
+            label="full model, fixed |x| (either direction)")
+    tc = np.asarray(turn_chis, dtype=float)
+    for steady, colour, name in ((True, "C3", "steady orbit"), (False, "C1", "from rest, closed")):
+        r = np.concatenate([[1.0], cost.turn_table(nu, k, omega, tc[tc > 0], steady=steady)]) if np.any(tc == 0) else \
+            cost.turn_table(nu, k, omega, tc, steady=steady)
+        x = np.concatenate([-tc[::-1], tc]) if np.any(tc == 0) else tc
+        y = np.concatenate([r[::-1], r]) if np.any(tc == 0) else r
+        ax.plot(x, y, "o-", color=colour, ms=4, lw=1.2, label=f"full model, fixed turn (cubic), {name}")
+    ax.plot(chis, cost.closed_form(chis, 9.6, omega), color="0.4", lw=1.2, ls=":", label="eq. (closedform), a = 9.6")
+    ax.plot(chis, cost.closed_form_full(Swimmer(nu, k, 0.0), omega, chis), color="C2", lw=1.2,
+            label="spectral radius with the full C0")
+    ax.plot(paper.TABLE2_CHI, paper.TABLE2_FULL, "ks", ms=6, mfc="none", label="paper, Table 2")
+    ax.plot(paper.TABLE2_CHI, paper.TABLE2_CLOSED_FORM, "k^", ms=6, mfc="none", label="paper, caption of Table 2")
+    ax.set_xlabel(r"$\chi = k_o / k$")
+    ax.set_ylabel(r"$J^\star(\chi) / J^\star(0)$")
+    ax.set_ylim(0, 1.6)
+    ax.set_title(rf"Small-amplitude optimal cost, $\nu={nu:g}$, $\omega={omega:g}$, two harmonics")
+    ax.legend(fontsize=7, loc="upper center", ncol=2)
+    ax.grid(alpha=0.3)
     return fig

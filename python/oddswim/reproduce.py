@@ -1,6 +1,6 @@
 """The main job: set every numerical claim of the paper against what the engine computes.
 
-Each claim is a small function returning a :class:`Claim`: what the paper (or READING.md) says,
+Each claim is a small function returning a :class:`Claim`: what the paper says (with docs/conventions.md for the conventions),
 what the engine computes, and a verdict. Where the model disagrees with the paper the report says
 so and gives the reason; nothing here is tuned towards the paper's numbers.
 """
@@ -16,7 +16,7 @@ from typing import Callable, List
 
 import numpy as np
 
-from . import Swimmer, det_l_straight_exact
+from . import Swimmer, cost, det_l_straight_exact, paper, structure
 
 
 @dataclasses.dataclass
@@ -25,7 +25,7 @@ class Claim:
     statement: str
     paper: str
     engine: str
-    verdict: str  # "reproduced", "differs", "model disagrees"
+    verdict: str  # "reproduced", "differs", "model disagrees", "misprint" (a typo or slip in the paper itself)
     note: str = ""
 
 
@@ -37,18 +37,12 @@ def claim(fn: Callable[[], Claim]) -> Callable[[], Claim]:
     return fn
 
 
-def paper_det_l(nu, k, ko) -> Fraction:
-    """Eq. (detL) with xi = 1, evaluated in exact Fractions."""
-    nu, k, ko = Fraction(nu), Fraction(k), Fraction(ko)
-    return 26873856 * (nu - 1) ** 2 * (19 * nu + 45) * (11 * nu**2 - 14 * nu + 11) * (k**2 + ko**2) ** 5 / (625 * nu**12)
-
-
 @claim
 def det_l_straight() -> Claim:
     got = det_l_straight_exact(2, 1, "3/5")
     want = Fraction(668046171592224, 6103515625)
     return Claim("Prop. 4.1, eq. (detL)", "det L at q_e for nu = 2, k = 1, k_o = 3/5 (exact)",
-                 f"{want} (READING.md; eq. (detL) with xi = 1)", f"{got} (exact rational jets)",
+                 f"{want} (docs/conventions.md; eq. (detL) with xi = 1)", f"{got} (exact rational jets)",
                  "reproduced" if got == want else "differs")
 
 
@@ -56,7 +50,7 @@ def det_l_straight() -> Claim:
 def det_l_formula() -> Claim:
     cases = [(1, 1, 0), (2, 1, 0), (Fraction(3, 2), Fraction(2, 3), Fraction(1, 5)), (5, 1, -1),
              (Fraction(7, 4), 3, Fraction(11, 10)), (Fraction(1, 3), Fraction(1, 2), 2), (3, 1, Fraction(1, 2))]
-    bad = [c for c in cases if det_l_straight_exact(*c) != paper_det_l(*c)]
+    bad = [c for c in cases if det_l_straight_exact(*c) != paper.det_l(*c)]
     return Claim("Prop. 4.1, eq. (detL)", "the closed form of det L at q_e holds for all (nu, k, k_o)",
                  "eq. (detL)", f"exact equality at {len(cases) - len(bad)}/{len(cases)} rational parameter sets",
                  "reproduced" if not bad else "differs", "includes nu = 1, where det L = 0 (Remark 4.4)")
@@ -66,19 +60,21 @@ def det_l_formula() -> Claim:
 def first_bracket() -> Claim:
     b = Swimmer(2.0, 1.0, 0.0).bracket_matrix([0.0, 0.0], degree=2)[:, 2]
     ok = np.allclose(b, [3, 0, 0, 0, 0], atol=1e-13)
-    return Claim("Thm. 3.4 (Goh condition)", "[f1,f2] at q_e is along e_x", "[f1,f2] proportional to e_x; READING.md: = 3 e_x",
+    return Claim("Thm. 3.4 (Goh condition)", "[f1,f2] at q_e is along e_x", "[f1,f2] proportional to e_x; docs/conventions.md: = 3 e_x",
                  np.array2string(b, precision=15), "reproduced" if ok else "differs")
 
 
 @claim
 def abnormal_covectors() -> Claim:
-    cols = Swimmer(2.0, 1.0, 0.6).bracket_matrix([0.0, 0.0], degree=2)
-    v1 = np.array([0, 3, 27 / 14, 0, 1])
-    v2 = np.array([0, -3, 27 / 14, 1, 0])
-    res = max(np.abs(v1 @ cols).max(), np.abs(v2 @ cols).max())
-    return Claim("Thm. 3.4", "v1 = (3, 27/14, 0, 1), v2 = (-3, 27/14, 1, 0) annihilate f1, f2, [f1,f2] at q_e",
-                 "exact annihilation, for every k_o", f"max |<v, column>| = {res:.1e} at k_o = 0.6 (exactly 0 in the rational tests)",
-                 "reproduced" if res < 1e-12 else "differs")
+    bases = [structure.abnormal_basis(nu, 1, ko) for nu, ko in ((2, 0), (2, Fraction(3, 5)), (3, Fraction(-13, 10)))]
+    want = ((0, 3, Fraction(27, 14), 0, 1), (0, -3, Fraction(27, 14), 1, 0))
+    ok = all((b.v1, b.v2) == want and b.ko_independent for b in bases)
+    fmt = lambda v: "(" + ", ".join(str(x) for x in v[1:]) + ")"  # noqa: E731
+    return Claim("Thm. 3.4", "the abnormal covectors at q_e: v1 = (3, 27/14, 0, 1), v2 = (-3, 27/14, 1, 0) in (p2..p5)",
+                 "the annihilator of span{f1, f2, [f1,f2]}, two-dimensional and parameter-free",
+                 f"exact annihilator from rational jets: v1 = {fmt(bases[0].v1)}, v2 = {fmt(bases[0].v2)} at (nu, k_o) = "
+                 "(2, 0), (2, 3/5), (3, -13/10); the same at k_o = 0, 1, -7/3",
+                 "reproduced" if ok else "differs", "independent of nu and k as well as k_o")
 
 
 @claim
@@ -104,10 +100,10 @@ def shape_block() -> Claim:
                  "a = 9.6 (isotropic C0 assumed)",
                  f"C0 = {np.array2string(c0, precision=6)}; tr C0^-1 = {trace_inv:.6f} = 16 nu/81 at nu = 2 is {32/81:.6f}",
                  "model disagrees",
-                 "9.6 is the diagonal entry of C0 = (1/(5 nu)) [[96, 66], [66, 96]]; C0 is not isotropic (READING.md)")
+                 "9.6 is the diagonal entry of C0 = (1/(5 nu)) [[96, 66], [66, 96]]; C0 is not isotropic (docs/conventions.md)")
 
 
-SIGMA_A_READING = 1.05346493555732  # READING.md (independent 40-digit check)
+SIGMA_A_CONVENTIONS = 1.05346493555732  # docs/conventions.md (independent 40-digit check)
 
 
 @claim
@@ -120,12 +116,12 @@ def sigma_point() -> Claim:
                  "1.0535, on the diagonal of the paper's eq. (frames) convention",
                  f"({a:.15f}, {-a:.15f}) on the anti-diagonal of Appendix A coordinates; identical at k_o = 0.6: {same}; "
                  f"det L({a:.4f}, {a:.4f}) = {diag:.4g}, so the diagonal point is not on Sigma",
-                 "reproduced", "eq. (frames) measures alpha_-1 with the opposite sign; READING.md gives 1.05346493555732")
+                 "reproduced", "eq. (frames) measures alpha_-1 with the opposite sign; docs/conventions.md gives 1.05346493555732")
 
 
 @claim
 def sigma_singular_values() -> Claim:
-    a = [SIGMA_A_READING, -SIGMA_A_READING]
+    a = [SIGMA_A_CONVENTIONS, -SIGMA_A_CONVENTIONS]
     fmt = lambda v: "(" + ", ".join(f"{x:.3g}" for x in v) + ")"  # noqa: E731
     s0, s6 = Swimmer(2.0, 1.0, 0.0), Swimmer(2.0, 1.0, 0.6)
     sv = {name: (sw.singular_values(a, 3), sw.singular_values(a, 4)) for name, sw in (("0", s0), ("0.6", s6))}
@@ -138,7 +134,7 @@ def sigma_singular_values() -> Claim:
             abs(x - v) <= u for x, v, u in zip(s4, paper4, units4))
 
     return Claim("Remark 4.3", "singular values at the Sigma point: degree 3 and with the four degree-4 brackets",
-                 "(1.7e2, 29, 8.6, 1.8, 2e-10); (1.0e3, 4.2e2, 73, 30, 7.4); READING.md attributes them to k = 1, k_o = 0",
+                 "(1.7e2, 29, 8.6, 1.8, 2e-10); (1.0e3, 4.2e2, 73, 30, 7.4), for k = 1 and an unnamed k_o",
                  f"k_o = 0: {fmt(sv['0'][0])}; {fmt(sv['0'][1])}. k_o = 0.6: {fmt(sv['0.6'][0])}; {fmt(sv['0.6'][1])}",
                  "reproduced at k_o = 0.6" if match("0.6") and not match("0") else "differs",
                  "the printed values are those of chi = 0.6 (the chi of fig:detL), not of k_o = 0; the model's s5 is at "
@@ -261,7 +257,7 @@ def table1_rotation() -> Claim:
                  "model disagrees" if worst < 1e-12 else "differs",
                  "u(t + T/2) = -u(t) and the reflection (x, y, theta, alpha, u) -> (x, -y, -theta, -alpha, -u) make the "
                  "steady per-cycle rotation exactly zero; the nonzero rotation is a one-time start-up transient "
-                 "(READING.md); a gait with a second harmonic does rotate per cycle (tests)")
+                 "(docs/conventions.md); a gait with a second harmonic does rotate per cycle (tests)")
 
 
 @claim
@@ -320,6 +316,181 @@ def isotropic_numbers() -> Claim:
                  "that symmetry do turn per cycle at nu = 1 (previous row)")
 
 
+# ------------------------------------------------------------------ Sections 3, 5, Appendix B
+
+@claim
+def leibniz() -> Claim:
+    rng = np.random.default_rng(5)
+    s = Swimmer(2.0, 1.0, 0.6)
+    worst = max(structure.leibniz_residual(s, a) for a in rng.uniform(-np.pi, np.pi, (40, 2)))
+    dims = {structure.annihilator(s, a).shape[0] for a in rng.uniform(-np.pi, np.pi, (40, 2))}
+    return Claim("Thm. 3.4 (proof)", "[f0, f_i] lies in span{f1, f2, [f1,f2]}; the annihilator has dimension 2",
+                 "Leibniz identity; dim A_q = 2 wherever the flag has rank 3",
+                 f"largest relative component of [f0, f_i] off the flag {worst:.1e} at 40 random shapes; annihilator "
+                 f"dimensions {sorted(dims)}", "reproduced" if worst < 1e-12 and dims == {2} else "differs")
+
+
+@claim
+def growth() -> Claim:
+    s = Swimmer(2.0, 1.0, 0.6)
+    at_qe = structure.growth_vector(s, [0, 0]).vector
+    on_sigma = structure.growth_vector(s, s.sigma_point([0.9, -0.9], [1.2, -1.2])).vector
+    nil = [structure.nilpotent(*p) for p in ((2, 1, 0), (2, 1, Fraction(3, 5)), (3, Fraction(1, 2), Fraction(-7, 4)))]
+    ok = at_qe == (2, 3, 5) and on_sigma == (2, 3, 4, 5) and all(n.growth == (2, 3, 5) and n.length4_vanish for n in nil)
+    return Claim("Lemma 5.1, Thm. 5.2, Appendix B", "growth vector (2, 3, 5) at q_e; the nilpotent fields generate "
+                 "the free step-3 algebra, every length-4 bracket vanishing identically",
+                 "(2, 3, 5) at q_e; (2, 3, 4, 5) on Sigma; length-4 brackets = 0",
+                 f"growth vector {at_qe} at q_e, {on_sigma} on Sigma; nilpotent fields (exact rationals from the jets, "
+                 f"3 parameter sets): growth {nil[0].growth}, all 16 right-normed length-4 brackets exactly zero: "
+                 f"{all(n.length4_vanish for n in nil)}", "reproduced" if ok else "differs",
+                 "the linearly adapted coordinates turn out privileged: no term below the homogeneous weight")
+
+
+_APPENDIX_PARAMS = ((2, 1, Fraction(3, 5)), (3, Fraction(1, 2), Fraction(-7, 4)), (Fraction(5, 3), 2, 1))
+
+
+def _appendix_claim(i: int, j: int) -> Claim:
+    name = f"f{i}hat^({j})"
+    engines = [structure.nilpotent(*p).hat[i][j] for p in _APPENDIX_PARAMS]
+    printed = [paper.appendix_b_coefficients(i, j, *p) for p in _APPENDIX_PARAMS]
+    flipped = [paper.appendix_b_coefficients(i, j, nu, k, -ko) for nu, k, ko in _APPENDIX_PARAMS]
+    at_zero = structure.nilpotent(2, 1, 0).hat[i][j] == paper.appendix_b_coefficients(i, j, 2, 1, 0)
+    if all(e == p for e, p in zip(engines, printed)):
+        return Claim("Appendix B", f"{name} as printed", "printed polynomial",
+                     "equal, coefficient by coefficient, at 3 rational (nu, k, k_o)", "reproduced")
+    if all(e == f for e, f in zip(engines, flipped)):
+        return Claim("Appendix B", f"{name} as printed", "printed polynomial",
+                     f"differs as printed; equal exactly with k_o -> -k_o (K transposed) at 3 rational (nu, k, k_o); "
+                     f"as printed at k_o = 0: {at_zero}", "misprint", "the appendix uses the opposite sign of k_o "
+                     "(the transpose of eq. (law)'s K) throughout")
+    corrected = [paper.appendix_b_coefficients(i, j, nu, k, -ko, paper.f1hat5_corrected) for nu, k, ko in _APPENDIX_PARAMS]
+    if (i, j) == (1, 5) and all(e == c for e, c in zip(engines, corrected)):
+        return Claim("Appendix B", f"{name} as printed", "printed polynomial",
+                     "differs even with k_o -> -k_o (its y2^2 and y1 y2 terms); equal exactly at 3 rational (nu, k, k_o) "
+                     "once the eta^4 factor (15k^2 - 8 k k_o + 15 k_o^2) reads (15k^2 + 8 k k_o + 15 k_o^2)", "misprint",
+                     "one sign inside the eta^4 term, besides the k_o -> -k_o of the whole appendix")
+    return Claim("Appendix B", f"{name} as printed", "printed polynomial", "differs, and no simple correction found",
+                 "differs")
+
+
+for _i, _j in [(1, 3), (1, 4), (1, 5), (2, 3), (2, 4), (2, 5)]:
+    CLAIMS.append(lambda i=_i, j=_j: _appendix_claim(i, j))
+
+
+@claim
+def metric_scaling() -> Claim:
+    rows = [structure.metric_scaling(2.0, 1.0, chi, [0.4, -0.7]) for chi in (0.3, 0.6, 1.0)]
+    g_ok = all(abs(g * (1 + c**2) - 1) < 1e-12 and abs(h / (1 + c**2) - 1) < 1e-12 for (g, h, _), c in zip(rows, (0.3, 0.6, 1.0)))
+    return Claim("Thm. 5.2", "the metric on D obeys g_chi = (1 + chi^2) g_0",
+                 "g_chi = (1 + chi^2) g_0",
+                 "; ".join(f"chi = {c:g}: metric factor {g:.6f}, co-metric factor {h:.6f}" for (g, h, _), c in zip(rows, (0.3, 0.6, 1.0))),
+                 "model disagrees" if g_ok else "differs",
+                 "with f1, f2 orthonormal the metric scales by 1/(1 + chi^2) (K^T K = k^2 (1 + chi^2) I); the factor "
+                 "1 + chi^2 is that of the co-metric, the quadratic part of eq. (H)")
+
+
+# ---------------------------------------------------------------------------------- Section 6
+
+@claim
+def phi0() -> Claim:
+    rows = [(nu, cost.phi_exact(nu, 1, 0), cost.phi0_paper(nu, 1)) for nu in (2, 3, Fraction(7, 3))]
+    ok = all(got == -want for _, got, want in rows)
+    chi = cost.phi_exact(2, 1, Fraction(3, 5))
+    return Claim("Thm. 6.4 (proof)", "Phi(0) = -16 eta / (81 xi k)",
+                 "-16 nu / (81 k) (negative-definite sign)",
+                 "; ".join(f"nu = {nu}: {got}" for nu, got, _ in rows) + f" (physical sign; exact); at k_o = 3/5: {chi}",
+                 "reproduced" if ok else "differs",
+                 "equal up to the sign convention of R; with k_o != 0, Phi(0) = 16 nu k / (81 (k^2 + k_o^2)), while the "
+                 "proof only needs it at chi = 0")
+
+
+@claim
+def curvature() -> Claim:
+    c = [cost.curvature_exact(nu, 1, ko) for nu, ko in ((2, 0), (2, Fraction(3, 5)), (3, Fraction(-4, 3)))]
+    zero = all(x.total[2] == 0 for x in c)
+    return Claim("Thm. 6.4, eq. (phase)", "dtheta = F area + O(|alpha|^3) with F, the reorientation curvature at q_e, nonzero",
+                 "F != 0, independent of chi",
+                 f"F = {c[0].total[2]} exactly (nu = 2, 3; k_o = 0, 3/5, -4/3); the translation curvature is "
+                 f"{c[0].total[0]} = dA_x {c[0].d_a[0]} + [A_1, A_2]_x {c[0].bracket[0]} (nu = 2)",
+                 "model disagrees" if zero else "differs",
+                 "the reflection (x, y, theta, alpha) -> (x, -y, -theta, -alpha) makes the theta-connection even in alpha, "
+                 "so its curvature vanishes at q_e: the theorem's premise fails, and the turn is cubic in the amplitude")
+
+
+@claim
+def closed_form() -> Claim:
+    got = cost.closed_form(np.array(paper.TABLE2_CHI), 9.6, 4.0)
+    shown = ", ".join(f"{v:.3f}" for v in got)
+    ok = np.allclose(np.round(got, 2), paper.TABLE2_CLOSED_FORM)
+    return Claim("Remark 6.6, Table 2 caption", "eq. (closedform) with a = 9.6, omega = 4 gives 1.000, 0.79, 0.66, 0.57",
+                 "1.000, 0.79, 0.66, 0.57", f"{shown} (the formula, and the spectral radius with C0 = c0 I, agree to 1e-13)",
+                 "reproduced" if ok else "misprint", "0.648 at chi = 0.6 rounds to 0.65, not 0.66")
+
+
+@claim
+def closed_form_full() -> Claim:
+    got = cost.closed_form_full(Swimmer(2.0, 1.0, 0.0), 4.0, paper.TABLE2_CHI)
+    return Claim("Remark 6.6", "the closed form reproduces the full optimisation of Table 2 to within one percent",
+                 "1.000/0.787/0.657/0.571 (Table 2)",
+                 "with the model's C0 = (1/(5 nu)) [[96, 66], [66, 96]] instead of 9.6 I: " + ", ".join(f"{v:.3f}" for v in got),
+                 "model disagrees", "C0 is not isotropic; a = 9.6 is only its diagonal")
+
+
+_CHIS = (0.3, 0.6, 1.0)
+
+
+@claim
+def table2_translation() -> Claim:
+    rest = cost.table2(2.0, 1.0, 4.0, _CHIS)
+    ss = cost.table2(2.0, 1.0, 4.0, _CHIS, steady=True)
+    area = cost.table2(2.0, 1.0, 4.0, _CHIS, component="area")
+    fmt = lambda v: ", ".join(f"{x:.3f}" for x in v)  # noqa: E731
+    return Claim("Table 2", "J*(chi)/J*(0) = mu(0)/mu(chi), two harmonics, nu = 2, omega = 4",
+                 "0.787, 0.657, 0.571 (chi = 0.3, 0.6, 1.0)",
+                 f"fixed +x from rest on ker B: {fmt(rest)}; on the steady orbit: {fmt(ss)}; fixed area: {fmt(area)}",
+                 "model disagrees",
+                 "B and Q from jets through the integrator, checked against central differences; on closed gaits "
+                 "Q_x = (5/81) Q_area exactly, so x and area give the same ratios")
+
+
+@claim
+def table2_turn() -> Claim:
+    sa = cost.small_amplitude(Swimmer(2.0, 1.0, 0.6), 4.0)
+    zero = float(np.abs(sa.Q["theta"]).max())
+    ss = cost.turn_table(2.0, 1.0, 4.0, _CHIS, steady=True)
+    rest = cost.turn_table(2.0, 1.0, 4.0, _CHIS, steady=False)
+    h = 0.01
+    curv = (1 - cost.turn_table(2.0, 1.0, 4.0, [h], steady=True)[0]) / h**2
+    slope = (1 - cost.table2(2.0, 1.0, 4.0, [h], magnitude=True)[0]) / h
+    fmt = lambda v: ", ".join(f"{x:.3f}" for x in v)  # noqa: E731
+    return Claim("Table 2, Thm. 6.4", "the optimal cost of a fixed small reorientation",
+                 "dtheta = c^T Q c; 0.787, 0.657, 0.571; a corner at chi = 0 with slopes -+|A|",
+                 f"Q_theta = 0 identically (max |entry| {zero:.0e}); at cubic order, (tau(0)/tau(chi))^(2/3): steady orbit "
+                 f"{fmt(ss)}, from rest on closed gaits {fmt(rest)}; near 0 the turn's ratio is 1 - {curv:.2f} chi^2 (no "
+                 f"corner), while a displacement of either sign has the corner, 1 - {slope:.2f} |chi|",
+                 "model disagrees",
+                 "theta per cycle is odd in c (reflection), so its quadratic form vanishes; the turn costs "
+                 "J* = (T/4) (dtheta/tau)^(2/3): cheaper with |chi|, but smoothly, at second order in chi")
+
+
+@claim
+def mirror() -> Claim:
+    p = cost.mirror_permutation(2)
+    a = cost.small_amplitude(Swimmer(2.0, 1.0, 0.6), 4.0)
+    b = cost.small_amplitude(Swimmer(2.0, 1.0, -0.6), 4.0)
+    dev = float(np.abs(b.Q["x"][np.ix_(p, p)] + a.Q["x"]).max())
+    plus, minus = cost.table2(2.0, 1.0, 4.0, [0.6, -0.6])
+    mag = cost.table2(2.0, 1.0, 4.0, [0.6, -0.6], magnitude=True)
+    tau = [cost.turn(Swimmer(2.0, 1.0, chi), 4.0, steady=True).tau for chi in (0.6, -0.6)]
+    return Claim("Thm. 6.4 (proof)", "J* is even in chi: reversing k_o mirrors the swimmer",
+                 "J*(chi) = J*(-chi)",
+                 f"front-back mirror: Q_x(-chi) = -P Q_x(chi) P to {dev:.0e}; fixed +x: {plus:.3f} at chi = 0.6, {minus:.3f} at "
+                 f"-0.6; fixed |x|: {mag[0]:.3f} and {mag[1]:.3f}; fixed turn: tau = {tau[0]:.6e} and {tau[1]:.6e}",
+                 "reproduced" if abs(tau[0] / tau[1] - 1) < 1e-8 and abs(mag[0] / mag[1] - 1) < 1e-8 else "differs",
+                 "even for a turn and for a displacement of either sign, not for a signed displacement, whose mirror "
+                 "is the opposite displacement")
+
+
 def render(claims: List[Claim], seconds: float) -> str:
     lines = ["# oddswim reproduction report", "",
              "Every numerical claim of the paper set against what the engine computes. Appendix A coordinates;",
@@ -353,10 +524,10 @@ def main(argv=None) -> int:
     print(f"det L at the straight shape (nu = 2, k = 1, k_o = 3/5): {exact} = {float(exact):.12g}")
     results = [fn() for fn in tqdm(CLAIMS, desc="claims", unit="claim")]
 
-    from .plot import det_l_heatmap, rotator_figure, simulation_figure
+    from .plot import cost_figure, det_l_heatmap, rotator_figure, simulation_figure
 
-    figures = [("fig_detL.png", lambda: det_l_heatmap(Swimmer(2.0, 1.0, 0.6), n=args.grid)),
-               ("fig_num.png", simulation_figure), ("fig_rotator.png", rotator_figure)]
+    figures = [("fig_detL.png", lambda: det_l_heatmap(Swimmer(2.0, 1.0, 0.6), n=args.grid, weak_drift=True)),
+               ("fig_num.png", simulation_figure), ("fig_rotator.png", rotator_figure), ("fig_cost.png", cost_figure)]
     for name, make in tqdm(figures, desc="figures", unit="fig"):
         make().savefig(out / name, dpi=150)
     report = render(results, time.perf_counter() - t0)

@@ -1,4 +1,4 @@
-//! Control fields in the physical sign convention (READING.md):
+//! Control fields in the physical sign convention (docs/conventions.md):
 //!
 //!   (-R(q)) qdot = B K (u - alpha),   so   (f1 f2) = (-R)^{-1} B K,   f0 = -(alpha_-1 f1 + alpha_+1 f2).
 //!

@@ -3,7 +3,7 @@
 //!   engine's working form, since R(q) = T(theta) R_loc(alpha) T(theta)^{-1};
 //! - [`resistance_full`]: Appendix A transcribed with theta, in f64;
 //! - [`resistance_quadrature`]: Gauss-Legendre assembly of eq. (Rassembly) with the kinematics
-//!   of READING.md (rear link along theta + alpha_-1, p_-1(s) = X - e0/2 - s e_-1).
+//!   of docs/conventions.md (rear link along theta + alpha_-1, p_-1(s) = X - e0/2 - s e_-1).
 
 use crate::error::Result;
 use crate::jet::Jet;

@@ -1,4 +1,4 @@
-//! The model against the paper, READING.md, exact arithmetic and independent methods.
+//! The model against the paper, docs/conventions.md, exact arithmetic and independent methods.
 
 mod common;
 use common::*;
@@ -23,7 +23,7 @@ fn random_q(rng: &mut Rng) -> [f64; 5] {
 
 #[test]
 fn appendix_a_matches_gauss_legendre_assembly() {
-    // Independent method: eq. (Rassembly) by quadrature with READING.md's kinematics.
+    // Independent method: eq. (Rassembly) by quadrature with docs/conventions.md's kinematics.
     let mut rng = Rng::new(1);
     for &nu in &[0.5, 1.0, 2.0, 3.7] {
         for _ in 0..50 {
@@ -38,7 +38,7 @@ fn appendix_a_matches_gauss_legendre_assembly() {
 
 #[test]
 fn printed_frames_convention_does_not_match_appendix_a() {
-    // READING.md: with e_-1 along theta - alpha_-1 (eq. frames as printed) the assembly differs.
+    // docs/conventions.md: with e_-1 along theta - alpha_-1 (eq. frames as printed) the assembly differs.
     let q = [0.0, 0.0, 0.3, 0.7, -0.4];
     let mut flipped = q;
     flipped[3] = -q[3];
@@ -91,7 +91,7 @@ fn straight_shape_fields_are_the_documented_rationals() {
 
 #[test]
 fn straight_shape_first_bracket_is_three_e_x() {
-    // READING.md: [f1,f2] = 3 e_x exactly at nu = 2, k = 1, ko = 0 (either sign convention).
+    // docs/conventions.md: [f1,f2] = 3 e_x exactly at nu = 2, k = 1, ko = 0 (either sign convention).
     let p = paper_exact((2, 1), (1, 1), (0, 1));
     let z = <BigRational as Scalar>::zero();
     let cols = family(&p, &[z.clone(), z], 2).unwrap();
@@ -100,7 +100,7 @@ fn straight_shape_first_bracket_is_three_e_x() {
 
 #[test]
 fn shape_block_of_inverse_resistance_at_straight_shape() {
-    // READING.md: C0 = (1/(5 nu)) [[96, 66], [66, 96]], tr C0^{-1} = 16 nu / 81.
+    // docs/conventions.md: C0 = (1/(5 nu)) [[96, 66], [66, 96]], tr C0^{-1} = 16 nu / 81.
     for &(n, d) in &[(2i64, 1i64), (1, 1), (3, 2), (7, 3)] {
         let nu = q(n, d);
         let p = ParamsS::rational(nu.clone(), q(1, 1), q(0, 1)).unwrap();
@@ -126,7 +126,7 @@ fn shape_block_of_inverse_resistance_at_straight_shape() {
 
 #[test]
 fn abnormal_covectors_annihilate_the_flag_at_the_straight_shape() {
-    // READING.md / Theorem 3.4: v1 = (3, 27/14, 0, 1), v2 = (-3, 27/14, 1, 0) in (p2..p5), p1 = 0.
+    // docs/conventions.md / Theorem 3.4: v1 = (3, 27/14, 0, 1), v2 = (-3, 27/14, 1, 0) in (p2..p5), p1 = 0.
     for ko in [(0, 1), (3, 5), (-7, 2)] {
         let p = paper_exact((2, 1), (1, 1), ko);
         let z = <BigRational as Scalar>::zero();
@@ -145,7 +145,7 @@ fn abnormal_covectors_annihilate_the_flag_at_the_straight_shape() {
 
 #[test]
 fn det_l_straight_exact_matches_reading_md() {
-    // READING.md: nu = 2, k = 1, ko = 3/5 gives exactly 668046171592224/6103515625.
+    // docs/conventions.md: nu = 2, k = 1, ko = 3/5 gives exactly 668046171592224/6103515625.
     let p = paper_exact((2, 1), (1, 1), (3, 5));
     let d = det_l_straight_exact(&p).unwrap();
     assert_eq!(
@@ -250,7 +250,7 @@ fn k_scaling_lemma() {
 
 #[test]
 fn reflection_symmetry_of_the_fields() {
-    // READING.md: (x, y, theta, alpha, u) -> (x, -y, -theta, -alpha, -u) is a symmetry of
+    // docs/conventions.md: (x, y, theta, alpha, u) -> (x, -y, -theta, -alpha, -u) is a symmetry of
     // qdot = f(q)(u - alpha): with M = diag(1, -1, -1, -1, -1), f(Mq) (-v) = M f(q) v, i.e.
     // f_i(Mq) = -M f_i(q) for i = 1, 2.
     let mut rng = Rng::new(7);

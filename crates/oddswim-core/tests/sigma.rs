@@ -3,8 +3,8 @@
 use oddswim_core::sigma::{bisect, trace, wrap};
 use oddswim_core::{Method, Params, Swimmer};
 
-/// READING.md: Sigma meets the anti-diagonal (a, -a) at a = 1.05346493555732... for nu = 2.
-const A_READING: f64 = 1.053_464_935_557_32;
+/// docs/conventions.md: Sigma meets the anti-diagonal (a, -a) at a = 1.05346493555732... for nu = 2.
+const A_CONVENTIONS: f64 = 1.053_464_935_557_32;
 
 fn within_last_digit(value: f64, printed: f64, unit: f64) -> bool {
     (value - printed).abs() <= unit
@@ -16,7 +16,7 @@ fn sigma_meets_the_antidiagonal_at_the_documented_point_for_every_ko() {
         let p = Params::new(2.0, 1.0, ko).unwrap();
         let pt = bisect(&p, [0.9, -0.9], [1.2, -1.2], 0.0).unwrap();
         assert!(
-            (pt.alpha[0] - A_READING).abs() < 1e-13,
+            (pt.alpha[0] - A_CONVENTIONS).abs() < 1e-13,
             "ko={ko}: {:?}",
             pt.alpha
         );
@@ -34,7 +34,7 @@ fn sigma_meets_the_antidiagonal_at_the_documented_point_for_every_ko() {
 fn bisection_tolerance_is_honoured_and_bad_brackets_are_refused() {
     let p = Params::new(2.0, 1.0, 0.0).unwrap();
     let pt = bisect(&p, [0.9, -0.9], [1.2, -1.2], 1e-6).unwrap();
-    assert!((pt.alpha[0] - A_READING).abs() < 1e-6);
+    assert!((pt.alpha[0] - A_CONVENTIONS).abs() < 1e-6);
     assert!(bisect(&p, [0.0, 0.0], [0.1, 0.1], 0.0).is_err()); // det L > 0 at both ends
     assert!(bisect(&p, [f64::NAN, 0.0], [0.1, 0.1], 0.0).is_err());
 }
@@ -42,10 +42,10 @@ fn bisection_tolerance_is_honoured_and_bad_brackets_are_refused() {
 #[test]
 fn paper_singular_values_are_those_of_chi_0_6() {
     // Remark 4.3 prints (1.7e2, 29, 8.6, 1.8, 2e-10) and, with degree 4, (1.0e3, 4.2e2, 73, 30,
-    // 7.4). READING.md attributes them to k = 1, k_o = 0; the model reproduces them at k_o = 0.6,
-    // the chi of the paper's figure, and not at k_o = 0 (next test).
+    // 7.4) without naming k_o; the model reproduces them at k_o = 0.6, the chi of the paper's
+    // figure, and not at k_o = 0 (next test).
     let s = Swimmer::new(2.0, 1.0, 0.6).unwrap();
-    let a = [A_READING, -A_READING];
+    let a = [A_CONVENTIONS, -A_CONVENTIONS];
     let s3 = s.singular_values(a, 3).unwrap();
     let s4 = s.singular_values(a, 4).unwrap();
     let units3 = [(1.7e2, 1e1), (29.0, 1.0), (8.6, 0.1), (1.8, 0.1)];
@@ -80,7 +80,7 @@ fn singular_values_at_ko_zero_agree_between_jets_and_finite_differences() {
     // At k_o = 0 the model gives about (110, 21, 5.8, 1.46) and (547, 235, 40, 18.2, 4.64): the
     // expected values come from the independent finite-difference brackets, not the jets.
     let s = Swimmer::new(2.0, 1.0, 0.0).unwrap();
-    let a = [A_READING, -A_READING];
+    let a = [A_CONVENTIONS, -A_CONVENTIONS];
     for degree in [3usize, 4] {
         let jet = s.singular_values(a, degree).unwrap();
         let cols = s

@@ -79,7 +79,7 @@ fn scallop_theorem_at_zero_odd_modulus() {
 
 #[test]
 fn half_wave_symmetric_gaits_do_not_rotate_per_cycle() {
-    // READING.md: (x, y, theta, alpha, u) -> (x, -y, -theta, -alpha, -u) with u(t + T/2) = -u(t)
+    // docs/conventions.md: (x, y, theta, alpha, u) -> (x, -y, -theta, -alpha, -u) with u(t + T/2) = -u(t)
     // maps the steady orbit to itself shifted by half a period, so each half cycle undoes the
     // other's rotation.
     let recip = Gait::reciprocal(EPS, OMEGA, [1.0, -1.0]).unwrap();
