@@ -111,13 +111,59 @@ def bench_steady_cycle(rows, quick):
     rows.append(("every row of Table 1 (5 steady cycles)", f"{t_all * 1e3:.0f} ms", "-", "-", "DOPRI5 rtol 1e-12"))
 
 
+def bench_cost(rows, quick):
+    from oddswim import _core, cost
+
+    chis = [0.3, 0.6, 1.0]
+    t_eng, ratios = best_of(lambda: cost.table2(2.0, 1.0, 4.0, chis), repeat=3)
+    # Baseline: the same mu(chi) from central differences of the f64 one-period map (what a user
+    # without jets would do): 1 + 2n + 2n(n-1) one-period simulations per chi, n = 8.
+    method = ("dopri", 0, 1e-12, 1e-12)
+
+    def fd_mu(chi):
+        s = oddswim.Swimmer(2.0, 1.0, chi)
+        n, h = 8, 1e-3
+        f = lambda c: _core.one_period(s._core, oddswim.Gait.fourier(4.0, c.reshape(2, 2, 2))._args(),  # noqa: E731
+                                       np.zeros(2), method)
+        e = np.eye(n) * h
+        f0 = f(np.zeros(n))
+        fp = [f(e[i]) for i in range(n)]
+        fm = [f(-e[i]) for i in range(n)]
+        b = np.array([(fp[i] - fm[i])[3:5] / (2 * h) for i in range(n)]).T
+        q = np.zeros((n, n))
+        for i in range(n):
+            q[i, i] = (fp[i][0] - 2 * f0[0] + fm[i][0]) / (2 * h * h)
+            for j in range(i):
+                q[i, j] = q[j, i] = (f(e[i] + e[j])[0] - f(e[i] - e[j])[0] - f(-e[i] + e[j])[0]
+                                     + f(-e[i] - e[j])[0]) / (8 * h * h)
+        _, sv, vt = np.linalg.svd(b)
+        z = vt[2:].T
+        return np.linalg.eigvalsh(z.T @ q @ z)[-1]
+
+    t_fd, mus = best_of(lambda: [fd_mu(c) for c in [0.0] + chis], repeat=1)
+    fd_ratios = mus[0] / np.array(mus[1:])
+    rows.append(("cost.table2, 4 chi (0, 0.3, 0.6, 1), two harmonics", f"{t_eng * 1e3:.0f} ms (jets through DOPRI5, "
+                 f"{os.cpu_count()} threads)", f"central differences of the f64 one-period map: {t_fd:.2f} s",
+                 f"{t_fd / t_eng:.0f}x", f"ratios agree to {np.max(np.abs(ratios / fd_ratios - 1)):.1e}"))
+    s = oddswim.Swimmer(2.0, 1.0, 0.6)
+    t3, _ = best_of(lambda: cost.small_amplitude(s, 4.0, steady=True, order=3), repeat=2)
+    t2, _ = best_of(lambda: cost.small_amplitude(s, 4.0), repeat=3)
+    rows.append(("cost.small_amplitude, two harmonics", f"order 2: {t2 * 1e3:.0f} ms; order 3 (steady): {t3:.2f} s",
+                 "-", "-", "order 3 carries 286 coefficients per state component"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true", help="smaller sizes, for a smoke run")
     ap.add_argument("--markdown", help="write the table to this file")
+    ap.add_argument("--only", nargs="*", help="run only these benchmarks (det_l_grid, singular_values, "
+                    "trace_sigma, steady_cycle, cost)")
     args = ap.parse_args()
     rows = []
-    for fn in (bench_det_l_grid, bench_singular_values, bench_trace_sigma, bench_steady_cycle):
+    benches = (bench_det_l_grid, bench_singular_values, bench_trace_sigma, bench_steady_cycle, bench_cost)
+    for fn in benches:
+        if args.only and fn.__name__.removeprefix("bench_") not in args.only:
+            continue
         fn(rows, args.quick)
         print(" | ".join(rows[-1]), flush=True)
     table = ["| benchmark | oddswim | baseline | ratio | accuracy |", "|---|---|---|---|---|"]
