@@ -37,8 +37,10 @@ def test_every_path_the_readme_names_exists():
 
 @pytest.mark.skipif(shutil.which("cargo") is None, reason="needs cargo")
 def test_rust_version_covers_the_locked_dependencies():
-    meta = json.loads(subprocess.run(["cargo", "metadata", "--format-version", "1", "--offline"], cwd=ROOT,
-                                     capture_output=True, text=True, check=True).stdout)
+    host = re.search(r"^host: (\S+)", subprocess.run(["rustc", "-vV"], capture_output=True, text=True,
+                                                      check=True).stdout, re.M).group(1)
+    meta = json.loads(subprocess.run(["cargo", "metadata", "--format-version", "1", "--filter-platform", host],
+                                     cwd=ROOT, capture_output=True, text=True, check=True).stdout)
 
     def key(v):
         return tuple(int(x) for x in v.split("."))[:3] + (0,) * (3 - len(v.split(".")))

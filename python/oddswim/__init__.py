@@ -25,7 +25,7 @@ from . import _core
 from ._rational import RationalLike, as_fraction, fraction_pair, from_pair
 from .gait import Gait, SteadyCycle, Transient
 
-__all__ = ["Swimmer", "Gait", "structure", "cost", "SteadyCycle", "Transient", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
+__all__ = ["Swimmer", "Gait", "ArgumentTypeError", "structure", "cost", "SteadyCycle", "Transient", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
 __version__: str = _core.__version__
 
 #: Column labels of :meth:`Swimmer.bracket_matrix` (degree 4 uses all nine).
@@ -55,6 +55,32 @@ def _axis(name: str, value) -> np.ndarray:
         bad = arr[~np.isfinite(arr)][0]
         raise ValueError(f"{name} must be finite, got {bad}")
     return np.ascontiguousarray(arr)
+
+
+class ArgumentTypeError(TypeError, ValueError):
+    """An argument of the wrong type. It is both a TypeError and a ValueError, so code that
+    catches either (the package has always raised ValueError for bad input) keeps working."""
+
+
+def _count(name: str, value, lowest: int) -> int:
+    """An integer argument >= lowest: ValueError naming it otherwise (never an OverflowError)."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer, float, np.floating)):
+        raise ArgumentTypeError(f"{name} must be an integer, got {value!r}")
+    if not np.isfinite(value) or int(value) != value:
+        raise ValueError(f"{name} must be an integer, got {value!r}")
+    if int(value) < lowest:
+        raise ValueError(f"{name} must be at least {lowest}, got {value!r}")
+    return int(value)
+
+
+def _real(name: str, value) -> float:
+    """A real-number argument: TypeError naming it for anything else."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating, Fraction)):
+        raise ArgumentTypeError(f"{name} must be a real number, got {value!r}")
+    try:
+        return float(value)
+    except OverflowError:
+        raise ValueError(f"{name} is too large for a float, got {value!r}") from None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -112,10 +138,7 @@ class Swimmer:
     __slots__ = ("_core",)
 
     def __init__(self, nu: float = 2.0, k: float = 1.0, ko: float = 0.0) -> None:
-        for name, v in (("nu", nu), ("k", k), ("ko", ko)):
-            if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer, Fraction)):
-                raise ValueError(f"{name} must be a real number, got {v!r}")
-        self._core = _core.Swimmer(float(nu), float(k), float(ko))
+        self._core = _core.Swimmer(_real("nu", nu), _real("k", k), _real("ko", ko))
 
     nu = property(lambda self: self._core.nu, doc="Drag ratio eta/xi.")
     k = property(lambda self: self._core.k, doc="Joint stiffness.")
@@ -131,7 +154,7 @@ class Swimmer:
 
     def resistance_quadrature(self, q, n: int = 4) -> np.ndarray:
         """R(q) assembled independently from eq. (Rassembly) by n-point Gauss-Legendre quadrature."""
-        return self._core.resistance_quadrature(_vector("q", q, 5), int(n))
+        return self._core.resistance_quadrature(_vector("q", q, 5), _count("n", n, 1))
 
     def control_fields(self, q) -> np.ndarray:
         """The control fields at q, shape (5, 2), columns f1 and f2 (physical sign)."""
@@ -154,8 +177,9 @@ class Swimmer:
         if method not in ("jet", "fd"):
             raise ValueError(f'method must be "jet" or "fd", got {method!r}')
         if step is not None:
-            step = float(step)
-        return self._core.bracket_matrix(_vector("alpha", alpha, 2), int(degree), method, int(order), step)
+            step = _real("step", step)
+        return self._core.bracket_matrix(_vector("alpha", alpha, 2), _count("degree", degree, 0), method,
+                                         _count("order", order, 0), step)
 
     def det_l(self, alpha) -> float:
         """det L(alpha) = det(f1, f2, [f1,f2], [f1,[f1,f2]], [f2,[f1,f2]]); independent of theta."""
@@ -198,7 +222,7 @@ class Swimmer:
 
     def sigma_point_info(self, a, b, tol: float = 0.0) -> tuple[np.ndarray, float, float]:
         """Like :meth:`sigma_point`, returning (alpha, det L residual in double-double, |grad det L|)."""
-        tol = float(tol)
+        tol = _real("tol", tol)
         if not np.isfinite(tol) or tol < 0:
             raise ValueError(f"tol must be a non-negative finite number, got {tol}")
         return self._core.sigma_point(_vector("a", a, 2), _vector("b", b, 2), tol)
@@ -212,9 +236,7 @@ class Swimmer:
         degree-3 and degree-4 families are computed. Returns a list of :class:`SigmaCurve` with
         the certificate summary as attributes.
         """
-        if isinstance(grid, bool) or int(grid) != grid:
-            raise ValueError(f"grid must be an integer, got {grid!r}")
-        d = self._core.trace_sigma(int(grid))
+        d = self._core.trace_sigma(_count("grid", grid, 0))
         curves = SigmaCurves(SigmaCurve(**c) for c in d["curves"])
         curves.min_rel_sv4 = d["min_rel_sv4"]
         curves.argmin_sv4 = np.asarray(d["argmin_sv4"])
@@ -235,9 +257,7 @@ class Swimmer:
     def _method(method: str, steps: int, rtol: float, atol: float):
         if method not in ("dopri", "rk4"):
             raise ValueError(f'method must be "dopri" or "rk4", got {method!r}')
-        if isinstance(steps, bool) or int(steps) != steps or steps < 1:
-            raise ValueError(f"steps must be a positive integer, got {steps!r}")
-        return method, int(steps), float(rtol), float(atol)
+        return method, _count("steps", steps, 1), _real("rtol", rtol), _real("atol", atol)
 
     def simulate(self, gait: Gait, t_end: float, q0=None, method: str = "dopri", steps: int = 2000,
                  rtol: float = 1e-12, atol: float = 1e-14, t_eval=None, progress: Optional[bool] = None):
@@ -250,7 +270,7 @@ class Swimmer:
         a progress bar (``progress=False`` turns it off).
         """
         gait = self._gait(gait)
-        t_end = float(t_end)
+        t_end = _real("t_end", t_end)
         if not np.isfinite(t_end) or t_end <= 0:
             raise ValueError(f"t_end must be positive and finite, got {t_end}")
         q0 = np.zeros(5) if q0 is None else _vector("q0", q0, 5)
@@ -302,24 +322,20 @@ class Swimmer:
         """The steady orbit over one period at n + 1 equally spaced times, starting at placement 0:
         rows (t, x, y, theta, alpha_m1, alpha_p1)."""
         gait = self._gait(gait)
-        if isinstance(n, bool) or int(n) != n or n < 1:
-            raise ValueError(f"n must be a positive integer, got {n!r}")
-        return self._core.steady_orbit(gait._args(), self._method(method, steps, rtol, atol), int(n))
+        return self._core.steady_orbit(gait._args(), self._method(method, steps, rtol, atol), _count("n", n, 1))
 
     def transient(self, gait: Gait, cycles: int = 20, method: str = "dopri", steps: int = 2000,
                   rtol: float = 1e-12, atol: float = 1e-14) -> Transient:
         """The start-up transient from the straight shape at rest over ``cycles`` periods: the
         one-time rotation and displacement, and the cycles it takes to converge."""
         gait = self._gait(gait)
-        if isinstance(cycles, bool) or int(cycles) != cycles or cycles < 1:
-            raise ValueError(f"cycles must be a positive integer, got {cycles!r}")
-        d = self._core.transient(gait._args(), int(cycles), self._method(method, steps, rtol, atol))
+        d = self._core.transient(gait._args(), _count("cycles", cycles, 1), self._method(method, steps, rtol, atol))
         return Transient(d["placements"], d["shape_error"], np.asarray(d["one_time"]), d["cycles_to_converge"],
                          SteadyCycle._from(d["steady"]))
 
     def singular_values(self, alpha, degree: int = 3) -> np.ndarray:
         """Singular values, largest first, of the degree-3 (5 columns) or degree-4 (9 columns) family."""
-        return self._core.singular_values(_vector("alpha", alpha, 2), int(degree))
+        return self._core.singular_values(_vector("alpha", alpha, 2), _count("degree", degree, 0))
 
 
 def _phase_shift(gait: Gait, t0: float):

@@ -9,6 +9,8 @@ use num_rational::BigRational;
 use oddswim_core::Swimmer;
 use std::f64::consts::PI;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, OnceLock};
 
 #[derive(Parser)]
 #[command(
@@ -151,8 +153,24 @@ fn run(cli: Cli) -> Result<(), String> {
     }
 }
 
+/// The process-wide Ctrl-C flag, installed once: SIGINT sets it, and the long loops poll it.
+fn interrupt_flag() -> Arc<AtomicBool> {
+    static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
+    FLAG.get_or_init(|| {
+        let flag = Arc::new(AtomicBool::new(false));
+        let handler_flag = flag.clone();
+        // If a handler cannot be installed, Ctrl-C keeps its default action (the process ends).
+        let _ = ctrlc::set_handler(move || handler_flag.store(true, Ordering::Relaxed));
+        flag
+    })
+    .clone()
+}
+
+/// Exit status after Ctrl-C, as shells report a process ended by SIGINT.
+pub const EXIT_INTERRUPTED: i32 = 130;
+
 /// Run the command line `args` (the program name first); returns the exit status:
-/// 0 on success, 2 for bad arguments or failed work (with a message on stderr).
+/// 0 on success, 2 for bad arguments or failed work (with a message on stderr), 130 after Ctrl-C.
 pub fn run_from(args: Vec<String>) -> i32 {
     let cli = match Cli::try_parse_from(args) {
         Ok(cli) => cli,
@@ -162,8 +180,14 @@ pub fn run_from(args: Vec<String>) -> i32 {
             return e.exit_code();
         }
     };
-    match run(cli) {
+    let flag = interrupt_flag();
+    flag.store(false, Ordering::Relaxed);
+    match oddswim_core::cancel::with_flag(flag.clone(), || run(cli)) {
         Ok(()) => 0,
+        Err(_) if flag.load(Ordering::Relaxed) => {
+            eprintln!("interrupted");
+            EXIT_INTERRUPTED
+        }
         Err(msg) => {
             eprintln!("error: {msg}");
             2

@@ -54,9 +54,11 @@ pub fn grid_rows(
     tick: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<f64>, String> {
     let done = AtomicUsize::new(0);
+    let flag = oddswim_core::cancel::current();
     let rows: Result<Vec<Vec<f64>>, String> = axis
         .par_iter()
         .map(|&b| {
+            flag.check().map_err(|e| e.to_string())?;
             let row = s.det_l_grid(axis, &[b]).map_err(|e| e.to_string());
             tick(done.fetch_add(1, Ordering::Relaxed) + 1);
             row

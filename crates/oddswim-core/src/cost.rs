@@ -213,7 +213,8 @@ fn expand<const NV: usize, const ORD: usize, const LEN: usize, const FLAT: usize
         Ok(out)
     };
     let mut error = None;
-    let mut f = |t: f64, y: &[f64; FLAT]| match rhs(t, y) {
+    let cancel = crate::cancel::current();
+    let mut f = |t: f64, y: &[f64; FLAT]| match cancel.check().and_then(|()| rhs(t, y)) {
         Ok(v) => v,
         Err(e) => {
             error.get_or_insert(e);

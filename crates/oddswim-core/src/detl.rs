@@ -16,6 +16,10 @@ pub fn det_l_generic<S: Scalar>(p: &ParamsS<S>, alpha: &[S; 2]) -> Result<S> {
     let cols = family_from_jets(&g, 3)?;
     // det of the matrix with these columns = det of its transpose, whose rows they are.
     let rows: [[S; 5]; 5] = std::array::from_fn(|i| cols[i].clone());
+    if rows.iter().flatten().any(|v| !v.magnitude().is_finite()) {
+        // The elimination would take a non-finite pivot for "no pivot" and return 0.
+        return Err(Error::OutOfRange("the bracket columns overflow".into()));
+    }
     Ok(det(rows))
 }
 
@@ -34,7 +38,42 @@ pub fn det_l(p: &Params, alpha: [f64; 2]) -> Result<f64> {
     for (name, a) in [("alpha_m1", alpha[0]), ("alpha_p1", alpha[1])] {
         crate::error::check_finite(name, a)?;
     }
-    det_l_generic(&p.to_scalar::<f64>(), &alpha)
+    in_range(det_l_generic(&p.to_scalar::<f64>(), &alpha), p, alpha)
+}
+
+/// det L scales like (k^2 + ko^2)^5 and, for large nu, like nu^-7: parameters far from order one
+/// push it out of f64. A non-finite value, or a subnormal one (precision lost to underflow,
+/// including an exact 0 produced by it), is an error that says so rather than a wrong number.
+/// An exact zero is kept only where it is the true value: nu = 1 makes det L vanish identically.
+pub fn in_range(d: Result<f64>, p: &Params, alpha: [f64; 2]) -> Result<f64> {
+    let d = match d {
+        Ok(d) => d,
+        Err(Error::OutOfRange(_)) => f64::INFINITY,
+        Err(e) => return Err(e),
+    };
+    let underflow = d != 0.0 && d.abs() < f64::MIN_POSITIVE;
+    let lost = d == 0.0 && p.nu() != 1.0 && scale_underflows(p);
+    if d.is_finite() && !underflow && !lost {
+        return Ok(d);
+    }
+    Err(Error::OutOfRange(format!(
+        "det L at alpha = ({:?}, {:?}) is outside the range of f64 for nu = {:?}, k = {:?}, ko = {:?} (it scales \
+         like (k^2 + ko^2)^5 and, for large nu, like nu^-7); keep nu, k and ko within a few hundred \
+         orders of magnitude of 1 for the product, or use det_l_straight_exact for the exact value at q_e",
+        alpha[0],
+        alpha[1],
+        p.nu(),
+        p.k(),
+        p.ko()
+    )))
+}
+
+/// Whether det L's natural scale (k^2 + ko^2)^5 nu^-7 (nu >= 1) or nu^-12 (nu < 1) is below
+/// f64's normal range, so that a computed zero may be underflow rather than a zero of det L.
+fn scale_underflows(p: &Params) -> bool {
+    let log_k = 10.0 * p.k().hypot(p.ko()).log10();
+    let log_nu = if p.nu() >= 1.0 { -7.0 } else { -12.0 } * p.nu().log10();
+    log_k + log_nu < f64::MIN_POSITIVE.log10() + 20.0
 }
 
 /// det L in double-double, for shapes near Sigma where f64 cannot resolve the sign.
@@ -74,11 +113,13 @@ pub fn det_l_grid(p: &Params, alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<Vec<
     let ps = p.to_scalar::<f64>();
     let n = alpha_m1.len();
     let mut out = vec![0.0; n * alpha_p1.len()];
+    let flag = crate::cancel::current();
     out.par_chunks_mut(n)
         .zip(alpha_p1.par_iter())
         .try_for_each(|(row, &b)| -> Result<()> {
+            flag.check()?;
             for (v, &a) in row.iter_mut().zip(alpha_m1) {
-                *v = det_l_generic(&ps, &[a, b])?;
+                *v = in_range(det_l_generic(&ps, &[a, b]), p, [a, b])?;
             }
             Ok(())
         })?;

@@ -24,6 +24,10 @@ pub enum Error {
     Singular(&'static str),
     #[error("{0}")]
     Numerical(String),
+    #[error("interrupted")]
+    Interrupted,
+    #[error("{0}")]
+    OutOfRange(String),
 }
 
 pub type Result<T> = std::result::Result<T, Error>;

@@ -7,6 +7,7 @@
 #![allow(clippy::needless_range_loop)] // index loops mirror the formulas
 
 pub mod brackets;
+pub mod cancel;
 pub mod cost;
 pub mod dd;
 pub mod detl;

@@ -35,6 +35,32 @@ fn check_alpha(alpha: &[f64; 2]) -> Result<()> {
     Ok(())
 }
 
+/// Bracket columns out of f64's range: a non-finite entry, or a column that underflowed (its
+/// largest entry below 2^52 times the smallest normal number, where precision is lost). The
+/// families scale like powers of (k^2 + ko^2) and 1/nu, so extreme parameters reach either end.
+pub fn check_columns(cols: &[[f64; 5]], params: &Params) -> Result<()> {
+    let tiny = f64::MIN_POSITIVE / f64::EPSILON;
+    for (i, c) in cols.iter().enumerate() {
+        let m = c.iter().fold(
+            0.0f64,
+            |m, v| if v.is_nan() { f64::NAN } else { m.max(v.abs()) },
+        );
+        if !m.is_finite() || m < tiny {
+            return Err(Error::OutOfRange(format!(
+                "the bracket column {} ({}) is outside the range of f64 for nu = {:?}, k = {:?}, ko = {:?}: \
+                 its largest entry is {m:e}; bracket columns scale like powers of (k^2 + ko^2) and 1/nu, \
+                 so keep these parameters within a few decades of 1",
+                i + 1,
+                crate::brackets::COLUMN_NAMES.get(i).copied().unwrap_or("?"),
+                params.nu(),
+                params.k(),
+                params.ko()
+            )));
+        }
+    }
+    Ok(())
+}
+
 impl Swimmer {
     pub fn new(nu: f64, k: f64, ko: f64) -> Result<Swimmer> {
         Ok(Swimmer {
@@ -52,6 +78,7 @@ impl Swimmer {
     pub fn control_fields(&self, q: [f64; 5]) -> Result<[Vector5<f64>; 2]> {
         check_q(&q)?;
         let g = local_fields(&self.params.to_scalar::<f64>(), &[q[3], q[4]])?;
+        check_columns(&g, &self.params)?;
         let t = rotation_t(q[2]);
         Ok(g.map(|gi| t * Vector5::from(gi)))
     }
@@ -70,7 +97,7 @@ impl Swimmer {
         method: Method,
     ) -> Result<Vec<[f64; 5]>> {
         check_alpha(&alpha)?;
-        match method {
+        let cols = match method {
             Method::Jet => brackets::family(&self.params.to_scalar::<f64>(), &alpha, degree),
             Method::FiniteDifference { order, step } => crate::fd::family_fd(
                 &self.params,
@@ -79,7 +106,9 @@ impl Swimmer {
                 order,
                 step,
             ),
-        }
+        }?;
+        check_columns(&cols, &self.params)?;
+        Ok(cols)
     }
 
     pub fn det_l(&self, alpha: [f64; 2]) -> Result<f64> {

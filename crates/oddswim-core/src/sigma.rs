@@ -270,10 +270,12 @@ pub fn trace(
     let h = 2.0 * PI / n as f64;
     // Coarse signs, redone in double-double inside the guard band.
     let raw = crate::detl::det_l_grid(p, &axis, &axis)?;
+    let flag = crate::cancel::current();
     let values: Vec<f64> = raw
         .par_iter()
         .enumerate()
         .map(|(idx, &v)| {
+            flag.check()?;
             if v.abs() < ev.guard {
                 ev.value_dd([axis[idx % n], axis[idx / n]])
             } else {
@@ -392,7 +394,10 @@ pub fn trace(
     for cyc in &cycles {
         let pts: Vec<_> = cyc
             .par_iter()
-            .map(|&id| refine(id))
+            .map(|&id| {
+                flag.check()?;
+                refine(id)
+            })
             .collect::<Result<_>>()?;
         let mut c = SigmaCurve {
             closed: true, // every walk of the degree-2 crossing graph closes

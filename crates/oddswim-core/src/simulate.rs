@@ -33,6 +33,7 @@ fn qdot(p: &ParamsS<f64>, gait: &Gait, t: f64, q: &[f64; 5]) -> Result<[f64; 5]>
 struct Rhs<'a, const N: usize> {
     f: Box<dyn FnMut(f64, &[f64; N]) -> Result<[f64; N]> + 'a>,
     error: Option<Error>,
+    cancel: crate::cancel::Flag,
 }
 
 impl<'a, const N: usize> Rhs<'a, N> {
@@ -40,10 +41,15 @@ impl<'a, const N: usize> Rhs<'a, N> {
         Rhs {
             f: Box::new(f),
             error: None,
+            cancel: crate::cancel::current(),
         }
     }
     fn call(&mut self, t: f64, y: &[f64; N]) -> [f64; N] {
         if self.error.is_some() {
+            return [f64::NAN; N];
+        }
+        if let Err(e) = self.cancel.check() {
+            self.error = Some(e);
             return [f64::NAN; N];
         }
         match (self.f)(t, y) {
@@ -194,7 +200,7 @@ pub fn simulate(
                 m => m,
             };
             let r = integrate(&mut rhs, segment, t0, y, t, &mut |_, _, _| {});
-            y = r?;
+            y = r.map_err(|e| rhs.error.take().unwrap_or(e))?;
             t0 = t;
         }
         out.t.push(t);
@@ -472,7 +478,7 @@ pub fn transient(p: &Params, gait: &Gait, cycles: usize, method: Integrator) -> 
             (n + 1) as f64 * period,
             &mut |_, _, _| {},
         );
-        q = r?;
+        q = r.map_err(|e| rhs.error.take().unwrap_or(e))?;
         placements.push([q[0], q[1], q[2]]);
         shape_error.push((q[3] - steady.alpha0[0]).hypot(q[4] - steady.alpha0[1]));
     }

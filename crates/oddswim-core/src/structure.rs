@@ -32,6 +32,7 @@ pub fn growth_vector(p: &Params, alpha: [f64; 2], rel_tol: f64) -> Result<Growth
         });
     }
     let cols = family(&p.to_scalar::<f64>(), &alpha, 4)?;
+    crate::model::check_columns(&cols, p)?;
     let mut sv: [Vec<f64>; 4] = Default::default();
     let mut ranks = [0; 4];
     for (i, n) in [2, 3, 5, 9].into_iter().enumerate() {

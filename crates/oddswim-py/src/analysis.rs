@@ -170,12 +170,15 @@ fn period_forms<'py>(
     method: MethodSpec,
 ) -> CoreResult<Bound<'py, PyDict>> {
     let (m, params) = (method.build()?, sw.inner.params);
-    let f = py.detach(move || cost::period_forms(&params, omega, harmonics, order, steady, m))?;
+    let f = crate::interruptible(py, move || {
+        cost::period_forms(&params, omega, harmonics, order, steady, m)
+    })?;
     let n = f.n;
     let d = PyDict::new(py);
     let comps = PyDict::new(py);
-    let shape_err =
-        |e: numpy::ndarray::ShapeError| CoreError(oddswim_core::Error::Numerical(e.to_string()));
+    let shape_err = |e: numpy::ndarray::ShapeError| {
+        CoreError::Core(oddswim_core::Error::Numerical(e.to_string()))
+    };
     for (name, form) in cost::COMPONENTS.iter().zip(&f.components) {
         let q = Array2::from_shape_vec((n, n), form.quadratic.clone()).map_err(shape_err)?;
         let cubic = if form.cubic.is_empty() {

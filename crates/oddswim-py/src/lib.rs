@@ -12,18 +12,84 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-/// Core errors become ValueError, with the core's message (which names the value).
-pub(crate) struct CoreError(pub(crate) oddswim_core::Error);
+/// Core errors become ValueError, with the core's message (which names the value); an
+/// interrupted computation re-raises the KeyboardInterrupt that stopped it.
+pub(crate) enum CoreError {
+    Core(oddswim_core::Error),
+    Python(PyErr),
+}
 
 impl From<CoreError> for PyErr {
     fn from(e: CoreError) -> PyErr {
-        PyValueError::new_err(e.0.to_string())
+        match e {
+            CoreError::Core(e) => PyValueError::new_err(e.to_string()),
+            CoreError::Python(e) => e,
+        }
     }
 }
 
 impl From<oddswim_core::Error> for CoreError {
     fn from(e: oddswim_core::Error) -> Self {
-        CoreError(e)
+        CoreError::Core(e)
+    }
+}
+
+/// Run long work with the GIL released, on a worker thread, while this thread watches for
+/// signals: on Ctrl-C the worker's cancellation flag is set, it stops at its next check (the
+/// loops poll between chunks), and the KeyboardInterrupt is raised. Nothing partial is returned.
+pub(crate) fn interruptible<T: Send>(
+    py: Python<'_>,
+    work: impl FnOnce() -> oddswim_core::Result<T> + Send,
+) -> CoreResult<T> {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::{mpsc, Arc};
+    let flag = Arc::new(AtomicBool::new(false));
+    let worker_flag = flag.clone();
+    let (done_tx, done_rx) = mpsc::channel::<()>();
+    let (result, signal) = py.detach(move || {
+        std::thread::scope(|scope| {
+            let handle = std::thread::Builder::new()
+                .stack_size(64 << 20) // order-3 jets keep large states on the stack
+                .spawn_scoped(scope, move || {
+                    let r = oddswim_core::cancel::with_flag(worker_flag, work);
+                    let _ = done_tx.send(());
+                    r
+                });
+            let handle = match handle {
+                Ok(h) => h,
+                Err(e) => {
+                    return (
+                        Err(oddswim_core::Error::Numerical(format!(
+                            "cannot start a worker thread: {e}"
+                        ))),
+                        None,
+                    )
+                }
+            };
+            let mut signal = None;
+            loop {
+                match done_rx.recv_timeout(std::time::Duration::from_millis(20)) {
+                    Err(mpsc::RecvTimeoutError::Timeout) if signal.is_none() => {
+                        if let Err(e) = Python::attach(|py| py.check_signals()) {
+                            flag.store(true, Ordering::Relaxed);
+                            signal = Some(e);
+                        }
+                    }
+                    Err(mpsc::RecvTimeoutError::Timeout) => {}
+                    _ => break,
+                }
+            }
+            let result = handle.join().unwrap_or_else(|_| {
+                Err(oddswim_core::Error::Numerical(
+                    "the worker thread panicked".into(),
+                ))
+            });
+            (result, signal)
+        })
+    });
+    match (result, signal) {
+        (_, Some(e)) => Err(CoreError::Python(e)),
+        (r, None) => Ok(r?),
     }
 }
 
@@ -188,7 +254,7 @@ impl PySwimmer {
         let am = alpha_m1.as_array().to_vec();
         let ap = alpha_p1.as_array().to_vec();
         let swimmer = self.inner;
-        let values = py.detach(move || swimmer.det_l_grid(&am, &ap))?;
+        let values = interruptible(py, move || swimmer.det_l_grid(&am, &ap))?;
         let shape = (alpha_p1.as_array().len(), alpha_m1.as_array().len());
         let arr = Array2::from_shape_vec(shape, values)
             .map_err(|e| oddswim_core::Error::Numerical(e.to_string()))?;
@@ -217,7 +283,9 @@ impl PySwimmer {
     #[pyo3(signature = (grid=256))]
     fn trace_sigma<'py>(&self, py: Python<'py>, grid: usize) -> CoreResult<Bound<'py, PyDict>> {
         let params = self.inner.params;
-        let t = py.detach(move || oddswim_core::sigma::trace(&params, grid, &|_, _| {}))?;
+        let t = interruptible(py, move || {
+            oddswim_core::sigma::trace(&params, grid, &|_, _| {})
+        })?;
         let out = PyDict::new(py);
         let curves = PyList::empty(py);
         let rows = |v: &[[f64; 5]]| Array2::from_shape_fn((v.len(), 5), |(i, j)| v[i][j]);
@@ -263,7 +331,7 @@ impl PySwimmer {
         let (gait, m, q0) = (gait.build()?, method.build()?, fixed::<5>("q0", &q0)?);
         let times = t_eval.map(|t| t.as_array().to_vec());
         let params = self.inner.params;
-        let traj = py.detach(move || {
+        let traj = interruptible(py, move || {
             oddswim_core::simulate::simulate(&params, &gait, q0, t_end, m, times.as_deref())
         })?;
         let q = Array2::from_shape_fn((traj.q.len(), 5), |(i, j)| traj.q[i][j]);
@@ -277,7 +345,9 @@ impl PySwimmer {
         method: MethodSpec,
     ) -> CoreResult<Bound<'py, PyDict>> {
         let (gait, m, params) = (gait.build()?, method.build()?, self.inner.params);
-        let c = py.detach(move || oddswim_core::simulate::steady_cycle(&params, &gait, m))?;
+        let c = interruptible(py, move || {
+            oddswim_core::simulate::steady_cycle(&params, &gait, m)
+        })?;
         cycle_dict(py, &c).map_err(py_failure)
     }
 
@@ -298,7 +368,9 @@ impl PySwimmer {
             }
             .into());
         }
-        let rows = py.detach(move || oddswim_core::simulate::steady_orbit(&params, &gait, m, n))?;
+        let rows = interruptible(py, move || {
+            oddswim_core::simulate::steady_orbit(&params, &gait, m, n)
+        })?;
         Ok(Array2::from_shape_fn((rows.len(), 6), |(i, j)| rows[i][j]).into_pyarray(py))
     }
 
@@ -310,7 +382,9 @@ impl PySwimmer {
         method: MethodSpec,
     ) -> CoreResult<Bound<'py, PyDict>> {
         let (gait, m, params) = (gait.build()?, method.build()?, self.inner.params);
-        let t = py.detach(move || oddswim_core::simulate::transient(&params, &gait, cycles, m))?;
+        let t = interruptible(py, move || {
+            oddswim_core::simulate::transient(&params, &gait, cycles, m)
+        })?;
         let d = PyDict::new(py);
         let pl = Array2::from_shape_fn((t.placements.len(), 3), |(i, j)| t.placements[i][j]);
         d.set_item("placements", pl.into_pyarray(py))
@@ -341,7 +415,7 @@ impl PySwimmer {
 }
 
 fn unknown_method(allowed: &'static str, got: &str) -> CoreError {
-    CoreError(oddswim_core::Error::InvalidParameter {
+    CoreError::Core(oddswim_core::Error::InvalidParameter {
         name: "method",
         requirement: allowed,
         value: format!("{got:?}"),
@@ -350,7 +424,7 @@ fn unknown_method(allowed: &'static str, got: &str) -> CoreError {
 
 /// A failure inside PyO3 itself (building a dict), reported as a ValueError like the rest.
 pub(crate) fn py_failure(e: PyErr) -> CoreError {
-    CoreError(oddswim_core::Error::Numerical(e.to_string()))
+    CoreError::Core(oddswim_core::Error::Numerical(e.to_string()))
 }
 
 /// A gait as the Python layer passes it: (omega, mean (2,), harmonics (H, 2, 2) flattened).

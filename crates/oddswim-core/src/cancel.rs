@@ -1,0 +1,53 @@
+//! Cooperative cancellation of long work (Ctrl-C).
+//!
+//! The caller installs a flag for the current thread with [`with_flag`]; long loops poll
+//! [`check`] between chunks and stop with [`Error::Interrupted`]. Parallel loops read the flag
+//! once with [`current`] and poll it from their workers. Nothing is ever set here: the binding
+//! and the CLI set the flag from their signal handling. Without a flag, `check` never fails.
+
+use crate::error::{Error, Result};
+use std::cell::RefCell;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+thread_local! {
+    static FLAG: RefCell<Option<Arc<AtomicBool>>> = const { RefCell::new(None) };
+}
+
+/// Run `f` with `flag` as this thread's cancellation flag (the previous one is restored).
+pub fn with_flag<T>(flag: Arc<AtomicBool>, f: impl FnOnce() -> T) -> T {
+    let previous = FLAG.with(|c| c.replace(Some(flag)));
+    let out = f();
+    FLAG.with(|c| *c.borrow_mut() = previous);
+    out
+}
+
+/// This thread's flag, for workers of a parallel loop to poll.
+pub fn current() -> Flag {
+    Flag(FLAG.with(|c| c.borrow().clone()))
+}
+
+/// Err(Interrupted) once this thread's flag is set.
+#[inline]
+pub fn check() -> Result<()> {
+    current().check()
+}
+
+/// A cancellation flag that may be absent (then it is never set).
+#[derive(Clone, Debug, Default)]
+pub struct Flag(Option<Arc<AtomicBool>>);
+
+impl Flag {
+    #[inline]
+    pub fn is_set(&self) -> bool {
+        self.0.as_ref().is_some_and(|f| f.load(Ordering::Relaxed))
+    }
+    #[inline]
+    pub fn check(&self) -> Result<()> {
+        if self.is_set() {
+            Err(Error::Interrupted)
+        } else {
+            Ok(())
+        }
+    }
+}
