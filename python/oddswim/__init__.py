@@ -36,8 +36,23 @@ BRACKET_COLUMNS: tuple[str, ...] = tuple(_core.bracket_column_names())
 _GRID_BLOCK = 1_000_000
 
 
+class ArgumentTypeError(TypeError, ValueError):
+    """An argument of the wrong type. It is both a TypeError and a ValueError, so code that
+    catches either (the package has always raised ValueError for bad input) keeps working."""
+
+
+def _floats(name: str, value) -> np.ndarray:
+    """value as a float64 array; anything that is not an array of real numbers names ``name``."""
+    if isinstance(value, (str, bytes)) or np.iscomplexobj(value):
+        raise ArgumentTypeError(f"{name} must be an array of real numbers, got {value!r}")
+    try:
+        return np.asarray(value, dtype=np.float64)
+    except (ValueError, TypeError, OverflowError):
+        raise ArgumentTypeError(f"{name} must be an array of real numbers, got {value!r}") from None
+
+
 def _vector(name: str, value, n: int) -> np.ndarray:
-    arr = np.asarray(value, dtype=np.float64)
+    arr = _floats(name, value)
     if arr.shape != (n,):
         raise ValueError(f"{name} must have shape ({n},), got shape {arr.shape}")
     if not np.all(np.isfinite(arr)):
@@ -46,7 +61,7 @@ def _vector(name: str, value, n: int) -> np.ndarray:
 
 
 def _axis(name: str, value) -> np.ndarray:
-    arr = np.asarray(value, dtype=np.float64)
+    arr = _floats(name, value)
     if arr.ndim != 1:
         raise ValueError(f"{name} must be a 1-D array, got shape {arr.shape}")
     if arr.size == 0:
@@ -57,11 +72,6 @@ def _axis(name: str, value) -> np.ndarray:
     return np.ascontiguousarray(arr)
 
 
-class ArgumentTypeError(TypeError, ValueError):
-    """An argument of the wrong type. It is both a TypeError and a ValueError, so code that
-    catches either (the package has always raised ValueError for bad input) keeps working."""
-
-
 def _count(name: str, value, lowest: int) -> int:
     """An integer argument >= lowest: ValueError naming it otherwise (never an OverflowError)."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer, float, np.floating)):
@@ -70,6 +80,8 @@ def _count(name: str, value, lowest: int) -> int:
         raise ValueError(f"{name} must be an integer, got {value!r}")
     if int(value) < lowest:
         raise ValueError(f"{name} must be at least {lowest}, got {value!r}")
+    if int(value) > 2**62:
+        raise ValueError(f"{name} must be at most 2**62, got {value!r}")
     return int(value)
 
 

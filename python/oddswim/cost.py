@@ -30,7 +30,7 @@ from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import Swimmer, _core, _vector
+from . import Swimmer, _core, _count, _floats, _real, _vector
 from ._rational import RationalLike, as_fraction, fraction_pair, from_pair
 
 __all__ = ["phi", "phi_exact", "phi0_paper", "Curvature", "reconstruction_curvature", "curvature_exact",
@@ -60,14 +60,14 @@ def _swimmer(swimmer) -> Swimmer:
 
 
 def _positive(name: str, value) -> float:
-    v = float(value)
+    v = _real(name, value)
     if not np.isfinite(v) or v <= 0:
         raise ValueError(f"{name} must be positive and finite, got {value!r}")
     return v
 
 
 def _chis(chis) -> np.ndarray:
-    c = np.atleast_1d(np.asarray(chis, dtype=np.float64))
+    c = np.atleast_1d(_floats("chis", chis))
     if c.ndim != 1 or c.size == 0 or not np.all(np.isfinite(c)):
         raise ValueError(f"chis must be a non-empty 1-D array of finite numbers, got {chis!r}")
     return c
@@ -127,8 +127,14 @@ def curvature_exact(nu: RationalLike, k: RationalLike, ko: RationalLike) -> Curv
 def closed_form(chi, a: float, omega: float):
     """Eq. (closedform): J*(chi)/J*(0) = (a^2 + (omega - a|chi|)^2) / ((1 + chi^2)(a^2 + omega^2))."""
     a, omega = _positive("a", a), _positive("omega", omega)
-    c = np.abs(np.asarray(chi, dtype=np.float64))
-    return (a**2 + (omega - a * c) ** 2) / ((1 + c**2) * (a**2 + omega**2))
+    c = np.abs(_floats("chi", chi))
+    if not np.all(np.isfinite(c)):
+        raise ValueError(f"chi must be finite, got {chi!r}")
+    # Scaled so that no square overflows: a, omega by their larger, and everything by max(1, |chi|).
+    s = max(a, omega)
+    a, omega = a / s, omega / s
+    m = np.maximum(1.0, c)
+    return ((a / m) ** 2 + (omega / m - a * (c / m)) ** 2) / (((1 / m) ** 2 + (c / m) ** 2) * (a**2 + omega**2))
 
 
 def closed_form_slope(a: float, omega: float) -> float:
@@ -257,16 +263,14 @@ def small_amplitude(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: 
     """
     s = _swimmer(swimmer)
     omega = _positive("omega", omega)
-    for name, v in (("harmonics", harmonics), ("order", order)):
-        if isinstance(v, bool) or int(v) != v:
-            raise ValueError(f"{name} must be an integer, got {v!r}")
-    d = _core.period_forms(s._core, omega, int(harmonics), int(order), bool(steady), _method(method, steps, rtol, atol))
+    harmonics, order = _count("harmonics", harmonics, 1), _count("order", order, 1)
+    d = _core.period_forms(s._core, omega, harmonics, order, bool(steady), _method(method, steps, rtol, atol))
     comps = d["components"]
     B = np.vstack([comps["alpha_m1"][0], comps["alpha_p1"][0]])
     lin = {m: comps[m][0] for m in COMPONENTS + ("alpha_m1", "alpha_p1")}
     Q = {m: comps[m][1] for m in COMPONENTS + ("alpha_m1", "alpha_p1")}
     cubic = {m: comps[m][2] for m in COMPONENTS + ("alpha_m1", "alpha_p1")} if d["order"] >= 3 else None
-    return SmallAmplitude(s.nu, s.k, s.ko, omega, int(harmonics), bool(steady), d["period"], B, lin, Q, cubic)
+    return SmallAmplitude(s.nu, s.k, s.ko, omega, harmonics, bool(steady), d["period"], B, lin, Q, cubic)
 
 
 def table2(nu: float, k: float, omega: float, chis, component: str = "x", harmonics: int = 2,
@@ -329,15 +333,12 @@ def _max_on_sphere(t: np.ndarray, starts: int, seed: int):
         return -val / r**3, -grad
 
     rng = np.random.default_rng(seed)
-    best, values = None, []
-    for _ in range(starts):
-        res = minimize(f, rng.standard_normal(n), jac=True, method="BFGS", options={"gtol": 1e-12})
-        z = res.x / np.linalg.norm(res.x)
-        values.append(-res.fun)
-        if best is None or -res.fun > best[0]:
-            best = (-res.fun, z)
-    agreeing = int(np.sum(np.abs(np.array(values) - best[0]) <= 1e-8 * abs(best[0])))
-    return best[0], best[1], agreeing
+    runs = [minimize(f, rng.standard_normal(n), jac=True, method="BFGS", options={"gtol": 1e-12})
+            for _ in range(max(1, starts))]
+    values = np.array([-r.fun for r in runs])
+    best = int(np.argmax(values))
+    agreeing = int(np.sum(np.abs(values - values[best]) <= 1e-8 * abs(values[best])))
+    return float(values[best]), runs[best].x / np.linalg.norm(runs[best].x), agreeing
 
 
 def turn(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: bool = False, starts: int = 24,
@@ -351,6 +352,7 @@ def turn(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: bool = Fals
     ker B, with lambda solving B^T lambda = linear['theta'].
     """
     sa = small_amplitude(swimmer, omega, harmonics, steady, order=3, **method)
+    assert sa.cubic is not None  # order 3 always carries the cubic forms
     t = sa.cubic["theta"]
     if not steady:
         lam = np.linalg.lstsq(sa.B.T, sa.linear["theta"], rcond=None)[0]

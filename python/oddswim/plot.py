@@ -84,7 +84,7 @@ def simulation_figure(nu: float = 2.0, eps: float = 0.3, omega: float = 4.0, chi
     from . import Gait, Swimmer
 
     gait = Gait.reciprocal(eps, omega, (1.0, -1.0))
-    growth = np.linspace(0.0, 1.0, 11) if growth is None else np.asarray(growth, float)
+    chi_axis = np.linspace(0.0, 1.0, 11) if growth is None else np.asarray(growth, float)
     fig = _figure(figsize=(13.5, 4.2), layout="constrained")
     ax_shape, ax_lab, ax_growth = fig.subplots(1, 3)
     for chi in chis:
@@ -101,7 +101,7 @@ def simulation_figure(nu: float = 2.0, eps: float = 0.3, omega: float = 4.0, chi
     ax_lab.set_aspect("equal", adjustable="datalim")
     ax_lab.legend()
     disp, area, rot = [], [], []
-    for chi in growth:
+    for chi in chi_axis:
         tr = Swimmer(nu, 1.0, chi).transient(gait, cycles=12)
         disp.append(tr.steady.displacement)
         area.append(abs(tr.steady.area))
@@ -151,11 +151,11 @@ def cost_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Optio
     """
     from . import Swimmer, cost, paper
 
-    chis = np.linspace(-1, 1, 21) if chis is None else np.asarray(chis, dtype=float)
+    axis = np.linspace(-1, 1, 21) if chis is None else np.asarray(chis, dtype=float)
     fig = _figure(figsize=(7.2, 4.8))
     ax = fig.add_subplot()
-    ax.plot(chis, cost.table2(nu, k, omega, chis), color="C0", lw=2, label="full model, fixed +x (from rest, ker B)")
-    ax.plot(chis, cost.table2(nu, k, omega, chis, magnitude=True), color="C0", lw=1.2, ls="--",
+    ax.plot(axis, cost.table2(nu, k, omega, axis), color="C0", lw=2, label="full model, fixed +x (from rest, ker B)")
+    ax.plot(axis, cost.table2(nu, k, omega, axis, magnitude=True), color="C0", lw=1.2, ls="--",
             label="full model, fixed |x| (either direction)")
     tc = np.asarray(turn_chis, dtype=float)
     for steady, colour, name in ((True, "C3", "steady orbit"), (False, "C1", "from rest, closed")):
@@ -164,8 +164,8 @@ def cost_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Optio
         x = np.concatenate([-tc[::-1], tc]) if np.any(tc == 0) else tc
         y = np.concatenate([r[::-1], r]) if np.any(tc == 0) else r
         ax.plot(x, y, "o-", color=colour, ms=4, lw=1.2, label=f"full model, fixed turn (cubic), {name}")
-    ax.plot(chis, cost.closed_form(chis, 9.6, omega), color="0.4", lw=1.2, ls=":", label="eq. (closedform), a = 9.6")
-    ax.plot(chis, cost.closed_form_full(Swimmer(nu, k, 0.0), omega, chis), color="C2", lw=1.2,
+    ax.plot(axis, cost.closed_form(axis, 9.6, omega), color="0.4", lw=1.2, ls=":", label="eq. (closedform), a = 9.6")
+    ax.plot(axis, cost.closed_form_full(Swimmer(nu, k, 0.0), omega, axis), color="C2", lw=1.2,
             label="spectral radius with the full C0")
     ax.plot(paper.TABLE2_CHI, paper.TABLE2_FULL, "ks", ms=6, mfc="none", label="paper, Table 2")
     ax.plot(paper.TABLE2_CHI, paper.TABLE2_CLOSED_FORM, "k^", ms=6, mfc="none", label="paper, caption of Table 2")

@@ -48,7 +48,7 @@ def det_l_straight() -> Claim:
 
 @claim
 def det_l_formula() -> Claim:
-    cases = [(1, 1, 0), (2, 1, 0), (Fraction(3, 2), Fraction(2, 3), Fraction(1, 5)), (5, 1, -1),
+    cases: List[tuple] = [(1, 1, 0), (2, 1, 0), (Fraction(3, 2), Fraction(2, 3), Fraction(1, 5)), (5, 1, -1),
              (Fraction(7, 4), 3, Fraction(11, 10)), (Fraction(1, 3), Fraction(1, 2), 2), (3, 1, Fraction(1, 2))]
     bad = [c for c in cases if det_l_straight_exact(*c) != paper.det_l(*c)]
     return Claim("Prop. 4.1, eq. (detL)", "the closed form of det L at q_e holds for all (nu, k, k_o)",
@@ -173,7 +173,7 @@ def _components(mask, periodic: bool, min_fraction: float = 0.0) -> int:
     """Connected components (4-neighbour) of a boolean grid, optionally periodic."""
     n0, n1 = mask.shape
     label = -np.ones(mask.shape, dtype=np.int64)
-    sizes = []
+    sizes: List[int] = []
     for start in zip(*np.nonzero(mask)):
         if label[start] >= 0:
             continue
@@ -373,8 +373,12 @@ def _appendix_claim(i: int, j: int) -> Claim:
                  "differs")
 
 
+def _appendix(i: int, j: int) -> Callable[[], Claim]:
+    return lambda: _appendix_claim(i, j)
+
+
 for _i, _j in [(1, 3), (1, 4), (1, 5), (2, 3), (2, 4), (2, 5)]:
-    CLAIMS.append(lambda i=_i, j=_j: _appendix_claim(i, j))
+    CLAIMS.append(_appendix(_i, _j))
 
 
 @claim

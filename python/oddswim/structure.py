@@ -23,7 +23,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import Swimmer, _core, _vector
+from . import Swimmer, _core, _floats, _vector
 from ._rational import RationalLike, as_fraction, fraction_pair
 
 __all__ = ["Growth", "growth_vector", "AbnormalBasis", "abnormal_basis", "annihilator", "drift_brackets",
@@ -82,7 +82,7 @@ def growth_vector(swimmer: Swimmer, alpha, rel_tol: float = 1e-9) -> Growth:
     if not 0 < rel_tol < 1:
         raise ValueError(f"rel_tol must be in (0, 1), got {rel_tol}")
     ranks, sv = _core.growth_vector(_swimmer(swimmer)._core, _vector("alpha", alpha, 2), rel_tol)
-    return Growth(tuple(ranks), tuple(np.asarray(s) for s in sv), rel_tol)
+    return Growth((ranks[0], ranks[1], ranks[2], ranks[3]), tuple(np.asarray(s) for s in sv), rel_tol)
 
 
 # ----------------------------------------------------------------------------- abnormal covectors
@@ -246,10 +246,11 @@ def nilpotent(nu: RationalLike = 2, k: RationalLike = 1, ko: RationalLike = 0) -
     """The nilpotent approximation at the straight shape, for rational parameters (exact)."""
     nu_f, k_f, ko_f = as_fraction("nu", nu), as_fraction("k", k), as_fraction("ko", ko)
     words = _FREE_WORDS[2:] + _LENGTH4
-    d = _core.nilpotent_exact(*fraction_pair(nu_f, k_f, ko_f), [list(w) for w in words])
+    nu_s, k_s, ko_s = fraction_pair(nu_f, k_f, ko_f)
+    d = _core.nilpotent_exact(nu_s, k_s, ko_s, [list(w) for w in words])
     hat = {i + 1: _poly_field(t) for i, t in enumerate(d["hat"])}
     adapted = {i + 1: _poly_field(t) for i, t in enumerate(d["adapted"])}
-    brackets = {(1,): hat[1], (2,): hat[2]}
+    brackets: Dict[Tuple[int, ...], Dict[int, Polynomial]] = {(1,): hat[1], (2,): hat[2]}
     brackets.update({w: _poly_field(t) for w, t in zip(words, d["brackets"])})
     L = tuple(tuple(Fraction(int(n), int(dd)) for n, dd in row) for row in d["L"])
     num, den = d["det_at_origin"]
@@ -287,7 +288,7 @@ def weak_drift(alpha, W=None):
     ``alpha`` is one shape (2,) or an array of shapes (..., 2); ``W`` a symmetric positive-definite
     2 x 2 weight (default: the identity). Returns a bool or a boolean array of shape ``alpha.shape[:-1]``.
     """
-    a = np.asarray(alpha, dtype=np.float64)
+    a = _floats("alpha", alpha)
     if a.ndim == 0 or a.shape[-1] != 2:
         raise ValueError(f"alpha must have shape (2,) or (..., 2), got shape {a.shape}")
     if not np.all(np.isfinite(a)):
@@ -298,7 +299,7 @@ def weak_drift(alpha, W=None):
 
 
 def _weight_matrix(W) -> np.ndarray:
-    w = np.eye(2) if W is None else np.asarray(W, dtype=np.float64)
+    w = np.eye(2) if W is None else _floats("W", W)
     if w.shape != (2, 2) or not np.all(np.isfinite(w)):
         raise ValueError(f"W must be a finite 2 x 2 matrix, got {W!r}")
     if not np.allclose(w, w.T, rtol=0, atol=1e-12 * max(1.0, np.abs(w).max())):

@@ -40,6 +40,25 @@ pub fn phi<S: Scalar>(p: &ParamsS<S>, alpha: &[S; 2]) -> Result<S> {
     Ok(w[1].deriv(0).c[0].clone() - w[0].deriv(1).c[0].clone())
 }
 
+/// Phi in f64 at a validated shape, with an error instead of a non-finite value.
+pub fn phi_f64(p: &Params, alpha: [f64; 2]) -> Result<f64> {
+    crate::error::check_finite("alpha_m1", alpha[0])?;
+    crate::error::check_finite("alpha_p1", alpha[1])?;
+    let v = phi(&p.to_scalar::<f64>(), &alpha)?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::OutOfRange(format!(
+            "Phi at alpha = ({:?}, {:?}) is outside the range of f64 for nu = {:?}, k = {:?}, ko = {:?}",
+            alpha[0],
+            alpha[1],
+            p.nu(),
+            p.k(),
+            p.ko()
+        )))
+    }
+}
+
 /// The reconstruction connection's curvature at a shape, body frame, components (x, y, theta).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Curvature<S> {

@@ -48,7 +48,14 @@ pub fn field_jets_of<S: Scalar, const NV: usize, const ORD: usize, const LEN: us
     // Entries of A that do not depend on the shape (rows 4-5 mostly) have no A_hi part.
     let zero_entry: [[bool; 5]; 5] =
         std::array::from_fn(|i| std::array::from_fn(|j| a_hi[i][j].c.iter().all(|v| v.is_zero())));
-    let lu = SmallLu::new(a0)?;
+    let lu = SmallLu::new(a0).map_err(|_| {
+        crate::error::Error::Numerical(format!(
+            "the resistance matrix at the shape alpha = ({:?}, {:?}) is singular to working precision \
+             (a non-finite shape, or nu far outside the model's range)",
+            a.c[0].to_f64(),
+            b.c[0].to_f64()
+        ))
+    })?;
     let kmat = p.stiffness();
     let degree = Jet::<S, NV, ORD, LEN>::DEGREE;
     let mut out: [[Jet<S, NV, ORD, LEN>; 5]; 2] =

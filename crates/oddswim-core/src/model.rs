@@ -86,7 +86,16 @@ impl Swimmer {
     /// The drift f0 = -(alpha_-1 f1 + alpha_+1 f2): the odd law puts it in the span of the controls.
     pub fn drift(&self, q: [f64; 5]) -> Result<Vector5<f64>> {
         let [f1, f2] = self.control_fields(q)?;
-        Ok(-(q[3] * f1 + q[4] * f2))
+        let f0 = -(q[3] * f1 + q[4] * f2);
+        if f0.iter().any(|v| !v.is_finite()) {
+            return Err(Error::OutOfRange(format!(
+                "the drift -(alpha_m1 f1 + alpha_p1 f2) overflows f64 at alpha = ({:?}, {:?}) for ko = {:?}",
+                q[3],
+                q[4],
+                self.params.ko()
+            )));
+        }
+        Ok(f0)
     }
 
     /// The bracket family at the shape alpha (theta = 0), as columns.

@@ -88,6 +88,11 @@ pub fn rk4<const N: usize>(
         let t = t0 + i as f64 * h;
         y = rk4_step(f, t, &y, h);
         observe(t0 + (i + 1) as f64 * h, &y);
+        // A right-hand side that failed (or was cancelled) returns NaN: stop at once, since
+        // no later step can give a finite state.
+        if N > 0 && y[0].is_nan() {
+            break;
+        }
     }
     y
 }
@@ -249,7 +254,8 @@ pub fn dopri<const N: usize>(
     while t < t1 {
         if n_steps > 10_000_000 {
             return Err(Error::Numerical(format!(
-                "Dormand-Prince took more than 1e7 steps at t = {t}"
+                "Dormand-Prince took more than 1e7 steps at t = {t}: the right-hand side varies too fast \
+                 (check the gait's amplitude and omega, and the tolerances)"
             )));
         }
         if t + h > t1 {
@@ -261,7 +267,9 @@ pub fn dopri<const N: usize>(
             err = err.max((e[i] / (atol + rtol * y[i].abs().max(step.y1[i].abs()))).abs());
         }
         if !err.is_finite() {
-            return Err(Error::Numerical(format!("non-finite state at t = {t}")));
+            return Err(Error::Numerical(format!(
+                "non-finite state at t = {t} (check the gait's amplitude and omega, and the parameters)"
+            )));
         }
         if err <= 1.0 {
             if t + h >= t1 {
@@ -279,7 +287,10 @@ pub fn dopri<const N: usize>(
             (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
         };
         if h < 1e-14 * span.abs().max(1.0) {
-            return Err(Error::Numerical(format!("step size underflow at t = {t}")));
+            return Err(Error::Numerical(format!(
+                "Dormand-Prince step size underflow at t = {t}: the right-hand side varies too fast \
+                 (check the gait's amplitude and omega, and the tolerances)"
+            )));
         }
     }
     Ok(y)

@@ -114,9 +114,7 @@ fn nilpotent_exact<'py>(
 /// Phi(alpha) in f64.
 #[pyfunction]
 fn phi(sw: &PySwimmer, alpha: PyReadonlyArray1<'_, f64>) -> CoreResult<f64> {
-    let a = fixed::<2>("alpha", &alpha)?;
-    sw.inner.det_l(a)?; // validates alpha
-    Ok(cost::phi(&sw.inner.params.to_scalar::<f64>(), &a)?)
+    Ok(cost::phi_f64(&sw.inner.params, fixed::<2>("alpha", &alpha)?)?)
 }
 
 /// Phi at the straight shape, exactly.

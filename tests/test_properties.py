@@ -1,0 +1,176 @@
+"""Property tests (hypothesis) on the public Python functions: every call either returns finite
+numbers of the documented shape, or raises ValueError/TypeError naming the offending argument.
+Nothing crashes the interpreter. Example counts are bounded to keep the suite short."""
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+import oddswim
+from oddswim import Gait, Swimmer, cost, structure
+
+FAST = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# No shrinking for the slow ones: a failure is reported as found, without minutes of shrinking.
+SLOW = settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow],
+                phases=[Phase.explicit, Phase.reuse, Phase.generate])
+
+any_float = st.floats(allow_nan=True, allow_infinity=True)
+angle = st.one_of(st.floats(-10, 10), st.sampled_from([0.0, np.pi, -np.pi, 1e-300, 1e300, np.nan, np.inf]))
+param = st.one_of(st.floats(-1e3, 1e3), st.sampled_from([1.0, 1.0 + 1e-12, 1e300, 1e-300, 0.0, -0.0, np.nan, -np.inf]))
+wrong = st.one_of(st.none(), st.text(max_size=3), st.lists(st.integers(), max_size=2), st.just(object()))
+dtypes = st.sampled_from([np.float64, np.float32, np.int64, np.int8, np.complex128, np.bool_, object])
+
+
+def arrays(n):
+    """Arrays of the right length, wrong lengths, other dtypes and ranks, and non-contiguous views."""
+    right = hnp.arrays(np.float64, (n,), elements=angle)
+    shapes = hnp.array_shapes(min_dims=0, max_dims=3, max_side=7)
+    other = st.builds(lambda a, t: a.astype(t) if t is not object else a.astype(object),
+                      hnp.arrays(np.float64, shapes, elements=st.floats(-4, 4)), dtypes)
+    strided = hnp.arrays(np.float64, (2 * n,), elements=st.floats(-4, 4)).map(lambda a: a[::2])
+    return st.one_of(right, other, strided, wrong)
+
+
+def ok_or_named(fn, names, finite_shape=None):
+    """Call fn; it returns finite values (of the given shape) or raises naming an argument."""
+    try:
+        out = fn()
+    except (ValueError, TypeError) as e:
+        msg = str(e)
+        assert any(n in msg for n in names), f"message does not name {names}: {msg!r}"
+        return None
+    for v in (out if isinstance(out, tuple) else (out,)):
+        arr = np.asarray(v, dtype=np.float64)
+        assert np.all(np.isfinite(arr)), out
+    if finite_shape is not None:
+        assert np.shape(out) == finite_shape
+    return out
+
+
+@FAST
+@given(param, param, param)
+def test_swimmer_construction(nu, k, ko):
+    ok_or_named(lambda: Swimmer(nu, k, ko).nu, ["nu", "k", "ko"])
+
+
+@FAST
+@given(st.one_of(wrong, param), st.one_of(wrong, param))
+def test_swimmer_wrong_types(nu, ko):
+    ok_or_named(lambda: Swimmer(nu, 1.0, ko).nu, ["nu", "ko"])
+
+
+SW = [Swimmer(2.0, 1.0, 0.6), Swimmer(1.0 + 1e-9, 1.0, 0.0), Swimmer(1e6, 1.0, 0.0), Swimmer(2.0, 1.0, 1e40),
+      Swimmer(2.0, 1e-20, 0.0), Swimmer(1.0, 1.0, 0.6)]
+swimmers = st.sampled_from(SW)
+
+
+@FAST
+@given(swimmers, arrays(5))
+def test_configuration_functions(s, q):
+    names = ["q", "nu", "k", "ko", "alpha", "bracket column"]
+    ok_or_named(lambda: s.resistance(q), names)
+    ok_or_named(lambda: s.control_fields(q), names)
+    ok_or_named(lambda: s.drift(q), names)
+
+
+@FAST
+@given(swimmers, arrays(2), st.sampled_from([2, 3, 4, 5, -1, 2.5, "3"]))
+def test_shape_functions(s, alpha, degree):
+    names = ["alpha", "degree", "nu", "k", "ko", "bracket column"]
+    ok_or_named(lambda: s.det_l(alpha), names)
+    ok_or_named(lambda: s.det_l_gradient(alpha), names)
+    ok_or_named(lambda: s.det_l_dd(alpha), names)
+    ok_or_named(lambda: s.bracket_matrix(alpha, degree=degree), names)
+    ok_or_named(lambda: s.singular_values(alpha, degree=degree), names)
+    ok_or_named(lambda: structure.growth_vector(s, alpha).ranks, names)
+    ok_or_named(lambda: cost.phi(s, alpha), names)
+
+
+@SLOW
+@given(swimmers, st.one_of(hnp.arrays(np.float64, st.integers(0, 40), elements=angle), wrong),
+       st.one_of(hnp.arrays(np.float64, st.integers(0, 5), elements=st.floats(-4, 4)), wrong))
+def test_det_l_grid(s, am, ap):
+    ok_or_named(lambda: s.det_l_grid(am, ap), ["alpha_m1", "alpha_p1", "nu", "k", "ko"])
+
+
+@SLOW
+@given(st.sampled_from(SW[:3]), arrays(2), arrays(2), st.one_of(st.floats(-1, 1), wrong))
+def test_sigma_point(s, a, b, tol):
+    ok_or_named(lambda: s.sigma_point(a, b, tol), ["a", "b", "tol", "sign", "det L"])
+
+
+@SLOW
+@given(st.one_of(st.integers(-10, 40), st.floats(), wrong))
+def test_trace_sigma_grid(grid):
+    ok_or_named(lambda: len(Swimmer(2.0, 1.0, 0.6).trace_sigma(grid=grid)), ["grid"])
+
+
+gait_args = st.tuples(st.one_of(st.floats(-10, 10), any_float), st.one_of(st.floats(-1, 1), any_float))
+
+
+@SLOW
+@given(gait_args, st.one_of(st.floats(-5, 5), any_float), st.sampled_from(["dopri", "rk4", "euler"]),
+       st.one_of(st.integers(-5, 300), wrong))
+def test_simulation(g, t_end, method, steps):
+    omega, eps = g
+
+    def run():
+        gait = Gait.reciprocal(eps, omega)
+        return s.simulate(gait, t_end, method=method, steps=steps)[1][-1]
+
+    s = Swimmer(2.0, 1.0, 0.6)
+    ok_or_named(run, ["omega", "eps", "coeffs", "t_end", "method", "steps", "gait", "alpha"])
+
+
+@SLOW
+@given(st.one_of(st.floats(0.5, 20), any_float), st.one_of(st.floats(-0.5, 0.5), any_float))
+def test_steady_cycle(omega, eps):
+    def run():
+        c = Swimmer(2.0, 1.0, 0.6).steady_cycle(Gait.reciprocal(eps, omega))
+        return np.array([c.dx, c.dy, c.dtheta, c.area, c.work])
+
+    ok_or_named(run, ["omega", "eps", "coeffs", "Newton", "steady", "gait", "alpha"])
+
+
+@FAST
+@given(st.one_of(st.integers(-5, 5), st.fractions(), st.text(max_size=4), any_float, wrong))
+def test_exact_paths(ko):
+    names = ["ko", "nu"]
+    ok_or_named(lambda: float(oddswim.det_l_straight_exact(2, 1, ko)), names)
+    ok_or_named(lambda: float(cost.phi_exact(2, 1, ko)), names)
+    ok_or_named(lambda: [float(x) for x in structure.abnormal_basis(2, 1, ko, check_ko=()).v1], names)
+
+
+@FAST
+@given(st.one_of(hnp.arrays(np.float64, hnp.array_shapes(max_dims=3, max_side=4), elements=angle), wrong),
+       st.one_of(st.none(), hnp.arrays(np.float64, (2, 2), elements=st.floats(-3, 3)), wrong))
+def test_weak_drift(alpha, w):
+    try:
+        structure.weak_drift(alpha, w)
+    except (ValueError, TypeError) as e:
+        assert "alpha" in str(e) or "W" in str(e), str(e)
+
+
+@FAST
+@given(st.one_of(st.floats(-3, 3), any_float), st.one_of(st.floats(0.1, 20), any_float),
+       st.one_of(st.floats(0.1, 20), any_float))
+def test_closed_forms(chi, a, omega):
+    ok_or_named(lambda: cost.closed_form(chi, a, omega), ["a", "omega", "chi"])
+
+
+@SLOW
+@given(st.one_of(st.floats(0.5, 10), any_float), st.one_of(st.integers(-1, 4), wrong),
+       st.one_of(st.integers(1, 4), wrong))
+def test_small_amplitude(omega, harmonics, order):
+    ok_or_named(lambda: cost.small_amplitude(Swimmer(2.0, 1.0, 0.6), omega, harmonics, order=order).Q["x"],
+                ["omega", "harmonics", "order"])
+
+
+def test_fractions_and_integers_are_accepted():
+    assert Swimmer(Fraction(2), 1, 0).nu == 2.0
+    with pytest.raises(ValueError, match="nu"):
+        Swimmer(Fraction(10**400), 1, 0)
