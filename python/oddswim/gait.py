@@ -25,8 +25,8 @@ class Gait:
 
     def __post_init__(self):
         omega = float(self.omega)
-        if not np.isfinite(omega) or omega <= 0:
-            raise ValueError(f"omega must be positive and finite, got {self.omega}")
+        if not np.isfinite(omega) or omega <= 0 or not np.isfinite(2 * np.pi / omega):
+            raise ValueError(f"omega must be positive and finite, with a finite period 2 pi / omega, got {self.omega}")
         h = np.asarray(self.harmonics, dtype=np.float64)
         if h.ndim != 3 or h.shape[1:] != (2, 2):
             raise ValueError(f"coeffs must have shape (H, 2, 2), got shape {h.shape}")

@@ -6,6 +6,8 @@ mod output;
 
 use clap::{Args, Parser, Subcommand};
 use num_rational::BigRational;
+use oddswim_core::gait::Gait;
+use oddswim_core::ode::Integrator;
 use oddswim_core::Swimmer;
 use std::f64::consts::PI;
 use std::path::PathBuf;
@@ -42,9 +44,22 @@ impl ModelArgs {
     }
 }
 
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum GaitKind {
+    /// eps sin(omega t) (d_-1, d_+1), Table 1's "single reciprocal input" with d = (1, -1).
+    Reciprocal,
+    /// eps (sin omega t, cos omega t), Table 1's "two phase-shifted inputs".
+    PhaseShifted,
+    /// A Fourier series given by --coeffs.
+    Fourier,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// det L over the shape torus [-pi, pi)^2 on an N x N grid.
+    #[command(
+        after_help = "Example:\n  oddswim detl --nu 2 --k 1 --ko 0.6 --grid 512 --out detl.npy"
+    )]
     Detl {
         #[command(flatten)]
         model: ModelArgs,
@@ -56,6 +71,9 @@ enum Command {
         out: PathBuf,
     },
     /// Trace Sigma = {det L = 0} on the torus, with the bracket-generation certificate at every point.
+    #[command(
+        after_help = "Example:\n  oddswim sigma --nu 2 --ko 0.6 --grid 512 --format json --out sigma.json"
+    )]
     Sigma {
         #[command(flatten)]
         model: ModelArgs,
@@ -70,6 +88,7 @@ enum Command {
         out: Option<PathBuf>,
     },
     /// The exact det L at the straight shape for rational parameters, e.g. --ko 3/5.
+    #[command(after_help = "Example:\n  oddswim exact --nu 2 --k 1 --ko 3/5")]
     Exact {
         #[arg(long, default_value = "2")]
         nu: String,
@@ -77,6 +96,38 @@ enum Command {
         k: String,
         #[arg(long, default_value = "0", allow_hyphen_values = true)]
         ko: String,
+    },
+    /// The steady periodic orbit of one gait and its per-cycle statistics, as JSON.
+    #[command(
+        after_help = "Examples:\n  oddswim cycle --ko 0.6 --gait reciprocal --eps 0.3 --omega 4\n  \
+                            oddswim cycle --ko 0.6 --gait fourier --omega 4 --coeffs 0,0.3,0,-0.3,0.1,0,0,0.1 --out c.json"
+    )]
+    Cycle {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// The gait's form.
+        #[arg(long, value_enum, default_value_t = GaitKind::Reciprocal)]
+        gait: GaitKind,
+        /// Amplitude (reciprocal and phase-shifted gaits).
+        #[arg(long, default_value_t = 0.3, allow_negative_numbers = true)]
+        eps: f64,
+        /// Angular frequency (> 0).
+        #[arg(long, default_value_t = 4.0, allow_negative_numbers = true)]
+        omega: f64,
+        /// Direction (d_-1, d_+1) of the reciprocal gait.
+        #[arg(long, value_delimiter = ',', default_values_t = [1.0, -1.0], allow_negative_numbers = true)]
+        direction: Vec<f64>,
+        /// Fourier coefficients, 4 per harmonic: (cos, sin) for alpha_-1, then for alpha_+1.
+        #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+        coeffs: Vec<f64>,
+        /// Integrator: Dormand-Prince 5(4) at rtol 1e-12, or RK4 with --steps per period.
+        #[arg(long, default_value = "dopri")]
+        method: String,
+        #[arg(long, default_value_t = 2000)]
+        steps: usize,
+        /// Write here instead of standard output.
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
 }
 
@@ -136,6 +187,61 @@ fn run(cli: Cli) -> Result<(), String> {
                     output::emit(&text)?;
                     eprintln!("{summary}");
                 }
+            }
+            Ok(())
+        }
+        Command::Cycle {
+            model,
+            gait,
+            eps,
+            omega,
+            direction,
+            coeffs,
+            method,
+            steps,
+            out,
+        } => {
+            let s = model.swimmer()?;
+            let err = |e: oddswim_core::Error| e.to_string();
+            let g = match gait {
+                GaitKind::Reciprocal => {
+                    let [a, b] = direction[..] else {
+                        return Err(format!(
+                            "--direction needs two numbers, got {}",
+                            direction.len()
+                        ));
+                    };
+                    Gait::reciprocal(eps, omega, [a, b]).map_err(err)?
+                }
+                GaitKind::PhaseShifted => Gait::phase_shifted(eps, omega).map_err(err)?,
+                GaitKind::Fourier => {
+                    if coeffs.is_empty() || coeffs.len() % 4 != 0 {
+                        return Err(format!(
+                            "--coeffs needs 4 numbers per harmonic, got {}",
+                            coeffs.len()
+                        ));
+                    }
+                    let h = coeffs
+                        .chunks(4)
+                        .map(|c| [[c[0], c[1]], [c[2], c[3]]])
+                        .collect();
+                    Gait::fourier(omega, [0.0; 2], h).map_err(err)?
+                }
+            };
+            let m = match method.as_str() {
+                "dopri" => Integrator::Dopri {
+                    rtol: 1e-12,
+                    atol: 1e-14,
+                },
+                "rk4" => Integrator::Rk4 { steps },
+                other => return Err(format!("--method must be dopri or rk4, got {other:?}")),
+            };
+            let c = oddswim_core::simulate::steady_cycle(&s.params, &g, m).map_err(err)?;
+            let text = output::cycle_json(&c, &model.nu, &model.k, &model.ko);
+            match out {
+                Some(path) => std::fs::write(&path, text)
+                    .map_err(|e| format!("cannot write {}: {e}", path.display()))?,
+                None => output::emit(&text)?,
             }
             Ok(())
         }

@@ -169,3 +169,15 @@ pub fn write_grid(path: &Path, axis: &[f64], values: &[f64]) -> Result<(), Strin
         .and_then(|mut f| f.write_all(&bytes))
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
+
+/// A steady cycle as JSON, with the parameters it belongs to.
+pub fn cycle_json(c: &oddswim_core::simulate::SteadyCycle, nu: &f64, k: &f64, ko: &f64) -> String {
+    let v = json!({
+        "nu": nu, "k": k, "ko": ko,
+        "alpha0": c.alpha0, "period": c.period,
+        "dx": c.dx, "dy": c.dy, "dtheta": c.dtheta, "displacement": c.displacement,
+        "area": c.area, "work": c.work, "work_u0": c.work_u0, "energy": c.energy,
+        "newton_iterations": c.newton_iterations, "fixed_point_residual": c.fixed_point_residual,
+    });
+    format!("{v:#}\n")
+}

@@ -15,11 +15,11 @@ impl Gait {
     /// u(t) = mean + sum_n harmonics[n-1][j] . (cos n w t, sin n w t) for joint j.
     pub fn fourier(omega: f64, mean: [f64; 2], harmonics: Vec<[[f64; 2]; 2]>) -> Result<Gait> {
         check_finite("omega", omega)?;
-        if omega <= 0.0 {
+        if omega <= 0.0 || !(2.0 * PI / omega).is_finite() {
             return Err(Error::InvalidParameter {
                 name: "omega",
-                requirement: "positive",
-                value: omega.to_string(),
+                requirement: "positive, with a finite period 2 pi / omega",
+                value: format!("{omega:?}"),
             });
         }
         check_finite("mean", mean[0])?;

@@ -114,7 +114,10 @@ fn nilpotent_exact<'py>(
 /// Phi(alpha) in f64.
 #[pyfunction]
 fn phi(sw: &PySwimmer, alpha: PyReadonlyArray1<'_, f64>) -> CoreResult<f64> {
-    Ok(cost::phi_f64(&sw.inner.params, fixed::<2>("alpha", &alpha)?)?)
+    Ok(cost::phi_f64(
+        &sw.inner.params,
+        fixed::<2>("alpha", &alpha)?,
+    )?)
 }
 
 /// Phi at the straight shape, exactly.

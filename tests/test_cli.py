@@ -1,0 +1,45 @@
+"""The command line: every subcommand has an example in its help, --version, and `cycle`."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+import oddswim
+
+CLI = [sys.executable, "-m", "oddswim._cli"]
+
+
+def run(*args):
+    return subprocess.run([*CLI, *args], capture_output=True, text=True)
+
+
+def test_version_is_the_package_version():
+    r = run("--version")
+    assert r.returncode == 0 and r.stdout.strip() == f"oddswim {oddswim.__version__}"
+
+
+@pytest.mark.parametrize("sub", ["detl", "sigma", "exact", "cycle"])
+def test_every_subcommand_has_an_example(sub):
+    r = run(sub, "--help")
+    assert r.returncode == 0 and "Example" in r.stdout and f"oddswim {sub}" in r.stdout
+
+
+def test_cycle_matches_the_python_steady_cycle(tmp_path):
+    out = tmp_path / "c.json"
+    r = run("cycle", "--ko", "0.6", "--gait", "reciprocal", "--eps", "0.3", "--omega", "4", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    got = json.loads(out.read_text())
+    want = oddswim.Swimmer(2.0, 1.0, 0.6).steady_cycle(oddswim.Gait.reciprocal(0.3, 4.0))
+    for key in ("dx", "dy", "dtheta", "area", "work", "energy"):
+        assert got[key] == getattr(want, key), key  # same engine, same integrator: bit for bit
+
+
+def test_cycle_fourier_and_bad_input():
+    r = run("cycle", "--gait", "fourier", "--coeffs", "0,0.3,0,-0.3,0.1,0,0,0.1")
+    assert r.returncode == 0 and json.loads(r.stdout)["period"] == pytest.approx(2 * 3.141592653589793 / 4)
+    for bad, needle in ((["--coeffs", "1,2,3", "--gait", "fourier"], "--coeffs"), (["--omega", "-1"], "omega"),
+                        (["--method", "euler"], "--method"), (["--direction", "1"], "--direction")):
+        r = run("cycle", *bad)
+        assert r.returncode == 2 and needle in r.stderr, r.stderr
