@@ -109,7 +109,10 @@ def test_trace_sigma_grid(grid):
     ok_or_named(lambda: len(Swimmer(2.0, 1.0, 0.6).trace_sigma(grid=grid)), ["grid"])
 
 
-gait_args = st.tuples(st.one_of(st.floats(-10, 10), any_float), st.one_of(st.floats(-1, 1), any_float))
+# Frequencies: ordinary ones and invalid ones; no tiny valid omega, whose enormous period is
+# correct but slow to integrate.
+omegas = st.one_of(st.floats(0.5, 20), st.sampled_from([0.0, -1.0, -0.0, np.nan, np.inf, -np.inf, 1e-320, 1e300]))
+gait_args = st.tuples(omegas, st.one_of(st.floats(-1, 1), any_float))
 
 
 @SLOW
@@ -127,7 +130,7 @@ def test_simulation(g, t_end, method, steps):
 
 
 @SLOW
-@given(st.one_of(st.floats(0.5, 20), any_float), st.one_of(st.floats(-0.5, 0.5), any_float))
+@given(omegas, st.one_of(st.floats(-0.5, 0.5), any_float))
 def test_steady_cycle(omega, eps):
     def run():
         c = Swimmer(2.0, 1.0, 0.6).steady_cycle(Gait.reciprocal(eps, omega))
@@ -163,8 +166,7 @@ def test_closed_forms(chi, a, omega):
 
 
 @SLOW
-@given(st.one_of(st.floats(0.5, 10), any_float), st.one_of(st.integers(-1, 4), wrong),
-       st.one_of(st.integers(1, 4), wrong))
+@given(omegas, st.one_of(st.integers(-1, 4), wrong), st.one_of(st.integers(1, 4), wrong))
 def test_small_amplitude(omega, harmonics, order):
     ok_or_named(lambda: cost.small_amplitude(Swimmer(2.0, 1.0, 0.6), omega, harmonics, order=order).Q["x"],
                 ["omega", "harmonics", "order"])
@@ -174,3 +176,48 @@ def test_fractions_and_integers_are_accepted():
     assert Swimmer(Fraction(2), 1, 0).nu == 2.0
     with pytest.raises(ValueError, match="nu"):
         Swimmer(Fraction(10**400), 1, 0)
+
+
+@SLOW
+@given(st.sampled_from(SW[:3]), arrays(5), st.one_of(st.integers(-3, 70), wrong))
+def test_quadrature_and_orbits(s, q, n):
+    ok_or_named(lambda: s.resistance_quadrature(q, n), ["q", "n"])
+    gait = Gait.reciprocal(0.3, 4.0)
+    ok_or_named(lambda: s.steady_orbit(gait, n=n if not isinstance(n, int) else min(n, 64)), ["n"])
+    ok_or_named(lambda: s.transient(gait, cycles=n if not isinstance(n, int) else min(n, 3)).one_time, ["cycles"])
+
+
+@FAST
+@given(st.one_of(st.floats(-10, 10), any_float), st.one_of(hnp.arrays(np.float64, hnp.array_shapes(max_dims=3, max_side=3),
+                                                              elements=st.floats(-1, 1)), wrong))
+def test_gait_fourier(omega, coeffs):
+    try:
+        g = Gait.fourier(omega, coeffs)
+    except (ValueError, TypeError) as e:
+        assert any(n in str(e) for n in ("omega", "coeffs", "mean")), str(e)
+        return
+    assert np.all(np.isfinite(g.u(np.linspace(0, g.period, 5))))
+
+
+@FAST
+@given(swimmers, arrays(2))
+def test_structure_and_curvature(s, alpha):
+    names = ["alpha", "nu", "k", "ko", "bracket column", "outside the range"]
+    ok_or_named(lambda: structure.annihilator(s, alpha), names)
+    ok_or_named(lambda: structure.drift_brackets(s, alpha), names)
+    ok_or_named(lambda: cost.reconstruction_curvature(s, alpha).total, names)
+
+
+@FAST
+@given(st.one_of(st.floats(0.5, 5), any_float), st.one_of(st.floats(-2, 2), any_float),
+       st.one_of(hnp.arrays(np.float64, (2, 2), elements=st.floats(-5, 5)), wrong))
+def test_area_form(omega, chi, c0):
+    ok_or_named(lambda: cost.area_form_radius(c0, 1.0, chi, omega), ["c0", "k", "chi", "omega"])
+    ok_or_named(lambda: cost.closed_form_full(Swimmer(2.0, 1.0, 0.0), omega, [chi]), ["omega", "chis"])
+
+
+@SLOW
+@given(st.one_of(st.integers(-2, 5), st.fractions(), st.text(max_size=3), wrong), st.one_of(st.floats(-2, 2), any_float))
+def test_exact_structure_and_scaling(ko, chi):
+    ok_or_named(lambda: float(cost.curvature_exact(2, 1, ko).total[0]), ["ko"])
+    ok_or_named(lambda: structure.metric_scaling(2.0, 1.0, chi, [0.3, 0.2]), ["chi", "ko", "alpha"])

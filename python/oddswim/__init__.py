@@ -22,7 +22,7 @@ import dataclasses
 import numpy as np
 
 from . import _core
-from ._rational import RationalLike, as_fraction, fraction_pair, from_pair
+from ._args import ArgumentTypeError, RationalLike, _count, _floats, _real, as_fraction, fraction_pair, from_pair
 from .gait import Gait, SteadyCycle, Transient
 
 __all__ = ["Swimmer", "Gait", "ArgumentTypeError", "structure", "cost", "SteadyCycle", "Transient", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
@@ -34,21 +34,6 @@ BRACKET_COLUMNS: tuple[str, ...] = tuple(_core.bracket_column_names())
 
 # Points per call when det_l_grid reports progress.
 _GRID_BLOCK = 1_000_000
-
-
-class ArgumentTypeError(TypeError, ValueError):
-    """An argument of the wrong type. It is both a TypeError and a ValueError, so code that
-    catches either (the package has always raised ValueError for bad input) keeps working."""
-
-
-def _floats(name: str, value) -> np.ndarray:
-    """value as a float64 array; anything that is not an array of real numbers names ``name``."""
-    if isinstance(value, (str, bytes)) or np.iscomplexobj(value):
-        raise ArgumentTypeError(f"{name} must be an array of real numbers, got {value!r}")
-    try:
-        return np.asarray(value, dtype=np.float64)
-    except (ValueError, TypeError, OverflowError):
-        raise ArgumentTypeError(f"{name} must be an array of real numbers, got {value!r}") from None
 
 
 def _vector(name: str, value, n: int) -> np.ndarray:
@@ -70,29 +55,6 @@ def _axis(name: str, value) -> np.ndarray:
         bad = arr[~np.isfinite(arr)][0]
         raise ValueError(f"{name} must be finite, got {bad}")
     return np.ascontiguousarray(arr)
-
-
-def _count(name: str, value, lowest: int) -> int:
-    """An integer argument >= lowest: ValueError naming it otherwise (never an OverflowError)."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer, float, np.floating)):
-        raise ArgumentTypeError(f"{name} must be an integer, got {value!r}")
-    if not np.isfinite(value) or int(value) != value:
-        raise ValueError(f"{name} must be an integer, got {value!r}")
-    if int(value) < lowest:
-        raise ValueError(f"{name} must be at least {lowest}, got {value!r}")
-    if int(value) > 2**62:
-        raise ValueError(f"{name} must be at most 2**62, got {value!r}")
-    return int(value)
-
-
-def _real(name: str, value) -> float:
-    """A real-number argument: TypeError naming it for anything else."""
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating, Fraction)):
-        raise ArgumentTypeError(f"{name} must be a real number, got {value!r}")
-    try:
-        return float(value)
-    except OverflowError:
-        raise ValueError(f"{name} is too large for a float, got {value!r}") from None
 
 
 @dataclasses.dataclass(frozen=True)

@@ -31,7 +31,7 @@ from typing import Dict, Optional, Sequence, Tuple
 import numpy as np
 
 from . import Swimmer, _core, _count, _floats, _real, _vector
-from ._rational import RationalLike, as_fraction, fraction_pair, from_pair
+from ._args import RationalLike, as_fraction, fraction_pair, from_pair
 
 __all__ = ["phi", "phi_exact", "phi0_paper", "Curvature", "reconstruction_curvature", "curvature_exact",
            "closed_form", "closed_form_slope", "shape_block", "area_form_radius", "closed_form_full",
@@ -154,14 +154,18 @@ def shape_block(swimmer: Swimmer) -> np.ndarray:
 def area_form_radius(c0, k: float, chi: float, omega: float) -> float:
     """Lambda(chi): the spectral radius of H = M^dagger J M / 2i with M = (i omega + C0 K)^-1 C0 K,
     the reorientation (area) per unit energy of a harmonic gait in Remark rem:isotropiccost."""
-    c0 = np.asarray(c0, dtype=np.float64)
-    if c0.shape != (2, 2):
-        raise ValueError(f"c0 must be 2 x 2, got shape {c0.shape}")
+    c0 = _floats("c0", c0)
+    if c0.shape != (2, 2) or not np.all(np.isfinite(c0)):
+        raise ValueError(f"c0 must be a finite 2 x 2 matrix, got {c0.tolist()}")
     kmat = _positive("k", k) * (np.eye(2) + float(chi) * _J)
     a = c0 @ kmat
     m = np.linalg.solve(1j * _positive("omega", omega) * np.eye(2) + a, a)
     h = m.conj().T @ _J @ m / 2j
-    return float(np.max(np.abs(np.linalg.eigvalsh((h + h.conj().T) / 2))))
+    lam = float(np.max(np.abs(np.linalg.eigvalsh((h + h.conj().T) / 2))))
+    if not np.isfinite(lam) or lam == 0:
+        raise ValueError(f"Lambda is outside the range of f64 for omega = {omega!r}, chi = {chi!r} "
+                         f"(it falls like 1/omega^2)")
+    return lam
 
 
 def closed_form_full(swimmer: Swimmer, omega: float, chis) -> np.ndarray:

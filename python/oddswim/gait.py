@@ -8,6 +8,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from . import _core
+from ._args import _floats, _real
 
 
 @dataclasses.dataclass(frozen=True)
@@ -24,15 +25,15 @@ class Gait:
     mean: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))
 
     def __post_init__(self):
-        omega = float(self.omega)
+        omega = _real("omega", self.omega)
         if not np.isfinite(omega) or omega <= 0 or not np.isfinite(2 * np.pi / omega):
             raise ValueError(f"omega must be positive and finite, with a finite period 2 pi / omega, got {self.omega}")
-        h = np.asarray(self.harmonics, dtype=np.float64)
+        h = _floats("coeffs", self.harmonics)
         if h.ndim != 3 or h.shape[1:] != (2, 2):
             raise ValueError(f"coeffs must have shape (H, 2, 2), got shape {h.shape}")
         if not np.all(np.isfinite(h)):
             raise ValueError("coeffs must be finite")
-        m = np.asarray(self.mean, dtype=np.float64)
+        m = _floats("mean", self.mean)
         if m.shape != (2,) or not np.all(np.isfinite(m)):
             raise ValueError(f"mean must be two finite numbers, got {self.mean!r}")
         object.__setattr__(self, "omega", omega)
@@ -55,7 +56,7 @@ class Gait:
     @classmethod
     def fourier(cls, omega: float, coeffs, mean: Sequence[float] = (0.0, 0.0)) -> "Gait":
         """A truncated Fourier series; ``coeffs[n-1, j] = (cos, sin)`` coefficients of harmonic n."""
-        return cls(omega, np.asarray(coeffs, dtype=np.float64), np.asarray(mean, dtype=np.float64))
+        return cls(omega, _floats("coeffs", coeffs), _floats("mean", mean))
 
     @property
     def period(self) -> float:

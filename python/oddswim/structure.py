@@ -24,7 +24,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from . import Swimmer, _core, _floats, _vector
-from ._rational import RationalLike, as_fraction, fraction_pair
+from ._args import RationalLike, as_fraction, fraction_pair
 
 __all__ = ["Growth", "growth_vector", "AbnormalBasis", "abnormal_basis", "annihilator", "drift_brackets",
            "leibniz_residual", "Nilpotent", "nilpotent", "WEIGHTS", "metric_scaling", "weak_drift"]
@@ -271,12 +271,17 @@ def metric_scaling(nu: float, k: float, chi: float, alpha) -> Tuple[float, float
     q = np.array([0.0, 0.0, 0.0, a[0], a[1]])
     f0 = Swimmer(nu, k, 0.0).control_fields(q)
     fc = Swimmer(nu, k, chi * k).control_fields(q)
-    coords = np.linalg.lstsq(fc, f0, rcond=None)[0]  # f0 = fc @ coords
-    gram = coords.T @ coords
-    g = float(np.trace(gram) / 2)
-    co0, coc = f0 @ f0.T, fc @ fc.T
-    h = float(np.trace(coc) / np.trace(co0))
-    residual = max(float(np.abs(gram - g * np.eye(2)).max() / g), float(np.abs(coc - h * co0).max() / np.abs(coc).max()))
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        coords = np.linalg.lstsq(fc, f0, rcond=None)[0]  # f0 = fc @ coords
+        gram = coords.T @ coords
+        g = float(np.trace(gram) / 2)
+        co0, coc = f0 @ f0.T, fc @ fc.T
+        h = float(np.trace(coc) / np.trace(co0))
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        residual = max(float(np.abs(gram - g * np.eye(2)).max() / g),
+                       float(np.abs(coc - h * co0).max() / np.abs(coc).max()))
+    if not (np.isfinite(g) and np.isfinite(h) and np.isfinite(residual) and g > 0):
+        raise ValueError(f"chi = {chi!r} is outside the range where the metric and co-metric fit in f64")
     return g, h, residual
 
 
