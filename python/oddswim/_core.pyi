@@ -89,7 +89,13 @@ def phi_exact(nu: str, k: str, ko: str) -> _Frac: ...
 def reconstruction_curvature(sw: Swimmer, alpha: npt.NDArray[np.float64]) -> dict[str, list[float]]: ...
 def curvature_exact(nu: str, k: str, ko: str) -> list[list[_Frac]]: ...
 def period_forms(
-    sw: Swimmer, omega: float, harmonics: int, order: int, steady: bool, method: _MethodSpec
+    sw: Swimmer,
+    omega: float,
+    base: npt.NDArray[np.float64],
+    order: int,
+    steady: bool,
+    method: _MethodSpec,
+    guess: tuple[float, float] | None = None,
 ) -> dict[str, Any]: ...
 def one_period(
     sw: Swimmer, gait: _GaitSpec, alpha0: npt.NDArray[np.float64], method: _MethodSpec

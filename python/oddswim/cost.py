@@ -268,12 +268,17 @@ def small_amplitude(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: 
     s = _swimmer(swimmer)
     omega = _positive("omega", omega)
     harmonics, order = _count("harmonics", harmonics, 1), _count("order", order, 1)
-    d = _core.period_forms(s._core, omega, harmonics, order, bool(steady), _method(method, steps, rtol, atol))
+    if not 1 <= harmonics <= 3:
+        raise ValueError(f"harmonics must be 1, 2 or 3, got {harmonics}")
+    if order < 2:
+        raise ValueError(f"order must be 2 or 3, got {order}")
+    d = _core.period_forms(s._core, omega, np.zeros(4 * harmonics), order, bool(steady),
+                           _method(method, steps, rtol, atol))
     comps = d["components"]
-    B = np.vstack([comps["alpha_m1"][0], comps["alpha_p1"][0]])
-    lin = {m: comps[m][0] for m in COMPONENTS + ("alpha_m1", "alpha_p1")}
-    Q = {m: comps[m][1] for m in COMPONENTS + ("alpha_m1", "alpha_p1")}
-    cubic = {m: comps[m][2] for m in COMPONENTS + ("alpha_m1", "alpha_p1")} if d["order"] >= 3 else None
+    B = np.vstack([comps["alpha_m1"][1], comps["alpha_p1"][1]])
+    lin = {m: comps[m][1] for m in COMPONENTS + ("alpha_m1", "alpha_p1")}
+    Q = {m: comps[m][2] for m in COMPONENTS + ("alpha_m1", "alpha_p1")}
+    cubic = {m: comps[m][3] for m in COMPONENTS + ("alpha_m1", "alpha_p1")} if d["order"] >= 3 else None
     return SmallAmplitude(s.nu, s.k, s.ko, omega, harmonics, bool(steady), d["period"], B, lin, Q, cubic)
 
 

@@ -112,6 +112,8 @@ pub const COMPONENTS: [&str; 6] = ["x", "y", "theta", "alpha_m1", "alpha_p1", "a
 /// row-major.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Form {
+    /// The value at the base gait (zero at c = 0 for every motion).
+    pub value: f64,
     pub linear: Vec<f64>,
     pub quadratic: Vec<f64>,
     /// Empty unless the expansion went to order 3.
@@ -132,8 +134,8 @@ pub struct PeriodForms {
 }
 
 /// Expand the one-period map to `order` (2 or 3) in the coefficients of a gait with
-/// `harmonics` harmonics (1-3 at order 2, 1-2 at order 3) at frequency omega. The placement
-/// starts at zero; the motion is in the frame of the start.
+/// `harmonics` harmonics (1-3 at order 2, 1-2 at order 3) at frequency omega, about c = 0. The
+/// placement starts at zero; the motion is in the frame of the start.
 pub fn period_forms(
     p: &Params,
     omega: f64,
@@ -142,29 +144,76 @@ pub fn period_forms(
     steady: bool,
     method: Integrator,
 ) -> Result<PeriodForms> {
-    crate::error::check_finite("omega", omega)?;
-    if omega <= 0.0 {
+    if !(1..=3).contains(&harmonics) {
         return Err(Error::InvalidParameter {
-            name: "omega",
-            requirement: "positive",
-            value: omega.to_string(),
+            name: "harmonics",
+            requirement: "1, 2 or 3",
+            value: harmonics.to_string(),
         });
     }
+    if order < 2 {
+        return Err(Error::InvalidParameter {
+            name: "order",
+            requirement: "2 or 3",
+            value: order.to_string(),
+        });
+    }
+    period_forms_at(
+        p,
+        omega,
+        &vec![0.0; 4 * harmonics],
+        order,
+        steady,
+        method,
+        None,
+    )
+}
+
+/// The same expansion about the gait with coefficients `base` (4 per harmonic, zero mean):
+/// order 1 gives the exact gradient of every per-cycle quantity at a finite-amplitude gait.
+/// On the steady orbit the start alpha*(base) is found by Newton first, and the expansion
+/// moves it with c (the implicit function theorem, degree by degree); `guess` is a start for
+/// that Newton iteration (the start of a nearby gait).
+pub fn period_forms_at(
+    p: &Params,
+    omega: f64,
+    base: &[f64],
+    order: usize,
+    steady: bool,
+    method: Integrator,
+    guess: Option<[f64; 2]>,
+) -> Result<PeriodForms> {
+    crate::error::check_finite("omega", omega)?;
+    if omega <= 0.0 || !(2.0 * std::f64::consts::PI / omega).is_finite() {
+        return Err(Error::InvalidParameter {
+            name: "omega",
+            requirement: "positive, with a finite period 2 pi / omega",
+            value: format!("{omega:?}"),
+        });
+    }
+    for &v in base {
+        crate::error::check_finite("coeffs", v)?;
+    }
     method.validate()?;
-    let run = match (harmonics, order) {
+    let harmonics = base.len() / 4;
+    if base.len() % 4 != 0 || !(1..=3).contains(&harmonics) {
+        return Err(Error::BadLength {
+            what: "gait coefficients (4 per harmonic, 1-3 harmonics)",
+            got: base.len(),
+            expected: 4 * harmonics.clamp(1, 3),
+        });
+    }
+    type Run = fn(&Params, f64, &[f64], bool, Integrator, Option<[f64; 2]>) -> Result<PeriodForms>;
+    let run: Run = match (harmonics, order) {
+        (1, 1) => expand::<6, 1, 7, 42>,
+        (2, 1) => expand::<10, 1, 11, 66>,
+        (3, 1) => expand::<14, 1, 15, 90>,
         (1, 2) => expand::<6, 2, 28, 168>,
         (2, 2) => expand::<10, 2, 66, 396>,
         (3, 2) => expand::<14, 2, 120, 720>,
         (1, 3) => expand::<6, 3, 84, 504>,
         (2, 3) => expand::<10, 3, 286, 1716>,
-        (_, 2) => {
-            return Err(Error::InvalidParameter {
-                name: "harmonics",
-                requirement: "1, 2 or 3 at order 2",
-                value: harmonics.to_string(),
-            })
-        }
-        (_, 3) => {
+        (3, 3) => {
             return Err(Error::InvalidParameter {
                 name: "harmonics",
                 requirement: "1 or 2 at order 3",
@@ -174,12 +223,12 @@ pub fn period_forms(
         _ => {
             return Err(Error::InvalidParameter {
                 name: "order",
-                requirement: "2 or 3",
+                requirement: "1, 2 or 3",
                 value: order.to_string(),
             })
         }
     };
-    run(p, omega, steady, method)
+    run(p, omega, base, steady, method, guess)
 }
 
 /// Variables 0 and 1 are the initial shape alpha(0); variables 2.. are c. The state is
@@ -187,8 +236,10 @@ pub fn period_forms(
 fn expand<const NV: usize, const ORD: usize, const LEN: usize, const FLAT: usize>(
     p: &Params,
     omega: f64,
+    base: &[f64],
     steady: bool,
     method: Integrator,
+    guess: Option<[f64; 2]>,
 ) -> Result<PeriodForms> {
     type J<const NV: usize, const ORD: usize, const LEN: usize> = Jet<f64, NV, ORD, LEN>;
     const { assert!(FLAT == 6 * LEN) };
@@ -210,6 +261,7 @@ fn expand<const NV: usize, const ORD: usize, const LEN: usize, const FLAT: usize
                 // degree-1 monomial of variable v sits at index 1 + v
                 uj.c[3 + 4 * n + 2 * j] = c;
                 uj.c[4 + 4 * n + 2 * j] = s;
+                uj.c[0] += base[4 * n + 2 * j] * c + base[4 * n + 2 * j + 1] * s;
             }
         }
         let v = [u[0].clone() - a.clone(), u[1].clone() - b.clone()];
@@ -240,9 +292,27 @@ fn expand<const NV: usize, const ORD: usize, const LEN: usize, const FLAT: usize
             [f64::NAN; FLAT]
         }
     };
+    // The initial shape: variables 0 and 1 about the straight shape (from rest), or about the
+    // steady orbit's start of the base gait.
+    let start = if steady {
+        let harm = (0..harmonics)
+            .map(|n| {
+                [
+                    [base[4 * n], base[4 * n + 1]],
+                    [base[4 * n + 2], base[4 * n + 3]],
+                ]
+            })
+            .collect();
+        let gait = crate::gait::Gait::fourier(omega, [0.0; 2], harm)?;
+        crate::simulate::steady_start(p, &gait, method, guess)?
+    } else {
+        [0.0; 2]
+    };
     let mut y0 = [0.0; FLAT];
-    y0[3 * LEN + 1] = 1.0; // alpha_m1(0) = variable 0
-    y0[4 * LEN + 2] = 1.0; // alpha_p1(0) = variable 1
+    y0[3 * LEN] = start[0];
+    y0[4 * LEN] = start[1];
+    y0[3 * LEN + 1] = 1.0; // alpha_m1(0) = start + variable 0
+    y0[4 * LEN + 2] = 1.0; // alpha_p1(0) = start + variable 1
     let y = match method {
         Integrator::Rk4 { steps } => Ok(rk4(&mut f, 0.0, y0, period, steps, &mut |_, _| {})),
         Integrator::Dopri { rtol, atol } => dopri(&mut f, 0.0, y0, period, rtol, atol, &mut |_| {}),
@@ -281,9 +351,14 @@ fn expand<const NV: usize, const ORD: usize, const LEN: usize, const FLAT: usize
             [m[1][1] / det, -m[0][1] / det],
             [-m[1][0] / det, m[0][0] / det],
         ];
+        // In deviations from the base: d = P(start + d, base + dc) - P(start, base). Dropping the
+        // value keeps the base's own fixed-point residual (Newton's, ~1e-14) out of the expansion.
         for _ in 0..ORD {
             let r: [J<NV, ORD, LEN>; 2] = std::array::from_fn(|c| {
-                end[3 + c].compose(&args) - args[0].scale(&pa[c][0]) - args[1].scale(&pa[c][1])
+                let mut v =
+                    end[3 + c].compose(&args) - args[0].scale(&pa[c][0]) - args[1].scale(&pa[c][1]);
+                v.c[0] = 0.0;
+                v
             });
             let next: [J<NV, ORD, LEN>; 2] =
                 std::array::from_fn(|c| r[0].scale(&minv[c][0]) + r[1].scale(&minv[c][1]));
@@ -307,8 +382,9 @@ fn dense_form<const NV: usize, const ORD: usize, const LEN: usize>(
 ) -> Form {
     let n = NV - 2;
     let mut form = Form {
+        value: j.c[0],
         linear: vec![0.0; n],
-        quadratic: vec![0.0; n * n],
+        quadratic: if ORD >= 2 { vec![0.0; n * n] } else { vec![] },
         cubic: if ORD >= 3 {
             vec![0.0; n * n * n]
         } else {
@@ -326,6 +402,7 @@ fn dense_form<const NV: usize, const ORD: usize, const LEN: usize>(
             idx.extend(std::iter::repeat_n(v - 2, k as usize));
         }
         match idx.len() {
+            0 => {}
             1 => form.linear[idx[0]] = coeff,
             2 => {
                 let (i, k) = (idx[0], idx[1]);

@@ -376,6 +376,27 @@ fn steady_shape(p: &ParamsS<f64>, gait: &Gait, method: Integrator) -> Result<([f
     fixed_point(p, gait, start, method)
 }
 
+/// The shape at t = 0 on the steady orbit of the gait (Newton on the one-period shape map).
+/// With `guess` (a nearby start, e.g. of a neighbouring gait), Newton starts there instead of
+/// after one period of relaxation from the straight shape.
+pub fn steady_start(
+    p: &Params,
+    gait: &Gait,
+    method: Integrator,
+    guess: Option<[f64; 2]>,
+) -> Result<[f64; 2]> {
+    method.validate()?;
+    let ps = p.to_scalar::<f64>();
+    match guess {
+        Some(g) if g.iter().all(|v| v.is_finite()) => match fixed_point(&ps, gait, g, method) {
+            Ok((a, _)) => Ok(a),
+            Err(Error::Interrupted) => Err(Error::Interrupted),
+            Err(_) => Ok(steady_shape(&ps, gait, method)?.0), // a poor guess: start afresh
+        },
+        _ => Ok(steady_shape(&ps, gait, method)?.0),
+    }
+}
+
 /// The steady periodic orbit of the gait and its per-cycle statistics.
 pub fn steady_cycle(p: &Params, gait: &Gait, method: Integrator) -> Result<SteadyCycle> {
     let ps = p.to_scalar::<f64>();

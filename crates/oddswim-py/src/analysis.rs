@@ -158,21 +158,26 @@ fn curvature_exact(nu: &str, k: &str, ko: &str) -> CoreResult<Vec<Vec<Frac>>> {
         .collect())
 }
 
-/// The one-period map's expansion in the gait coefficients: a dict with n, order, period,
-/// steady and components {name: (linear (n,), quadratic (n, n), cubic (n, n, n) or None)}.
+/// The one-period map's expansion in the gait coefficients about `base` (zeros: c = 0): a dict
+/// with n, order, period, steady and components
+/// {name: (value, linear (n,), quadratic (n, n) or None, cubic (n, n, n) or None)}.
 #[pyfunction]
+#[pyo3(signature = (sw, omega, base, order, steady, method, guess=None))]
+#[allow(clippy::too_many_arguments)]
 fn period_forms<'py>(
     py: Python<'py>,
     sw: &PySwimmer,
     omega: f64,
-    harmonics: usize,
+    base: PyReadonlyArray1<'py, f64>,
     order: usize,
     steady: bool,
     method: MethodSpec,
+    guess: Option<[f64; 2]>,
 ) -> CoreResult<Bound<'py, PyDict>> {
     let (m, params) = (method.build()?, sw.inner.params);
+    let base = base.as_array().to_vec();
     let f = crate::interruptible(py, move || {
-        cost::period_forms(&params, omega, harmonics, order, steady, m)
+        cost::period_forms_at(&params, omega, &base, order, steady, m, guess)
     })?;
     let n = f.n;
     let d = PyDict::new(py);
@@ -181,26 +186,25 @@ fn period_forms<'py>(
         CoreError::Core(oddswim_core::Error::Numerical(e.to_string()))
     };
     for (name, form) in cost::COMPONENTS.iter().zip(&f.components) {
-        let q = Array2::from_shape_vec((n, n), form.quadratic.clone()).map_err(shape_err)?;
+        let quadratic = if f.order >= 2 {
+            let q = Array2::from_shape_vec((n, n), form.quadratic.clone()).map_err(shape_err)?;
+            Some(q.into_pyarray(py))
+        } else {
+            None
+        };
         let cubic = if form.cubic.is_empty() {
             None
         } else {
-            Some(
-                Array3::from_shape_vec((n, n, n), form.cubic.clone())
-                    .map_err(shape_err)?
-                    .into_pyarray(py),
-            )
+            let t = Array3::from_shape_vec((n, n, n), form.cubic.clone()).map_err(shape_err)?;
+            Some(t.into_pyarray(py))
         };
-        comps
-            .set_item(
-                *name,
-                (
-                    form.linear.clone().into_pyarray(py),
-                    q.into_pyarray(py),
-                    cubic,
-                ),
-            )
-            .map_err(py_failure)?;
+        let entry = (
+            form.value,
+            form.linear.clone().into_pyarray(py),
+            quadratic,
+            cubic,
+        );
+        comps.set_item(*name, entry).map_err(py_failure)?;
     }
     d.set_item("components", comps).map_err(py_failure)?;
     d.set_item("n", n).map_err(py_failure)?;
