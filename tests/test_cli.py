@@ -43,3 +43,14 @@ def test_cycle_fourier_and_bad_input():
                         (["--method", "euler"], "--method"), (["--direction", "1"], "--direction")):
         r = run("cycle", *bad)
         assert r.returncode == 2 and needle in r.stderr, r.stderr
+
+
+def test_optimise_writes_json(tmp_path):
+    out = tmp_path / "s.json"
+    r = run("optimise", "--ko", "0.6", "--objective", "x", "--energy", "0.01", "--starts", "2", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(out.read_text())
+    assert doc["converged"] and doc["energy"] == pytest.approx(0.01, rel=1e-9)
+    assert doc["value"] == pytest.approx(doc["cycle"]["dx"], rel=1e-8)
+    r = run("optimise", "--energy", "-1")
+    assert r.returncode == 2 and "energy" in r.stderr

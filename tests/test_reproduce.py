@@ -12,7 +12,7 @@ def test_reproduce_writes_report_and_figures(tmp_path):
     r = subprocess.run([sys.executable, "-m", "oddswim", "reproduce", "--out", str(out), "--grid", "64"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    for name in ("REPORT.md", "fig_detL.png", "fig_num.png", "fig_rotator.png", "fig_cost.png"):
+    for name in ("REPORT.md", "fig_detL.png", "fig_num.png", "fig_rotator.png", "fig_cost.png", "fig_optimal.png"):
         assert (out / name).stat().st_size > 1000, name
     rows = [line for line in (out / "REPORT.md").read_text().splitlines() if line.startswith("| ") and "**" in line]
     assert len(rows) == len(reproduce.CLAIMS)
@@ -23,6 +23,7 @@ def test_reproduce_writes_report_and_figures(tmp_path):
     assert verdicts.count("model disagrees") == 9
     # Appendix B: k_o -> -k_o in six components (one with a further sign), and the caption's 0.66
     assert verdicts.count("misprint") == 7
+    assert verdicts.count("beyond the paper") == 2  # the optimal stroke and the finite-amplitude cost
 
 
 def test_reproduce_rejects_bad_arguments():

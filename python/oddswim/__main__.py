@@ -1,4 +1,4 @@
-"""``python -m oddswim reproduce [--out DIR] [--quick]``: the main job."""
+"""``python -m oddswim reproduce [--out DIR] [--grid N]``: the main job; ``python -m oddswim optimise``: one optimal stroke."""
 
 import sys
 

@@ -6,6 +6,11 @@ from . import _core
 
 
 def main() -> None:
+    # The optimiser drives scipy, so that subcommand lives in Python; the rest is the Rust CLI.
+    if sys.argv[1:2] == ["optimise"]:
+        from .optimal import main as optimise
+
+        raise SystemExit(optimise(sys.argv[2:]))
     raise SystemExit(_core.cli_main(["oddswim", *sys.argv[1:]]))
 
 

@@ -242,3 +242,53 @@ def cost_curve(nu: float, k: float, omega: float, chis: Sequence[float], objecti
     if objective in ("x", "area"):
         limit = cost.table2(nu, k, omega, chis, component=objective, harmonics=harmonics, steady=True)
     return CostCurve(chis, energies, targets, ratio, limit, conv)
+
+
+def add_arguments(ap) -> None:
+    """The options of ``oddswim optimise``."""
+    ap.add_argument("--nu", type=float, default=2.0, help="drag ratio (default: %(default)s)")
+    ap.add_argument("--k", type=float, default=1.0, help="stiffness (default: %(default)s)")
+    ap.add_argument("--ko", type=float, default=0.6, help="odd modulus (default: %(default)s)")
+    ap.add_argument("--omega", type=float, default=4.0, help="angular frequency (default: %(default)s)")
+    ap.add_argument("--harmonics", type=int, default=2, help="1, 2 or 3 (default: %(default)s)")
+    ap.add_argument("--objective", choices=OBJECTIVES, default="x", help="per-cycle motion to maximise")
+    ap.add_argument("--energy", type=float, default=0.0707,
+                    help="control energy (1/2) int |u|^2 dt per cycle (default: %(default)s, Table 1's gait)")
+    ap.add_argument("--starts", type=int, default=4, help="optimiser starts (default: %(default)s)")
+    ap.add_argument("--out", help="write the JSON here instead of standard output")
+
+
+def run_cli(args) -> int:
+    """``oddswim optimise``: one optimal stroke as JSON; exit status 2 for bad input."""
+    import json
+    import sys
+
+    try:
+        st = stroke(Swimmer(args.nu, args.k, args.ko), args.omega, args.harmonics, args.objective, args.energy,
+                    args.starts)
+    except (ValueError, TypeError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    c = st.cycle
+    doc = {"nu": args.nu, "k": args.k, "ko": args.ko, "omega": args.omega, "objective": st.objective,
+           "value": st.value, "energy": st.energy, "work": st.work, "converged": st.converged,
+           "coeffs": st.coefficients.reshape(-1, 2, 2).tolist(),
+           "cycle": {"dx": c.dx, "dy": c.dy, "dtheta": c.dtheta, "area": c.area, "alpha0": list(c.alpha0)},
+           "runs": [{k: v for k, v in r.items() if k != "x"} for r in st.runs]}
+    text = json.dumps(doc, indent=2)
+    if args.out:
+        with open(args.out, "w") as fh:
+            fh.write(text + "\n")
+    else:
+        print(text)
+    return 0
+
+
+def main(argv=None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="oddswim optimise", description=stroke.__doc__,
+                                 epilog="Example: oddswim optimise --ko 0.6 --objective x --energy 0.0707 --out stroke.json",
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_arguments(ap)
+    return run_cli(ap.parse_args(argv))

@@ -106,9 +106,9 @@ def simulation_figure(nu: float = 2.0, eps: float = 0.3, omega: float = 4.0, chi
         disp.append(tr.steady.displacement)
         area.append(abs(tr.steady.area))
         rot.append(abs(tr.one_time_rotation))
-    ax_growth.plot(growth, disp, "o-", label=r"$|\Delta\mathbf{x}|$ per cycle")
-    ax_growth.plot(growth, rot, "s-", label=r"$|\Delta\vartheta|$ one-time (transient)")
-    ax_growth.plot(growth, area, "^-", label="|shape area|")
+    ax_growth.plot(chi_axis, disp, "o-", label=r"$|\Delta\mathbf{x}|$ per cycle")
+    ax_growth.plot(chi_axis, rot, "s-", label=r"$|\Delta\vartheta|$ one-time (transient)")
+    ax_growth.plot(chi_axis, area, "^-", label="|shape area|")
     ax_growth.set(xlabel=r"$\chi = k_o/k$", yscale="log", title=rf"growth with $\chi$ ($\nu={nu:g}$)")
     ax_growth.legend(fontsize="small")
     return fig
@@ -175,4 +175,48 @@ def cost_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Optio
     ax.set_title(rf"Small-amplitude optimal cost, $\nu={nu:g}$, $\omega={omega:g}$, two harmonics")
     ax.legend(fontsize=7, loc="upper center", ncol=2)
     ax.grid(alpha=0.3)
+    return fig
+
+
+def optimal_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Sequence[float] = (0.0, 0.3, 0.6, 1.0),
+                   energy: float = 0.0707, n: int = 128) -> "Figure":
+    """Energy-optimal forward strokes at finite amplitude (the open Problem prob:opt).
+
+    Left: the steady shape loops of the optimal +x stroke at control energy ``energy`` for each
+    chi, over the det L map (chi = 0.6). Right: the finite-amplitude cost ratio J*(chi)/J*(0) at
+    that energy and at 1e-4, beside the small-amplitude limit and the paper's Table 2.
+    """
+    from matplotlib.colors import SymLogNorm
+
+    from . import Swimmer, optimal, paper
+
+    fig = _figure(figsize=(12, 5), layout="constrained")
+    ax, bx = fig.subplots(1, 2)
+    axis = -np.pi + 2 * np.pi * np.arange(n) / n
+    grid = Swimmer(nu, k, 0.6 * k).det_l_grid(axis, axis)
+    vmax = float(np.abs(grid).max())
+    ax.imshow(grid, origin="lower", cmap="RdBu_r", norm=SymLogNorm(linthresh=vmax * 1e-4, vmin=-vmax, vmax=vmax),
+              extent=(-np.pi, np.pi, -np.pi, np.pi), alpha=0.5)
+    for chi in chis:
+        s = Swimmer(nu, k, chi * k)
+        st = optimal.stroke(s, omega, 2, "x", energy)
+        orbit = s.steady_orbit(st.gait, n=200)
+        ax.plot(orbit[:, 4], orbit[:, 5], lw=1.8, label=rf"$\chi={chi:g}$: dx = {st.value:.4f}/cycle")
+    lim = 1.1 * max(0.5, float(np.abs(ax.lines[-1].get_xydata()).max())) if ax.lines else np.pi
+    ax.set(xlim=(-lim, lim), ylim=(-lim, lim), xlabel=r"$\alpha_{-1}$", ylabel=r"$\alpha_{+1}$",
+           title=f"optimal +x strokes at energy {energy:g} (over det L, chi = 0.6)")
+    ax.set_aspect("equal")
+    ax.legend(fontsize=8)
+    positive = np.array([c for c in chis if c > 0], dtype=float)
+    cc = optimal.cost_curve(nu, k, omega, positive, "x", energies=(1e-4, energy))
+    xs = np.concatenate([[0.0], positive])
+    for i, e in enumerate(cc.energies):
+        bx.plot(xs, np.concatenate([[1.0], cc.ratio[i]]), "o-", label=f"finite amplitude, J = {e:g}")
+    if cc.small_amplitude is not None:
+        bx.plot(xs, np.concatenate([[1.0], cc.small_amplitude]), "k--", label="small-amplitude limit (steady orbit)")
+    bx.plot(paper.TABLE2_CHI, paper.TABLE2_FULL, "ks", mfc="none", label="paper, Table 2")
+    bx.set(xlabel=r"$\chi$", ylabel=r"$J^\star(\chi)/J^\star(0)$", title="optimal cost of a fixed per-cycle dx",
+           ylim=(0, 1.05))
+    bx.grid(alpha=0.3)
+    bx.legend(fontsize=8)
     return fig

@@ -25,7 +25,9 @@ class Claim:
     statement: str
     paper: str
     engine: str
-    verdict: str  # "reproduced", "differs", "model disagrees", "misprint" (a typo or slip in the paper itself)
+    # "reproduced", "differs", "model disagrees", "misprint" (a typo or slip in the paper itself),
+    # "beyond the paper" (an open problem of the paper, answered by the engine)
+    verdict: str
     note: str = ""
 
 
@@ -495,6 +497,43 @@ def mirror() -> Claim:
                  "is the opposite displacement")
 
 
+# ------------------------------------------------------------------ the open problem prob:opt
+
+@claim
+def optimal_stroke() -> Claim:
+    from . import Gait, optimal
+
+    s = Swimmer(2.0, 1.0, 0.6)
+    ref = s.steady_cycle(Gait.reciprocal(0.3, 4.0))
+    st = optimal.stroke(s, 4.0, 2, "x", ref.energy)
+    agree = sum(abs(r["value"] / st.value - 1) < 1e-8 for r in st.runs)
+    return Claim("Problem 6.3 (open)", "the energy-optimal odd stroke at the amplitude of Table 1",
+                 "open: computed nowhere",
+                 f"chi = 0.6, J = {ref.energy:.4f} (the reciprocal eps = 0.3 gait's energy), two harmonics: optimal "
+                 f"dx = {st.value:.5f} per cycle against the reciprocal gait's {ref.dx:.5f} ({st.value / ref.dx:.2f} "
+                 f"times as far), work {st.work:.4f} per cycle; {agree} of {len(st.runs)} SLSQP starts reach it; "
+                 f"converged: {st.converged}",
+                 "beyond the paper" if st.converged else "differs",
+                 "exact gradients from order-1 jets through the integrator with the steady start moved by the implicit "
+                 "function theorem; starts: the small-amplitude optimum, its reversal, and random directions")
+
+
+@claim
+def finite_amplitude_cost() -> Claim:
+    from . import optimal
+
+    cc = optimal.cost_curve(2.0, 1.0, 4.0, list(_CHIS), "x", energies=(1e-4, 0.0707))
+    fmt = lambda v: ", ".join(f"{x:.4f}" for x in v)  # noqa: E731
+    worst = float(np.max(np.abs(cc.ratio[1] / cc.small_amplitude - 1)))
+    return Claim("Thm. 6.4, Table 2, Remark 6.7", "the small-amplitude cost ratio at finite amplitude",
+                 "open: the finite-amplitude statement is left open; Table 2: 0.787, 0.657, 0.571",
+                 f"fixed dx per cycle, steady orbit: J = 1e-4: {fmt(cc.ratio[0])}; J = 0.0707 (eps = 0.3): "
+                 f"{fmt(cc.ratio[1])}; small-amplitude limit {fmt(cc.small_amplitude)}; all converged: "
+                 f"{bool(cc.converged.all())}",
+                 "beyond the paper" if cc.converged.all() else "differs",
+                 f"at Table 1's amplitude the ratio moves by at most {100 * worst:.2f}% from its small-amplitude limit")
+
+
 def render(claims: List[Claim], seconds: float) -> str:
     lines = ["# oddswim reproduction report", "",
              "Every numerical claim of the paper set against what the engine computes. Appendix A coordinates;",
@@ -513,9 +552,14 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m oddswim", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
     rp = sub.add_parser("reproduce", help="write the paper's figures and REPORT.md")
+    from .optimal import add_arguments, run_cli
+
+    add_arguments(sub.add_parser("optimise", help="one energy-optimal stroke, as JSON"))
     rp.add_argument("--out", default="oddswim-report", help="output directory (default: %(default)s)")
     rp.add_argument("--grid", type=int, default=512, help="det L heatmap resolution (default: %(default)s)")
     args = ap.parse_args(argv)
+    if args.command == "optimise":
+        return run_cli(args)
     if args.grid < 2:
         ap.error(f"--grid must be at least 2, got {args.grid}")
 
@@ -528,10 +572,11 @@ def main(argv=None) -> int:
     print(f"det L at the straight shape (nu = 2, k = 1, k_o = 3/5): {exact} = {float(exact):.12g}")
     results = [fn() for fn in tqdm(CLAIMS, desc="claims", unit="claim")]
 
-    from .plot import cost_figure, det_l_heatmap, rotator_figure, simulation_figure
+    from .plot import cost_figure, det_l_heatmap, optimal_figure, rotator_figure, simulation_figure
 
     figures = [("fig_detL.png", lambda: det_l_heatmap(Swimmer(2.0, 1.0, 0.6), n=args.grid, weak_drift=True)),
-               ("fig_num.png", simulation_figure), ("fig_rotator.png", rotator_figure), ("fig_cost.png", cost_figure)]
+               ("fig_num.png", simulation_figure), ("fig_rotator.png", rotator_figure), ("fig_cost.png", cost_figure),
+               ("fig_optimal.png", optimal_figure)]
     for name, make in tqdm(figures, desc="figures", unit="fig"):
         make().savefig(out / name, dpi=150)
     report = render(results, time.perf_counter() - t0)

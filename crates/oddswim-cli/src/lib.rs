@@ -18,7 +18,9 @@ use std::sync::{Arc, OnceLock};
 #[command(
     name = "oddswim",
     version,
-    about = "Geometric control of the odd-elastic Purcell swimmer"
+    about = "Geometric control of the odd-elastic Purcell swimmer",
+    after_help = "The optimiser, `oddswim optimise`, drives scipy: it comes with the Python package \
+                  (the oddswim command that pip installs, or python -m oddswim optimise)."
 )]
 struct Cli {
     #[command(subcommand)]
