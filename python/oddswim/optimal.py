@@ -141,7 +141,7 @@ def _maximise_on_sphere(ev: "_Evaluator", c0: np.ndarray, radius2: float, maxite
     res = minimize(neg, c0, jac=True, method="SLSQP",
                    constraints=[{"type": "eq", "fun": lambda c: c @ c - radius2, "jac": lambda c: 2 * c}],
                    options={"maxiter": maxiter, "ftol": 1e-14})
-    feasible = abs(res.x @ res.x / radius2 - 1) < 1e-8
+    feasible = bool(abs(res.x @ res.x / radius2 - 1) < 1e-8)
     return {"success": bool(res.success) and feasible, "value": float(-res.fun), "iterations": int(res.nit),
             "message": str(res.message), "x": res.x}
 
