@@ -152,15 +152,46 @@ def bench_cost(rows, quick):
                  "-", "-", "order 3 carries 286 coefficients per state component"))
 
 
+def bench_optimal(rows, quick):
+    from scipy.optimize import minimize
+
+    from oddswim import optimal
+
+    s = oddswim.Swimmer(2.0, 1.0, 0.6)
+    energy = 0.0707
+    t_eng, st = best_of(lambda: optimal.stroke(s, 4.0, 2, "x", energy), repeat=2)
+    # Baseline: the same SLSQP from the same start, with gradients by scipy's finite differences
+    # of the plain steady cycle (9 steady cycles per gradient).
+    period = 2 * np.pi / 4.0
+    r2 = 4 * energy / period
+    start = optimal._starts(s, 4.0, 2, "x", np.sqrt(r2), 1, 0)[0][1]
+
+    def f(c):
+        return -s.steady_cycle(oddswim.Gait.fourier(4.0, c.reshape(2, 2, 2)), rtol=1e-10, atol=1e-11).dx
+
+    def fd_run():
+        return minimize(f, start, method="SLSQP", options={"maxiter": 200, "ftol": 1e-14},
+                        constraints=[{"type": "eq", "fun": lambda c: c @ c - r2, "jac": lambda c: 2 * c}])
+
+    t_fd, res = best_of(fd_run, repeat=1)
+    one = sum(r["iterations"] for r in st.runs[:1])
+    rows.append(("optimal.stroke, 2 harmonics, chi = 0.6, J = 0.0707", f"{t_eng:.2f} s for {len(st.runs)} starts "
+                 f"(exact gradients; first start {one} iterations)",
+                 f"SLSQP with finite-difference gradients, one start: {t_fd:.2f} s ({res.nit} iterations, "
+                 f"success {res.success})", f"{t_fd / (t_eng / len(st.runs)):.1f}x per start",
+                 f"dx {st.value:.10f} vs {-res.fun:.10f}"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true", help="smaller sizes, for a smoke run")
     ap.add_argument("--markdown", help="write the table to this file")
     ap.add_argument("--only", nargs="*", help="run only these benchmarks (det_l_grid, singular_values, "
-                    "trace_sigma, steady_cycle, cost)")
+                    "trace_sigma, steady_cycle, cost, optimal)")
     args = ap.parse_args()
     rows = []
-    benches = (bench_det_l_grid, bench_singular_values, bench_trace_sigma, bench_steady_cycle, bench_cost)
+    benches = (bench_det_l_grid, bench_singular_values, bench_trace_sigma, bench_steady_cycle, bench_cost,
+               bench_optimal)
     for fn in benches:
         if args.only and fn.__name__.removeprefix("bench_") not in args.only:
             continue
