@@ -221,3 +221,16 @@ def test_area_form(omega, chi, c0):
 def test_exact_structure_and_scaling(ko, chi):
     ok_or_named(lambda: float(cost.curvature_exact(2, 1, ko).total[0]), ["ko"])
     ok_or_named(lambda: structure.metric_scaling(2.0, 1.0, chi, [0.3, 0.2]), ["chi", "ko", "alpha"])
+
+
+@SLOW
+@given(omegas, st.one_of(hnp.arrays(np.float64, st.sampled_from([3, 4, 8, 13]), elements=angle), wrong),
+       st.sampled_from(["x", "speed", "theta", "area", "z"]), st.one_of(st.floats(-1, 1), any_float))
+def test_optimal_inputs(omega, coeffs, objective, energy):
+    from oddswim import optimal
+
+    s = Swimmer(2.0, 1.0, 0.6)
+    ok_or_named(lambda: optimal.cycle_gradient(s, omega, coeffs)["x"], ["omega", "coeffs", "alpha", "gait"])
+    if not (np.isfinite(energy) and energy > 0) or objective == "z":  # only inputs that must be refused
+        with pytest.raises(ValueError, match="objective|energy"):
+            optimal.stroke(s, 4.0, 1, objective, energy, starts=1)

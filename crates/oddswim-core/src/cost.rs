@@ -196,7 +196,7 @@ pub fn period_forms_at(
     }
     method.validate()?;
     let harmonics = base.len() / 4;
-    if base.len() % 4 != 0 || !(1..=3).contains(&harmonics) {
+    if !base.len().is_multiple_of(4) || !(1..=3).contains(&harmonics) {
         return Err(Error::BadLength {
             what: "gait coefficients (4 per harmonic, 1-3 harmonics)",
             got: base.len(),

@@ -87,7 +87,7 @@ pub fn det_l_dd(p: &Params, alpha: [f64; 2]) -> Result<crate::dd::DD> {
         &[DD::from_f64(alpha[0]), DD::from_f64(alpha[1])],
     );
     let hi = in_range(d.clone().map(|d| d.hi), p, alpha)?;
-    Ok(d.map(|d| if hi == 0.0 { DD::ZERO } else { d })?)
+    d.map(|d| if hi == 0.0 { DD::ZERO } else { d })
 }
 
 /// The exact det L at the straight shape alpha = (0, 0), for rational parameters.

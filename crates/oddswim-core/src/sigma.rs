@@ -378,7 +378,7 @@ pub fn trace(
         let sv3 = to5(singular_values(&cols[..5])?);
         let sv4 = to5(singular_values(&cols)?);
         let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-        if d % 64 == 0 || d == total {
+        if d.is_multiple_of(64) || d == total {
             progress(d, total);
         }
         Ok((

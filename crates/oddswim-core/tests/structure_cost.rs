@@ -34,10 +34,7 @@ fn nilpotent_fields_generate_the_free_step_three_algebra() -> Result<()> {
     let n = nilpotent(&rational(q(2, 1), q(1, 1), q(3, 5))?)?;
     for w in [[1, 1, 1, 2], [1, 2, 1, 2], [2, 1, 1, 2], [2, 2, 1, 2]] {
         let b = word_bracket(&n.hat, &w)?;
-        assert!(
-            b.iter().all(|p| p.c.iter().all(|v| Scalar::is_zero(v))),
-            "{w:?}"
-        );
+        assert!(b.iter().all(|p| p.c.iter().all(Scalar::is_zero)), "{w:?}");
     }
     let b112 = word_bracket(&n.hat, &[1, 1, 2])?;
     // [f1hat, [f1hat, f2hat]] = e4 in the adapted coordinates.
