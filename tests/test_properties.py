@@ -143,9 +143,13 @@ def test_steady_cycle(omega, eps):
 @given(st.one_of(st.integers(-5, 5), st.fractions(), st.text(max_size=4), any_float, wrong))
 def test_exact_paths(ko):
     names = ["ko", "nu"]
-    ok_or_named(lambda: float(oddswim.det_l_straight_exact(2, 1, ko)), names)
-    ok_or_named(lambda: float(cost.phi_exact(2, 1, ko)), names)
-    ok_or_named(lambda: [float(x) for x in structure.abnormal_basis(2, 1, ko, check_ko=()).v1], names)
+    # Exact results are Fractions: checked as such (a float of a huge one would overflow).
+    for fn in (lambda: oddswim.det_l_straight_exact(2, 1, ko), lambda: cost.phi_exact(2, 1, ko),
+               lambda: structure.abnormal_basis(2, 1, ko, check_ko=()).v1[1]):
+        try:
+            assert isinstance(fn(), Fraction)
+        except (ValueError, TypeError) as e:
+            assert any(n in str(e) for n in names), str(e)
 
 
 @FAST

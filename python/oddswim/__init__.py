@@ -23,9 +23,9 @@ import numpy as np
 
 from . import _core
 from ._args import ArgumentTypeError, RationalLike, _count, _floats, _real, as_fraction, fraction_pair, from_pair
-from .gait import Gait, SteadyCycle, Transient
+from .gait import Gait, PiecewiseLinear, SteadyCycle, Transient
 
-__all__ = ["Swimmer", "Gait", "ArgumentTypeError", "structure", "cost", "SteadyCycle", "Transient", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
+__all__ = ["Swimmer", "Gait", "PiecewiseLinear", "ArgumentTypeError", "structure", "cost", "SteadyCycle", "Transient", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
 __version__: str = _core.__version__
 
 #: Column labels of :meth:`Swimmer.bracket_matrix` (degree 4 uses all nine).
@@ -233,7 +233,7 @@ class Swimmer:
             raise ValueError(f'method must be "dopri" or "rk4", got {method!r}')
         return method, _count("steps", steps, 1), _real("rtol", rtol), _real("atol", atol)
 
-    def simulate(self, gait: Gait, t_end: float, q0=None, method: str = "dopri", steps: int = 2000,
+    def simulate(self, gait: "Gait | PiecewiseLinear", t_end: float, q0=None, method: str = "dopri", steps: int = 2000,
                  rtol: float = 1e-12, atol: float = 1e-14, t_eval=None, progress: Optional[bool] = None):
         """Integrate (-R) qdot = B K (u(t) - alpha) from q0 (default: straight shape at rest) to t_end.
 
@@ -243,6 +243,8 @@ class Swimmer:
         is returned. Returns (t, q) with q of shape (len(t), 5). Runs longer than 200 periods show
         a progress bar (``progress=False`` turns it off).
         """
+        if isinstance(gait, PiecewiseLinear):
+            return self._simulate_control(gait, t_end, q0, method, steps, rtol, atol, t_eval)
         gait = self._gait(gait)
         t_end = _real("t_end", t_end)
         if not np.isfinite(t_end) or t_end <= 0:
@@ -252,11 +254,24 @@ class Swimmer:
         if t_eval is not None:
             t_eval = _axis("t_eval", t_eval)
         n_periods = t_end / gait.period
+        if n_periods > 1e8:
+            raise ValueError(f"t_end = {t_end} spans {n_periods:.3g} periods of the gait (omega = {gait.omega}): "
+                             "more than 1e8, too many to integrate")
         if progress is None:
             progress = n_periods > 200
         if not progress:
             return self._core.simulate(gait._args(), t_end, q0, m, t_eval)
         return self._simulate_chunked(gait, t_end, q0, m, t_eval)
+
+    def _simulate_control(self, control, t_end, q0, method, steps, rtol, atol, t_eval):
+        t_end = _real("t_end", t_end)
+        if not np.isfinite(t_end) or t_end <= 0:
+            raise ValueError(f"t_end must be positive and finite, got {t_end}")
+        q0 = np.zeros(5) if q0 is None else _vector("q0", q0, 5)
+        m = self._method(method, steps, rtol, atol)
+        if t_eval is not None:
+            t_eval = _axis("t_eval", t_eval)
+        return _core.simulate_piecewise(self._core, control.times, control.values, t_end, q0, m, t_eval)
 
     def _simulate_chunked(self, gait, t_end, q0, m, t_eval):
         # Chunks of 50 periods; each restarts from the last state with the gait's phase shifted.

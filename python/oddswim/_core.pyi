@@ -22,6 +22,9 @@ __all__ = [
     "curvature_exact",
     "period_forms",
     "one_period",
+    "simulate_piecewise",
+    "steer_segments",
+    "extremal",
     "__version__",
 ]
 
@@ -103,3 +106,27 @@ def one_period(
 def bracket_column_names() -> list[str]: ...
 def gait_u(gait: _GaitSpec, t: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]: ...
 def cli_main(args: list[str]) -> int: ...
+def simulate_piecewise(
+    sw: Swimmer,
+    times: npt.NDArray[np.float64],
+    values: npt.NDArray[np.float64],
+    t_end: float,
+    q0: npt.NDArray[np.float64],
+    method: _MethodSpec,
+    t_eval: npt.NDArray[np.float64] | None = None,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def steer_segments(
+    sw: Swimmer,
+    q: npt.NDArray[np.float64],
+    u: npt.NDArray[np.float64],
+    h: float,
+    method: _MethodSpec,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def extremal(
+    sw: Swimmer,
+    q0: npt.NDArray[np.float64],
+    p0: npt.NDArray[np.float64],
+    t_end: float,
+    winv: npt.NDArray[np.float64],
+    method: _MethodSpec,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...

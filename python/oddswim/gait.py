@@ -138,3 +138,33 @@ class Transient:
     @property
     def one_time_displacement(self) -> float:
         return float(np.hypot(self.one_time[0], self.one_time[1]))
+
+
+@dataclasses.dataclass(frozen=True)
+class PiecewiseLinear:
+    """A control u(t) linear between the nodes (times[i], values[i]) and constant outside them:
+    what :func:`oddswim.optimal.steer` returns, and what :meth:`oddswim.Swimmer.simulate` accepts in
+    place of a periodic :class:`Gait`. ``values`` has shape (len(times), 2)."""
+
+    times: np.ndarray
+    values: np.ndarray
+
+    def __post_init__(self):
+        t = _floats("times", self.times)
+        v = _floats("values", self.values)
+        if t.ndim != 1 or t.size < 2 or not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
+            raise ValueError("times must be at least two finite, strictly increasing numbers")
+        if v.shape != (t.size, 2) or not np.all(np.isfinite(v)):
+            raise ValueError(f"values must be finite with shape ({t.size}, 2), got shape {v.shape}")
+        object.__setattr__(self, "times", np.ascontiguousarray(t))
+        object.__setattr__(self, "values", np.ascontiguousarray(v))
+
+    @property
+    def period(self) -> float:
+        """The horizon, times[-1] - times[0] (it sets RK4's steps like a gait's period)."""
+        return float(self.times[-1] - self.times[0])
+
+    def u(self, t) -> np.ndarray:
+        """u at the times t, shape (len(t), 2)."""
+        t = np.atleast_1d(_floats("t", t))
+        return np.stack([np.interp(t, self.times, self.values[:, j]) for j in range(2)], axis=1)

@@ -8,6 +8,9 @@ closed gaits (Theorem thm:cost and Table 2 hold only at vanishing amplitude).
   J = (1/2) int_0^T |u|^2 dt = (T/4) |c|^2, with scipy's SLSQP and several starts.
 * :func:`cost_curve`: J*(chi)/J*(0) at finite amplitude for a fixed per-cycle motion, beside its
   small-amplitude limit.
+* Point-to-point steering is not solved here yet; its pieces are in the engine: piecewise-linear
+  controls (:class:`oddswim.PiecewiseLinear`, accepted by :meth:`Swimmer.simulate`), shooting
+  segments with exact Jacobians, and the normal extremal of eq. (H) (``oddswim._core``).
 
 Coefficients c follow :meth:`oddswim.Gait.fourier` (index 4n + 2j + s: harmonic n + 1, joint j,
 cos/sin), with zero mean. Objectives: ``"x"`` (dx, the body-frame displacement along the
@@ -200,8 +203,8 @@ class CostCurve:
     converged: np.ndarray
 
 
-def cost_curve(nu: float, k: float, omega: float, chis: Sequence[float], objective: str = "x",
-               energies: Sequence[float] = (1e-4, 1e-3, 1e-2, 0.07), harmonics: int = 2, starts: int = 4,
+def cost_curve(nu: float, k: float, omega: float, chis, objective: str = "x",
+               energies=(1e-4, 1e-3, 1e-2, 0.07), harmonics: int = 2, starts: int = 4,
                seed: int = 0, tol: float = 1e-10) -> CostCurve:
     """Finite-amplitude optimal cost ratios. For each energy J0 the target is the best per-cycle
     ``objective`` at chi = 0 with energy J0 (:func:`stroke`). At each chi the least energy that
@@ -210,21 +213,21 @@ def cost_curve(nu: float, k: float, omega: float, chis: Sequence[float], objecti
     amplitude), each D* a warm-started SLSQP run, until the target is met to ``tol``."""
     if objective not in ("x", "area", "speed"):
         raise ValueError(f"objective must be 'x', 'area' or 'speed' for a cost curve, got {objective!r}")
-    chis = np.atleast_1d(_floats("chis", chis))
-    energies = np.atleast_1d(_floats("energies", energies))
-    if chis.ndim != 1 or not np.all(np.isfinite(chis)):
+    chi_axis = np.atleast_1d(_floats("chis", chis))
+    levels = np.atleast_1d(_floats("energies", energies))
+    if chi_axis.ndim != 1 or not np.all(np.isfinite(chi_axis)):
         raise ValueError(f"chis must be a 1-D array of finite numbers, got {chis!r}")
-    if energies.ndim != 1 or not np.all(np.isfinite(energies) & (energies > 0)):
+    if levels.ndim != 1 or not np.all(np.isfinite(levels) & (levels > 0)):
         raise ValueError(f"energies must be positive and finite, got {energies!r}")
     omega = _real("omega", omega)
     period = 2 * np.pi / omega
-    ratio = np.empty((energies.size, chis.size))
+    ratio = np.empty((levels.size, chi_axis.size))
     conv = np.zeros_like(ratio, dtype=bool)
-    targets = np.empty(energies.size)
-    for i, j0 in enumerate(energies):
+    targets = np.empty(levels.size)
+    for i, j0 in enumerate(levels):
         base = stroke(Swimmer(nu, k, 0.0), omega, harmonics, objective, j0, starts, seed)
         targets[i] = base.value
-        for j, chi in enumerate(chis):
+        for j, chi in enumerate(chi_axis):
             s = Swimmer(nu, k, chi * k)
             first = stroke(s, omega, harmonics, objective, j0, starts, seed)
             energy, c, ok = j0, first.coefficients, first.converged
@@ -240,8 +243,9 @@ def cost_curve(nu: float, k: float, omega: float, chis: Sequence[float], objecti
             ratio[i, j] = energy / j0
     limit = None
     if objective in ("x", "area"):
-        limit = cost.table2(nu, k, omega, chis, component=objective, harmonics=harmonics, steady=True)
-    return CostCurve(chis, energies, targets, ratio, limit, conv)
+        limit = cost.table2(nu, k, omega, chi_axis, component=objective, harmonics=harmonics, steady=True)
+    return CostCurve(chi_axis, levels, targets, ratio, limit, conv)
+
 
 
 def add_arguments(ap) -> None:

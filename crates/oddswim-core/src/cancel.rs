@@ -22,6 +22,14 @@ pub fn with_flag<T>(flag: Arc<AtomicBool>, f: impl FnOnce() -> T) -> T {
     out
 }
 
+/// Run `f` on this (worker) thread under `flag`, so that the loops inside it poll it too.
+pub fn with_flag_of<T>(flag: &Flag, f: impl FnOnce() -> T) -> T {
+    match &flag.0 {
+        Some(a) => with_flag(a.clone(), f),
+        None => f(),
+    }
+}
+
 /// This thread's flag, for workers of a parallel loop to poll.
 pub fn current() -> Flag {
     Flag(FLAG.with(|c| c.borrow().clone()))

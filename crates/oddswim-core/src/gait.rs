@@ -101,3 +101,79 @@ impl Gait {
         }
     }
 }
+
+/// Prescribed rest angles u(t): a periodic gait or any other control.
+pub trait Control: Sync {
+    fn u(&self, t: f64) -> [f64; 2];
+    /// The time scale that sets RK4's steps ("steps per period"): the period of a gait, the
+    /// horizon of a finite control.
+    fn period(&self) -> f64;
+}
+
+impl Control for Gait {
+    fn u(&self, t: f64) -> [f64; 2] {
+        Gait::u(self, t)
+    }
+    fn period(&self) -> f64 {
+        Gait::period(self)
+    }
+}
+
+/// A continuous piecewise-linear control through (times[i], values[i]), constant outside.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PiecewiseLinear {
+    times: Vec<f64>,
+    values: Vec<[f64; 2]>,
+}
+
+impl PiecewiseLinear {
+    pub fn new(times: Vec<f64>, values: Vec<[f64; 2]>) -> Result<PiecewiseLinear> {
+        if times.len() < 2 || times.len() != values.len() {
+            return Err(Error::BadLength {
+                what: "control values (one per time, at least two)",
+                got: values.len(),
+                expected: times.len().max(2),
+            });
+        }
+        for w in times.windows(2) {
+            check_finite("times", w[0])?;
+            check_finite("times", w[1])?;
+            if w[1] <= w[0] {
+                return Err(Error::InvalidParameter {
+                    name: "times",
+                    requirement: "strictly increasing",
+                    value: format!("{} then {}", w[0], w[1]),
+                });
+            }
+        }
+        for v in values.iter().flatten() {
+            check_finite("values", *v)?;
+        }
+        Ok(PiecewiseLinear { times, values })
+    }
+    pub fn times(&self) -> &[f64] {
+        &self.times
+    }
+    pub fn values(&self) -> &[[f64; 2]] {
+        &self.values
+    }
+}
+
+impl Control for PiecewiseLinear {
+    fn u(&self, t: f64) -> [f64; 2] {
+        let n = self.times.len();
+        if t <= self.times[0] {
+            return self.values[0];
+        }
+        if t >= self.times[n - 1] {
+            return self.values[n - 1];
+        }
+        let i = self.times.partition_point(|&x| x <= t) - 1;
+        let s = (t - self.times[i]) / (self.times[i + 1] - self.times[i]);
+        let (a, b) = (self.values[i], self.values[i + 1]);
+        [a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])]
+    }
+    fn period(&self) -> f64 {
+        self.times[self.times.len() - 1] - self.times[0]
+    }
+}

@@ -24,6 +24,7 @@ pub mod resistance;
 pub mod scalar;
 pub mod sigma;
 pub mod simulate;
+pub mod steer;
 pub mod structure;
 pub mod svd;
 

@@ -7,13 +7,13 @@
 
 use crate::error::{check_finite, Error, Result};
 use crate::fields::{field_jets, local_fields};
-use crate::gait::Gait;
+use crate::gait::{Control, Gait};
 use crate::ode::{dopri, rk4, DenseStep, Integrator};
 use crate::params::{Params, ParamsS};
 
 /// qdot at (t, q) for the gait.
 #[inline]
-fn qdot(p: &ParamsS<f64>, gait: &Gait, t: f64, q: &[f64; 5]) -> Result<[f64; 5]> {
+fn qdot<C: Control + ?Sized>(p: &ParamsS<f64>, gait: &C, t: f64, q: &[f64; 5]) -> Result<[f64; 5]> {
     let g = local_fields(p, &[q[3], q[4]])?;
     let u = gait.u(t);
     let v = [u[0] - q[3], u[1] - q[4]];
@@ -124,9 +124,9 @@ fn check_q0(q0: &[f64; 5]) -> Result<()> {
 /// Simulate from q0 over [0, t_end]. With `t_eval`, Dormand-Prince samples its order-4 dense
 /// output there and RK4 stops exactly at each requested time (steps of about t_end/steps
 /// between them); otherwise the trajectory is every step end.
-pub fn simulate(
+pub fn simulate<C: Control + ?Sized>(
     p: &Params,
-    gait: &Gait,
+    gait: &C,
     q0: [f64; 5],
     t_end: f64,
     method: Integrator,

@@ -6,7 +6,7 @@ use crate::{
 };
 use num_rational::BigRational;
 use numpy::ndarray::{Array2, Array3};
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use oddswim_core::structure::{self, PolyField};
 use oddswim_core::{cost, ParamsS, Scalar};
 use pyo3::prelude::*;
@@ -233,7 +233,122 @@ fn one_period<'py>(
     Ok(y.to_vec().into_pyarray(py))
 }
 
+/// A piecewise-linear control through (times[i], values[i]).
+fn piecewise(
+    times: &PyReadonlyArray1<'_, f64>,
+    values: &PyReadonlyArray2<'_, f64>,
+) -> CoreResult<oddswim_core::gait::PiecewiseLinear> {
+    let v = values.as_array();
+    if v.ncols() != 2 {
+        return Err(oddswim_core::Error::BadLength {
+            what: "control values per time (columns)",
+            got: v.ncols(),
+            expected: 2,
+        }
+        .into());
+    }
+    let vals = (0..v.nrows()).map(|i| [v[(i, 0)], v[(i, 1)]]).collect();
+    Ok(oddswim_core::gait::PiecewiseLinear::new(
+        times.as_array().to_vec(),
+        vals,
+    )?)
+}
+
+/// Integrate under a piecewise-linear control; returns (t, q) like Swimmer.simulate.
+#[pyfunction]
+#[pyo3(signature = (sw, times, values, t_end, q0, method, t_eval=None))]
+#[allow(clippy::too_many_arguments)]
+fn simulate_piecewise<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    times: PyReadonlyArray1<'py, f64>,
+    values: PyReadonlyArray2<'py, f64>,
+    t_end: f64,
+    q0: PyReadonlyArray1<'py, f64>,
+    method: MethodSpec,
+    t_eval: Option<PyReadonlyArray1<'py, f64>>,
+) -> CoreResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    let (control, m, q0) = (
+        piecewise(&times, &values)?,
+        method.build()?,
+        fixed::<5>("q0", &q0)?,
+    );
+    let tev = t_eval.map(|t| t.as_array().to_vec());
+    let params = sw.inner.params;
+    let traj = crate::interruptible(py, move || {
+        oddswim_core::simulate::simulate(&params, &control, q0, t_end, m, tev.as_deref())
+    })?;
+    let q = Array2::from_shape_fn((traj.q.len(), 5), |(i, j)| traj.q[i][j]);
+    Ok((traj.t.into_pyarray(py), q.into_pyarray(py)))
+}
+
+/// Every shooting segment of a grid: (end states (N, 5), Jacobians (N, 5, 9) in (q_k, u_k, u_k+1)).
+#[pyfunction]
+fn steer_segments<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    q: PyReadonlyArray2<'py, f64>,
+    u: PyReadonlyArray2<'py, f64>,
+    h: f64,
+    method: MethodSpec,
+) -> CoreResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray3<f64>>)> {
+    let (qa, ua) = (q.as_array(), u.as_array());
+    if qa.ncols() != 5 || ua.ncols() != 2 {
+        return Err(oddswim_core::Error::BadLength {
+            what: "columns of q (5) and u (2)",
+            got: qa.ncols(),
+            expected: 5,
+        }
+        .into());
+    }
+    let qs: Vec<[f64; 5]> = (0..qa.nrows())
+        .map(|i| std::array::from_fn(|j| qa[(i, j)]))
+        .collect();
+    let us: Vec<[f64; 2]> = (0..ua.nrows())
+        .map(|i| std::array::from_fn(|j| ua[(i, j)]))
+        .collect();
+    let (m, params) = (method.build()?, sw.inner.params);
+    let out = crate::interruptible(py, move || {
+        oddswim_core::steer::segments(&params, &qs, &us, h, m)
+    })?;
+    let ends = Array2::from_shape_fn((out.len(), 5), |(k, i)| out[k].0[i]);
+    let jac = Array3::from_shape_fn((out.len(), 5, 9), |(k, i, v)| out[k].1[i][v]);
+    Ok((ends.into_pyarray(py), jac.into_pyarray(py)))
+}
+
+/// The normal extremal from (q0, p0): (q(t_end), p(t_end)).
+#[pyfunction]
+fn extremal<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    q0: PyReadonlyArray1<'py, f64>,
+    p0: PyReadonlyArray1<'py, f64>,
+    t_end: f64,
+    winv: PyReadonlyArray2<'py, f64>,
+    method: MethodSpec,
+) -> CoreResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    let (q0, p0) = (fixed::<5>("q0", &q0)?, fixed::<5>("p0", &p0)?);
+    let w = winv.as_array();
+    if w.shape() != [2, 2] {
+        return Err(oddswim_core::Error::BadLength {
+            what: "W^-1 entries",
+            got: w.len(),
+            expected: 4,
+        }
+        .into());
+    }
+    let winv = [[w[(0, 0)], w[(0, 1)]], [w[(1, 0)], w[(1, 1)]]];
+    let (m, params) = (method.build()?, sw.inner.params);
+    let (q, p) = crate::interruptible(py, move || {
+        oddswim_core::steer::extremal(&params, q0, p0, t_end, winv, m)
+    })?;
+    Ok((q.to_vec().into_pyarray(py), p.to_vec().into_pyarray(py)))
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(simulate_piecewise, m)?)?;
+    m.add_function(wrap_pyfunction!(steer_segments, m)?)?;
+    m.add_function(wrap_pyfunction!(extremal, m)?)?;
     m.add_function(wrap_pyfunction!(growth_vector, m)?)?;
     m.add_function(wrap_pyfunction!(abnormal_basis_exact, m)?)?;
     m.add_function(wrap_pyfunction!(drift_brackets, m)?)?;
