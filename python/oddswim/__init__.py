@@ -243,9 +243,7 @@ class Swimmer:
         is returned. Returns (t, q) with q of shape (len(t), 5). Runs longer than 200 periods show
         a progress bar (``progress=False`` turns it off).
         """
-        if isinstance(gait, PiecewiseLinear):
-            return self._simulate_control(gait, t_end, q0, method, steps, rtol, atol, t_eval)
-        gait = self._gait(gait)
+        control = gait if isinstance(gait, PiecewiseLinear) else self._gait(gait)
         t_end = _real("t_end", t_end)
         if not np.isfinite(t_end) or t_end <= 0:
             raise ValueError(f"t_end must be positive and finite, got {t_end}")
@@ -253,25 +251,17 @@ class Swimmer:
         m = self._method(method, steps, rtol, atol)
         if t_eval is not None:
             t_eval = _axis("t_eval", t_eval)
-        n_periods = t_end / gait.period
+        if isinstance(control, PiecewiseLinear):
+            return _core.simulate_piecewise(self._core, control.times, control.values, t_end, q0, m, t_eval)
+        n_periods = t_end / control.period
         if n_periods > 1e8:
-            raise ValueError(f"t_end = {t_end} spans {n_periods:.3g} periods of the gait (omega = {gait.omega}): "
+            raise ValueError(f"t_end = {t_end} spans {n_periods:.3g} periods of the gait (omega = {control.omega}): "
                              "more than 1e8, too many to integrate")
         if progress is None:
             progress = n_periods > 200
         if not progress:
-            return self._core.simulate(gait._args(), t_end, q0, m, t_eval)
-        return self._simulate_chunked(gait, t_end, q0, m, t_eval)
-
-    def _simulate_control(self, control, t_end, q0, method, steps, rtol, atol, t_eval):
-        t_end = _real("t_end", t_end)
-        if not np.isfinite(t_end) or t_end <= 0:
-            raise ValueError(f"t_end must be positive and finite, got {t_end}")
-        q0 = np.zeros(5) if q0 is None else _vector("q0", q0, 5)
-        m = self._method(method, steps, rtol, atol)
-        if t_eval is not None:
-            t_eval = _axis("t_eval", t_eval)
-        return _core.simulate_piecewise(self._core, control.times, control.values, t_end, q0, m, t_eval)
+            return self._core.simulate(control._args(), t_end, q0, m, t_eval)
+        return self._simulate_chunked(control, t_end, q0, m, t_eval)
 
     def _simulate_chunked(self, gait, t_end, q0, m, t_eval):
         # Chunks of 50 periods; each restarts from the last state with the gait's phase shifted.
