@@ -217,17 +217,13 @@ fn run(cli: Cli) -> Result<(), String> {
                 }
                 GaitKind::PhaseShifted => Gait::phase_shifted(eps, omega).map_err(err)?,
                 GaitKind::Fourier => {
-                    if coeffs.is_empty() || coeffs.len() % 4 != 0 {
+                    if coeffs.is_empty() || !coeffs.len().is_multiple_of(4) {
                         return Err(format!(
                             "--coeffs needs 4 numbers per harmonic, got {}",
                             coeffs.len()
                         ));
                     }
-                    let h = coeffs
-                        .chunks(4)
-                        .map(|c| [[c[0], c[1]], [c[2], c[3]]])
-                        .collect();
-                    Gait::fourier(omega, [0.0; 2], h).map_err(err)?
+                    Gait::from_coefficients(omega, [0.0; 2], &coeffs).map_err(err)?
                 }
             };
             let m = match method.as_str() {

@@ -11,7 +11,7 @@
 use crate::error::{Error, Result};
 use crate::fields::{field_jets, field_jets_of, FieldJet};
 use crate::jet::Jet;
-use crate::ode::{dopri, rk4, Integrator};
+use crate::ode::{solve, Integrator};
 use crate::params::{Params, ParamsS};
 use crate::scalar::Scalar;
 
@@ -283,27 +283,10 @@ fn expand<const NV: usize, const ORD: usize, const LEN: usize, const FLAT: usize
         }
         Ok(out)
     };
-    let mut error = None;
-    let cancel = crate::cancel::current();
-    let mut f = |t: f64, y: &[f64; FLAT]| match cancel.check().and_then(|()| rhs(t, y)) {
-        Ok(v) => v,
-        Err(e) => {
-            error.get_or_insert(e);
-            [f64::NAN; FLAT]
-        }
-    };
     // The initial shape: variables 0 and 1 about the straight shape (from rest), or about the
     // steady orbit's start of the base gait.
     let start = if steady {
-        let harm = (0..harmonics)
-            .map(|n| {
-                [
-                    [base[4 * n], base[4 * n + 1]],
-                    [base[4 * n + 2], base[4 * n + 3]],
-                ]
-            })
-            .collect();
-        let gait = crate::gait::Gait::fourier(omega, [0.0; 2], harm)?;
+        let gait = crate::gait::Gait::from_coefficients(omega, [0.0; 2], base)?;
         crate::simulate::steady_start(p, &gait, method, guess)?
     } else {
         [0.0; 2]
@@ -313,19 +296,7 @@ fn expand<const NV: usize, const ORD: usize, const LEN: usize, const FLAT: usize
     y0[4 * LEN] = start[1];
     y0[3 * LEN + 1] = 1.0; // alpha_m1(0) = start + variable 0
     y0[4 * LEN + 2] = 1.0; // alpha_p1(0) = start + variable 1
-    let y = match method {
-        Integrator::Rk4 { steps } => Ok(rk4(&mut f, 0.0, y0, period, steps, &mut |_, _| {})),
-        Integrator::Dopri { rtol, atol } => dopri(&mut f, 0.0, y0, period, rtol, atol, &mut |_| {}),
-    };
-    if let Some(e) = error {
-        return Err(e);
-    }
-    let end = unflatten(&y?);
-    if end.iter().any(|j| j.c.iter().any(|v| !v.is_finite())) {
-        return Err(Error::Numerical(
-            "the jet integration of the one-period map produced a non-finite value".into(),
-        ));
-    }
+    let end = unflatten(&solve(rhs, y0, period, method)?);
     // The initial shape as a function of c: zero from rest, the fixed point alpha*(c) on the
     // steady orbit. With M = I - dP/dalpha0, alpha* = M^{-1} (P(alpha*, c) - dP/dalpha0 alpha*)
     // gains one exact degree per pass (the right side sees alpha* only at higher degree).

@@ -36,6 +36,23 @@ impl Gait {
         })
     }
 
+    /// The same from coefficients laid out flat, 4 per harmonic: (cos, sin) for alpha_-1, then for
+    /// alpha_+1 (index 4 n + 2 j + s), as the Python layer, the CLI and the cost expansions use them.
+    pub fn from_coefficients(omega: f64, mean: [f64; 2], coeffs: &[f64]) -> Result<Gait> {
+        if !coeffs.len().is_multiple_of(4) {
+            return Err(Error::BadLength {
+                what: "gait coefficients (4 per harmonic)",
+                got: coeffs.len(),
+                expected: 4 * (coeffs.len() / 4 + 1),
+            });
+        }
+        let harmonics = coeffs
+            .chunks(4)
+            .map(|c| [[c[0], c[1]], [c[2], c[3]]])
+            .collect();
+        Gait::fourier(omega, mean, harmonics)
+    }
+
     /// The single reciprocal input eps sin(w t) d (Table 1: d = (1, -1)).
     pub fn reciprocal(eps: f64, omega: f64, direction: [f64; 2]) -> Result<Gait> {
         check_finite("eps", eps)?;

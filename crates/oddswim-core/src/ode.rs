@@ -296,6 +296,47 @@ pub fn dopri<const N: usize>(
     Ok(y)
 }
 
+/// Integrate a fallible right-hand side from 0 to t1 with either method, checking for Ctrl-C at
+/// every evaluation (the `cancel` flag of this thread). The first error of the right-hand side
+/// wins; after it, and after a cancellation, the derivative is NaN, which stops both integrators
+/// at once. A non-finite end state is an error too.
+pub fn solve<const N: usize>(
+    mut rhs: impl FnMut(f64, &[f64; N]) -> Result<[f64; N]>,
+    y0: [f64; N],
+    t1: f64,
+    method: Integrator,
+) -> Result<[f64; N]> {
+    method.validate()?;
+    let cancel = crate::cancel::current();
+    let mut error = None;
+    let mut f = |t: f64, y: &[f64; N]| {
+        if error.is_some() {
+            return [f64::NAN; N];
+        }
+        match cancel.check().and_then(|()| rhs(t, y)) {
+            Ok(v) => v,
+            Err(e) => {
+                error = Some(e);
+                [f64::NAN; N]
+            }
+        }
+    };
+    let y = match method {
+        Integrator::Rk4 { steps } => Ok(rk4(&mut f, 0.0, y0, t1, steps, &mut |_, _| {})),
+        Integrator::Dopri { rtol, atol } => dopri(&mut f, 0.0, y0, t1, rtol, atol, &mut |_| {}),
+    };
+    if let Some(e) = error {
+        return Err(e);
+    }
+    let y = y?;
+    if y.iter().any(|v| !v.is_finite()) {
+        return Err(Error::Numerical(
+            "the integration produced a non-finite state (check the inputs' magnitudes)".into(),
+        ));
+    }
+    Ok(y)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,7 +5,7 @@
 //! the placement, so the steady periodic orbit is a fixed point of a 2-D map, found by Newton
 //! with the Jacobian from the variational equations (D S from order-1 jets).
 
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, check_positive, Error, Result};
 use crate::fields::{field_jets, local_fields};
 use crate::gait::{Control, Gait};
 use crate::ode::{dopri, rk4, DenseStep, Integrator};
@@ -133,14 +133,7 @@ pub fn simulate<C: Control + ?Sized>(
     t_eval: Option<&[f64]>,
 ) -> Result<Trajectory> {
     check_q0(&q0)?;
-    check_finite("t_end", t_end)?;
-    if t_end <= 0.0 {
-        return Err(Error::InvalidParameter {
-            name: "t_end",
-            requirement: "positive",
-            value: t_end.to_string(),
-        });
-    }
+    check_positive("t_end", t_end)?;
     method.validate()?;
     let ps = p.to_scalar::<f64>();
     let mut rhs = Rhs::new(|t, q: &[f64; 5]| qdot(&ps, gait, t, q));

@@ -8,10 +8,10 @@
 //!   qdot = f(q, u*), pdot = -dH/dq, u* = W^{-1} F(q)^T p, with H = p . (F (u - alpha)) - u^T W u / 2
 //!   in the physical sign (eq. (H) up to that sign).
 
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, check_positive, Error, Result};
 use crate::fields::field_jets_of;
 use crate::jet::Jet;
-use crate::ode::{dopri, rk4, Integrator};
+use crate::ode::{solve, Integrator};
 use crate::params::{Params, ParamsS};
 
 /// qdot = T(theta) G(alpha) (u - alpha) on jets: the same kinematics as the simulation.
@@ -34,46 +34,6 @@ fn qdot_jets<const NV: usize, const LEN: usize>(
     ])
 }
 
-fn integrate<const N: usize>(
-    f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
-    y0: [f64; N],
-    t1: f64,
-    method: Integrator,
-) -> Result<[f64; N]> {
-    method.validate()?;
-    let y = match method {
-        Integrator::Rk4 { steps } => rk4(f, 0.0, y0, t1, steps, &mut |_, _| {}),
-        Integrator::Dopri { rtol, atol } => dopri(f, 0.0, y0, t1, rtol, atol, &mut |_| {})?,
-    };
-    if y.iter().any(|v| !v.is_finite()) {
-        return Err(Error::Numerical(
-            "the steering integration produced a non-finite state (check the controls)".into(),
-        ));
-    }
-    Ok(y)
-}
-
-/// The right-hand side wrapped for the integrators: the first error (or Ctrl-C) is kept and
-/// the derivative is NaN from then on, which stops them.
-fn guarded<'a, const N: usize>(
-    mut f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N]> + 'a,
-    error: &'a mut Option<Error>,
-) -> impl FnMut(f64, &[f64; N]) -> [f64; N] + 'a {
-    let cancel = crate::cancel::current();
-    move |t, y| {
-        if error.is_some() {
-            return [f64::NAN; N];
-        }
-        match cancel.check().and_then(|()| f(t, y)) {
-            Ok(v) => v,
-            Err(e) => {
-                *error = Some(e);
-                [f64::NAN; N]
-            }
-        }
-    }
-}
-
 /// End state of a segment of length h from q0 under u = ua + (ub - ua) t / h, and its
 /// Jacobian (5 x 9) in (q0, ua, ub).
 pub fn segment(
@@ -87,14 +47,7 @@ pub fn segment(
     for v in q0.iter().chain(&ua).chain(&ub) {
         check_finite("segment input", *v)?;
     }
-    check_finite("h", h)?;
-    if h <= 0.0 {
-        return Err(Error::InvalidParameter {
-            name: "h",
-            requirement: "positive",
-            value: h.to_string(),
-        });
-    }
+    check_positive("h", h)?;
     type J = Jet<f64, 9, 1, 10>;
     let ps = p.to_scalar::<f64>();
     let unflatten = |y: &[f64; 50]| -> [J; 5] {
@@ -124,12 +77,7 @@ pub fn segment(
         y0[10 * k] = q0[k];
         y0[10 * k + 1 + k] = 1.0;
     }
-    let mut error = None;
-    let y = integrate(&mut guarded(rhs, &mut error), y0, h, method);
-    if let Some(e) = error {
-        return Err(e);
-    }
-    let y = y?;
+    let y = solve(rhs, y0, h, method)?;
     let q1 = std::array::from_fn(|k| y[10 * k]);
     let jac = std::array::from_fn(|k| std::array::from_fn(|v| y[10 * k + 1 + v]));
     Ok((q1, jac))
@@ -174,14 +122,7 @@ pub fn extremal(
     for v in q0.iter().chain(&p0).chain(winv.iter().flatten()) {
         check_finite("extremal input", *v)?;
     }
-    check_finite("t_end", t_end)?;
-    if t_end <= 0.0 {
-        return Err(Error::InvalidParameter {
-            name: "t_end",
-            requirement: "positive",
-            value: t_end.to_string(),
-        });
-    }
+    check_positive("t_end", t_end)?;
     type J = Jet<f64, 5, 1, 6>;
     let ps = p.to_scalar::<f64>();
     let rhs = |_t: f64, y: &[f64; 10]| -> Result<[f64; 10]> {
@@ -230,12 +171,7 @@ pub fn extremal(
     let mut y0 = [0.0; 10];
     y0[..5].copy_from_slice(&q0);
     y0[5..].copy_from_slice(&p0);
-    let mut error = None;
-    let y = integrate(&mut guarded(rhs, &mut error), y0, t_end, method);
-    if let Some(e) = error {
-        return Err(e);
-    }
-    let y = y?;
+    let y = solve(rhs, y0, t_end, method)?;
     Ok((
         std::array::from_fn(|k| y[k]),
         std::array::from_fn(|k| y[5 + k]),

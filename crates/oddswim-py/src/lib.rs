@@ -433,19 +433,12 @@ pub(crate) struct GaitSpec<'py>(f64, PyReadonlyArray1<'py, f64>, PyReadonlyArray
 
 impl GaitSpec<'_> {
     pub(crate) fn build(&self) -> CoreResult<Gait> {
-        let h = self.2.as_array();
-        if !h.len().is_multiple_of(4) {
-            return Err(oddswim_core::Error::BadLength {
-                what: "harmonics (flattened (H, 2, 2))",
-                got: h.len(),
-                expected: 4 * (h.len() / 4 + 1),
-            }
-            .into());
-        }
-        let harm = (0..h.len() / 4)
-            .map(|n| [[h[4 * n], h[4 * n + 1]], [h[4 * n + 2], h[4 * n + 3]]])
-            .collect();
-        Ok(Gait::fourier(self.0, fixed::<2>("mean", &self.1)?, harm)?)
+        let coeffs = self.2.as_array().to_vec();
+        Ok(Gait::from_coefficients(
+            self.0,
+            fixed::<2>("mean", &self.1)?,
+            &coeffs,
+        )?)
     }
 }
 
