@@ -25,6 +25,8 @@ __all__ = [
     "simulate_piecewise",
     "steer_segments",
     "extremal",
+    "steer_segments_hessians",
+    "extremal_flows",
     "__version__",
 ]
 
@@ -130,3 +132,18 @@ def extremal(
     winv: npt.NDArray[np.float64],
     method: _MethodSpec,
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def steer_segments_hessians(
+    sw: Swimmer,
+    q: npt.NDArray[np.float64],
+    u: npt.NDArray[np.float64],
+    h: float,
+    method: _MethodSpec,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def extremal_flows(
+    sw: Swimmer,
+    y: npt.NDArray[np.float64],
+    h: float,
+    winv: npt.NDArray[np.float64],
+    method: _MethodSpec,
+    jacobian: bool = True,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64] | None]: ...

@@ -8,9 +8,8 @@ closed gaits (Theorem thm:cost and Table 2 hold only at vanishing amplitude).
   J = (1/2) int_0^T |u|^2 dt = (T/4) |c|^2, with scipy's SLSQP and several starts.
 * :func:`cost_curve`: J*(chi)/J*(0) at finite amplitude for a fixed per-cycle motion, beside its
   small-amplitude limit.
-* Point-to-point steering is not solved here yet; its pieces are in the engine: piecewise-linear
-  controls (:class:`oddswim.PiecewiseLinear`, accepted by :meth:`Swimmer.simulate`), shooting
-  segments with exact Jacobians, and the normal extremal of eq. (H) (``oddswim._core``).
+* :func:`steer`: point-to-point steering at least energy by multiple shooting, checked against the
+  Pontryagin conditions (it lives in :mod:`oddswim.steer`).
 
 Coefficients c follow :meth:`oddswim.Gait.fourier` (index 4n + 2j + s: harmonic n + 1, joint j,
 cos/sin), with zero mean. Objectives: ``"x"`` (dx, the body-frame displacement along the
@@ -28,8 +27,9 @@ import numpy as np
 from . import Gait, Swimmer, _core, cost
 from ._args import _count, _floats, _real
 from .gait import SteadyCycle
+from .steer import Steering, steer
 
-__all__ = ["OBJECTIVES", "cycle_gradient", "Stroke", "stroke", "CostCurve", "cost_curve"]
+__all__ = ["OBJECTIVES", "cycle_gradient", "Stroke", "stroke", "CostCurve", "cost_curve", "Steering", "steer"]
 
 OBJECTIVES: Tuple[str, ...] = ("x", "speed", "theta", "area")
 

@@ -15,14 +15,14 @@ use crate::ode::{solve, Integrator};
 use crate::params::{Params, ParamsS};
 
 /// qdot = T(theta) G(alpha) (u - alpha) on jets: the same kinematics as the simulation.
-fn qdot_jets<const NV: usize, const LEN: usize>(
+fn qdot_jets<const NV: usize, const ORD: usize, const LEN: usize>(
     p: &ParamsS<f64>,
-    q: &[Jet<f64, NV, 1, LEN>; 5],
-    u: &[Jet<f64, NV, 1, LEN>; 2],
-) -> Result<[Jet<f64, NV, 1, LEN>; 5]> {
+    q: &[Jet<f64, NV, ORD, LEN>; 5],
+    u: &[Jet<f64, NV, ORD, LEN>; 2],
+) -> Result<[Jet<f64, NV, ORD, LEN>; 5]> {
     let g = field_jets_of(p, &q[3], &q[4])?;
     let v = [u[0].clone() - q[3].clone(), u[1].clone() - q[4].clone()];
-    let loc: [Jet<f64, NV, 1, LEN>; 5] =
+    let loc: [Jet<f64, NV, ORD, LEN>; 5] =
         std::array::from_fn(|c| g[0][c].mul_jet(&v[0]) + g[1][c].mul_jet(&v[1]));
     let (s, c) = q[2].sin_cos()?;
     Ok([
@@ -32,6 +32,53 @@ fn qdot_jets<const NV: usize, const LEN: usize>(
         loc[3].clone(),
         loc[4].clone(),
     ])
+}
+
+/// The end state of a segment of length h from q0 under u = ua + (ub - ua) t / h, as jets in
+/// the 9 variables (q0, ua, ub) carried through the integrator (`N` = 5 `LEN` coefficients).
+fn segment_jets<const ORD: usize, const LEN: usize, const N: usize>(
+    p: &Params,
+    q0: [f64; 5],
+    ua: [f64; 2],
+    ub: [f64; 2],
+    h: f64,
+    method: Integrator,
+) -> Result<[Jet<f64, 9, ORD, LEN>; 5]> {
+    debug_assert_eq!(N, 5 * LEN);
+    for v in q0.iter().chain(&ua).chain(&ub) {
+        check_finite("segment input", *v)?;
+    }
+    check_positive("h", h)?;
+    type J<const O: usize, const L: usize> = Jet<f64, 9, O, L>;
+    let ps = p.to_scalar::<f64>();
+    let unflatten = |y: &[f64; N]| -> [J<ORD, LEN>; 5] {
+        std::array::from_fn(|k| Jet {
+            c: std::array::from_fn(|m| y[LEN * k + m]),
+        })
+    };
+    let rhs = |t: f64, y: &[f64; N]| -> Result<[f64; N]> {
+        let q = unflatten(y);
+        let s = t / h;
+        let u: [J<ORD, LEN>; 2] = std::array::from_fn(|j| {
+            let mut uj = J::zero();
+            uj.c[0] = ua[j] + s * (ub[j] - ua[j]);
+            uj.c[1 + 5 + j] = 1.0 - s; // d u / d ua_j
+            uj.c[1 + 7 + j] = s; // d u / d ub_j
+            uj
+        });
+        let d = qdot_jets(&ps, &q, &u)?;
+        let mut out = [0.0; N];
+        for (k, dk) in d.iter().enumerate() {
+            out[LEN * k..LEN * (k + 1)].copy_from_slice(&dk.c);
+        }
+        Ok(out)
+    };
+    let mut y0 = [0.0; N];
+    for k in 0..5 {
+        y0[LEN * k] = q0[k];
+        y0[LEN * k + 1 + k] = 1.0;
+    }
+    Ok(unflatten(&solve(rhs, y0, h, method)?))
 }
 
 /// End state of a segment of length h from q0 under u = ua + (ub - ua) t / h, and its
@@ -44,43 +91,31 @@ pub fn segment(
     h: f64,
     method: Integrator,
 ) -> Result<([f64; 5], [[f64; 9]; 5])> {
-    for v in q0.iter().chain(&ua).chain(&ub) {
-        check_finite("segment input", *v)?;
-    }
-    check_positive("h", h)?;
-    type J = Jet<f64, 9, 1, 10>;
-    let ps = p.to_scalar::<f64>();
-    let unflatten = |y: &[f64; 50]| -> [J; 5] {
-        std::array::from_fn(|k| Jet {
-            c: std::array::from_fn(|m| y[10 * k + m]),
-        })
-    };
-    let rhs = |t: f64, y: &[f64; 50]| -> Result<[f64; 50]> {
-        let q = unflatten(y);
-        let s = t / h;
-        let u: [J; 2] = std::array::from_fn(|j| {
-            let mut uj = J::zero();
-            uj.c[0] = ua[j] + s * (ub[j] - ua[j]);
-            uj.c[1 + 5 + j] = 1.0 - s; // d u / d ua_j
-            uj.c[1 + 7 + j] = s; // d u / d ub_j
-            uj
-        });
-        let d = qdot_jets(&ps, &q, &u)?;
-        let mut out = [0.0; 50];
-        for (k, dk) in d.iter().enumerate() {
-            out[10 * k..10 * k + 10].copy_from_slice(&dk.c);
-        }
-        Ok(out)
-    };
-    let mut y0 = [0.0; 50];
-    for k in 0..5 {
-        y0[10 * k] = q0[k];
-        y0[10 * k + 1 + k] = 1.0;
-    }
-    let y = solve(rhs, y0, h, method)?;
-    let q1 = std::array::from_fn(|k| y[10 * k]);
-    let jac = std::array::from_fn(|k| std::array::from_fn(|v| y[10 * k + 1 + v]));
-    Ok((q1, jac))
+    let e = segment_jets::<1, 10, 50>(p, q0, ua, ub, h, method)?;
+    Ok((
+        std::array::from_fn(|k| e[k].c[0]),
+        std::array::from_fn(|k| e[k].gradient()),
+    ))
+}
+
+/// [`segment`] with the Hessians (5 x 9 x 9) of the end state as well: the second-order
+/// information an SQP solver needs for the exact Hessian of the Lagrangian.
+pub type SegmentHessians = ([f64; 5], [[f64; 9]; 5], [[[f64; 9]; 9]; 5]);
+
+pub fn segment2(
+    p: &Params,
+    q0: [f64; 5],
+    ua: [f64; 2],
+    ub: [f64; 2],
+    h: f64,
+    method: Integrator,
+) -> Result<SegmentHessians> {
+    let e = segment_jets::<2, 55, 275>(p, q0, ua, ub, h, method)?;
+    Ok((
+        std::array::from_fn(|k| e[k].c[0]),
+        std::array::from_fn(|k| e[k].gradient()),
+        std::array::from_fn(|k| std::array::from_fn(|i| e[k].deriv(i).gradient())),
+    ))
 }
 
 /// Every segment k of a multiple-shooting grid, from the node states q[k] under the linear
@@ -95,6 +130,34 @@ pub fn segments(
     method: Integrator,
 ) -> Result<Vec<SegmentResult>> {
     use rayon::prelude::*;
+    check_grid(q, u)?;
+    let flag = crate::cancel::current();
+    (0..q.len() - 1)
+        .into_par_iter()
+        .map(|k| crate::cancel::with_flag_of(&flag, || segment(p, q[k], u[k], u[k + 1], h, method)))
+        .collect()
+}
+
+/// [`segments`] with Hessians ([`segment2`]).
+pub fn segments2(
+    p: &Params,
+    q: &[[f64; 5]],
+    u: &[[f64; 2]],
+    h: f64,
+    method: Integrator,
+) -> Result<Vec<SegmentHessians>> {
+    use rayon::prelude::*;
+    check_grid(q, u)?;
+    let flag = crate::cancel::current();
+    (0..q.len() - 1)
+        .into_par_iter()
+        .map(|k| {
+            crate::cancel::with_flag_of(&flag, || segment2(p, q[k], u[k], u[k + 1], h, method))
+        })
+        .collect()
+}
+
+fn check_grid(q: &[[f64; 5]], u: &[[f64; 2]]) -> Result<()> {
     if u.len() != q.len() || q.len() < 2 {
         return Err(Error::BadLength {
             what: "control nodes (one per state node, at least two)",
@@ -102,11 +165,7 @@ pub fn segments(
             expected: q.len().max(2),
         });
     }
-    let flag = crate::cancel::current();
-    (0..q.len() - 1)
-        .into_par_iter()
-        .map(|k| crate::cancel::with_flag_of(&flag, || segment(p, q[k], u[k], u[k + 1], h, method)))
-        .collect()
+    Ok(())
 }
 
 /// The normal extremal from (q0, p0) over [0, t_end] with W^{-1} = `winv`: returns
@@ -176,4 +235,130 @@ pub fn extremal(
         std::array::from_fn(|k| y[k]),
         std::array::from_fn(|k| y[5 + k]),
     ))
+}
+
+/// The maximised Hamiltonian H*(q, p) = p^T F W^{-1} F^T p / 2 - p^T F alpha as an order-2 jet
+/// in the 10 variables (q, p) at the given point: its gradient drives the extremal, its Hessian
+/// the variational equation.
+fn hamiltonian_jet(
+    p: &ParamsS<f64>,
+    y: &[f64; 10],
+    winv: &[[f64; 2]; 2],
+) -> Result<Jet<f64, 10, 2, 66>> {
+    type J = Jet<f64, 10, 2, 66>;
+    let v: [J; 10] = std::array::from_fn(|k| J::variable(k, y[k]));
+    let g = field_jets_of(p, &v[3], &v[4])?;
+    let (s, c) = v[2].sin_cos()?;
+    // h_i = p . (T(theta) g_i): the switching functions.
+    let h: [J; 2] = std::array::from_fn(|i| {
+        let f = &g[i];
+        let fx = c.mul_jet(&f[0]) - s.mul_jet(&f[1]);
+        let fy = s.mul_jet(&f[0]) + c.mul_jet(&f[1]);
+        v[5].mul_jet(&fx)
+            + v[6].mul_jet(&fy)
+            + v[7].mul_jet(&f[2])
+            + v[8].mul_jet(&f[3])
+            + v[9].mul_jet(&f[4])
+    });
+    let mut ham = J::zero();
+    for i in 0..2 {
+        for j in 0..2 {
+            ham = ham + h[i].mul_jet(&h[j]).scale(&(0.5 * winv[i][j]));
+        }
+        ham = ham - h[i].mul_jet(&v[3 + i]);
+    }
+    Ok(ham)
+}
+
+/// The normal extremal from y0 = (q0, p0) over [0, t_end] and its transition matrix
+/// d y(t_end) / d y0 (10 x 10), from the variational equation with the exact Hessian of H*:
+/// what a Newton method for the Pontryagin boundary-value problem needs.
+pub type ExtremalFlow = ([f64; 10], [[f64; 10]; 10]);
+
+pub fn extremal_flow(
+    p: &Params,
+    y0: [f64; 10],
+    t_end: f64,
+    winv: [[f64; 2]; 2],
+    method: Integrator,
+) -> Result<ExtremalFlow> {
+    for v in y0.iter().chain(winv.iter().flatten()) {
+        check_finite("extremal input", *v)?;
+    }
+    check_positive("t_end", t_end)?;
+    let ps = p.to_scalar::<f64>();
+    let rhs = |_t: f64, z: &[f64; 110]| -> Result<[f64; 110]> {
+        let y: [f64; 10] = std::array::from_fn(|k| z[k]);
+        let ham = hamiltonian_jet(&ps, &y, &winv)?;
+        let grad = ham.gradient();
+        let hess: [[f64; 10]; 10] = std::array::from_fn(|i| ham.deriv(i).gradient());
+        // ydot = Js grad H with Js = [[0, I], [-I, 0]]; its Jacobian is Js Hess H.
+        let a: [[f64; 10]; 10] = std::array::from_fn(|i| {
+            if i < 5 {
+                hess[5 + i]
+            } else {
+                std::array::from_fn(|j| -hess[i - 5][j])
+            }
+        });
+        let mut out = [0.0; 110];
+        for i in 0..5 {
+            out[i] = grad[5 + i];
+            out[5 + i] = -grad[i];
+        }
+        for i in 0..10 {
+            for j in 0..10 {
+                out[10 + 10 * i + j] = (0..10).map(|k| a[i][k] * z[10 + 10 * k + j]).sum();
+            }
+        }
+        Ok(out)
+    };
+    let mut z0 = [0.0; 110];
+    z0[..10].copy_from_slice(&y0);
+    for i in 0..10 {
+        z0[10 + 11 * i] = 1.0;
+    }
+    let z = solve(rhs, z0, t_end, method)?;
+    Ok((
+        std::array::from_fn(|k| z[k]),
+        std::array::from_fn(|i| std::array::from_fn(|j| z[10 + 10 * i + j])),
+    ))
+}
+
+/// The ends of [`extremal`] from every node y = (q, p) of a grid over one step h, in parallel:
+/// the residual of the Pontryagin boundary-value problem, without the cost of the transition
+/// matrices.
+pub fn extremal_ends(
+    p: &Params,
+    y: &[[f64; 10]],
+    h: f64,
+    winv: [[f64; 2]; 2],
+    method: Integrator,
+) -> Result<Vec<[f64; 10]>> {
+    use rayon::prelude::*;
+    let flag = crate::cancel::current();
+    y.par_iter()
+        .map(|yk| {
+            crate::cancel::with_flag_of(&flag, || {
+                let q0 = std::array::from_fn(|k| yk[k]);
+                let p0 = std::array::from_fn(|k| yk[5 + k]);
+                let (q, c) = extremal(p, q0, p0, h, winv, method)?;
+                Ok(std::array::from_fn(|k| if k < 5 { q[k] } else { c[k - 5] }))
+            })
+        })
+        .collect()
+}
+
+/// [`extremal_flow`] from every node of a multiple-shooting grid over one step h, in parallel.
+pub fn extremal_flows(
+    p: &Params,
+    y: &[[f64; 10]],
+    h: f64,
+    winv: [[f64; 2]; 2],
+    method: Integrator,
+) -> Result<Vec<ExtremalFlow>> {
+    use rayon::prelude::*;
+    let flag = crate::cancel::current();
+    y.par_iter()
+        .map(|yk| crate::cancel::with_flag_of(&flag, || extremal_flow(p, *yk, h, winv, method)))
+        .collect()
 }

@@ -282,6 +282,30 @@ fn simulate_piecewise<'py>(
     Ok((traj.t.into_pyarray(py), q.into_pyarray(py)))
 }
 
+/// State rows (N, 5) and control rows (M, 2) as fixed-size arrays.
+#[allow(clippy::type_complexity)]
+fn node_rows(
+    q: &PyReadonlyArray2<'_, f64>,
+    u: &PyReadonlyArray2<'_, f64>,
+) -> CoreResult<(Vec<[f64; 5]>, Vec<[f64; 2]>)> {
+    let (qa, ua) = (q.as_array(), u.as_array());
+    if qa.ncols() != 5 || ua.ncols() != 2 {
+        return Err(oddswim_core::Error::BadLength {
+            what: "columns of q (5) and u (2)",
+            got: qa.ncols(),
+            expected: 5,
+        }
+        .into());
+    }
+    let qs = (0..qa.nrows())
+        .map(|i| std::array::from_fn(|j| qa[(i, j)]))
+        .collect();
+    let us = (0..ua.nrows())
+        .map(|i| std::array::from_fn(|j| ua[(i, j)]))
+        .collect();
+    Ok((qs, us))
+}
+
 /// Every shooting segment of a grid: (end states (N, 5), Jacobians (N, 5, 9) in (q_k, u_k, u_k+1)).
 #[pyfunction]
 fn steer_segments<'py>(
@@ -292,21 +316,7 @@ fn steer_segments<'py>(
     h: f64,
     method: MethodSpec,
 ) -> CoreResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray3<f64>>)> {
-    let (qa, ua) = (q.as_array(), u.as_array());
-    if qa.ncols() != 5 || ua.ncols() != 2 {
-        return Err(oddswim_core::Error::BadLength {
-            what: "columns of q (5) and u (2)",
-            got: qa.ncols(),
-            expected: 5,
-        }
-        .into());
-    }
-    let qs: Vec<[f64; 5]> = (0..qa.nrows())
-        .map(|i| std::array::from_fn(|j| qa[(i, j)]))
-        .collect();
-    let us: Vec<[f64; 2]> = (0..ua.nrows())
-        .map(|i| std::array::from_fn(|j| ua[(i, j)]))
-        .collect();
+    let (qs, us) = node_rows(&q, &u)?;
     let (m, params) = (method.build()?, sw.inner.params);
     let out = crate::interruptible(py, move || {
         oddswim_core::steer::segments(&params, &qs, &us, h, m)
@@ -314,6 +324,94 @@ fn steer_segments<'py>(
     let ends = Array2::from_shape_fn((out.len(), 5), |(k, i)| out[k].0[i]);
     let jac = Array3::from_shape_fn((out.len(), 5, 9), |(k, i, v)| out[k].1[i][v]);
     Ok((ends.into_pyarray(py), jac.into_pyarray(py)))
+}
+
+/// [`steer_segments`] with the Hessians (N, 5, 9, 9) of each end state in (q_k, u_k, u_k+1).
+#[pyfunction]
+#[allow(clippy::type_complexity)]
+fn steer_segments_hessians<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    q: PyReadonlyArray2<'py, f64>,
+    u: PyReadonlyArray2<'py, f64>,
+    h: f64,
+    method: MethodSpec,
+) -> CoreResult<(
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray3<f64>>,
+    Bound<'py, numpy::PyArray4<f64>>,
+)> {
+    let (qs, us) = node_rows(&q, &u)?;
+    let (m, params) = (method.build()?, sw.inner.params);
+    let out = crate::interruptible(py, move || {
+        oddswim_core::steer::segments2(&params, &qs, &us, h, m)
+    })?;
+    let ends = Array2::from_shape_fn((out.len(), 5), |(k, i)| out[k].0[i]);
+    let jac = Array3::from_shape_fn((out.len(), 5, 9), |(k, i, v)| out[k].1[i][v]);
+    let hess = numpy::ndarray::Array4::from_shape_fn((out.len(), 5, 9, 9), |(k, i, v, w)| {
+        out[k].2[i][v][w]
+    });
+    Ok((
+        ends.into_pyarray(py),
+        jac.into_pyarray(py),
+        hess.into_pyarray(py),
+    ))
+}
+
+/// The normal extremal from every row (q, p) of y (N, 10) over h: (ends (N, 10), transition
+/// matrices (N, 10, 10)), or (ends, None) without ``jacobian``.
+#[pyfunction]
+#[pyo3(signature = (sw, y, h, winv, method, jacobian=true))]
+#[allow(clippy::type_complexity)]
+fn extremal_flows<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    y: PyReadonlyArray2<'py, f64>,
+    h: f64,
+    winv: PyReadonlyArray2<'py, f64>,
+    method: MethodSpec,
+    jacobian: bool,
+) -> CoreResult<(Bound<'py, PyArray2<f64>>, Option<Bound<'py, PyArray3<f64>>>)> {
+    let ya = y.as_array();
+    if ya.ncols() != 10 {
+        return Err(oddswim_core::Error::BadLength {
+            what: "columns of y (q and p)",
+            got: ya.ncols(),
+            expected: 10,
+        }
+        .into());
+    }
+    let ys: Vec<[f64; 10]> = (0..ya.nrows())
+        .map(|i| std::array::from_fn(|j| ya[(i, j)]))
+        .collect();
+    let (winv, m, params) = (winv2(&winv)?, method.build()?, sw.inner.params);
+    if !jacobian {
+        let out = crate::interruptible(py, move || {
+            oddswim_core::steer::extremal_ends(&params, &ys, h, winv, m)
+        })?;
+        let ends = Array2::from_shape_fn((out.len(), 10), |(k, i)| out[k][i]);
+        return Ok((ends.into_pyarray(py), None));
+    }
+    let out = crate::interruptible(py, move || {
+        oddswim_core::steer::extremal_flows(&params, &ys, h, winv, m)
+    })?;
+    let ends = Array2::from_shape_fn((out.len(), 10), |(k, i)| out[k].0[i]);
+    let phi = Array3::from_shape_fn((out.len(), 10, 10), |(k, i, j)| out[k].1[i][j]);
+    Ok((ends.into_pyarray(py), Some(phi.into_pyarray(py))))
+}
+
+/// A 2 x 2 weight inverse.
+fn winv2(w: &PyReadonlyArray2<'_, f64>) -> CoreResult<[[f64; 2]; 2]> {
+    let w = w.as_array();
+    if w.shape() != [2, 2] {
+        return Err(oddswim_core::Error::BadLength {
+            what: "W^-1 entries",
+            got: w.len(),
+            expected: 4,
+        }
+        .into());
+    }
+    Ok([[w[(0, 0)], w[(0, 1)]], [w[(1, 0)], w[(1, 1)]]])
 }
 
 /// The normal extremal from (q0, p0): (q(t_end), p(t_end)).
@@ -328,16 +426,7 @@ fn extremal<'py>(
     method: MethodSpec,
 ) -> CoreResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
     let (q0, p0) = (fixed::<5>("q0", &q0)?, fixed::<5>("p0", &p0)?);
-    let w = winv.as_array();
-    if w.shape() != [2, 2] {
-        return Err(oddswim_core::Error::BadLength {
-            what: "W^-1 entries",
-            got: w.len(),
-            expected: 4,
-        }
-        .into());
-    }
-    let winv = [[w[(0, 0)], w[(0, 1)]], [w[(1, 0)], w[(1, 1)]]];
+    let winv = winv2(&winv)?;
     let (m, params) = (method.build()?, sw.inner.params);
     let (q, p) = crate::interruptible(py, move || {
         oddswim_core::steer::extremal(&params, q0, p0, t_end, winv, m)
@@ -349,6 +438,8 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate_piecewise, m)?)?;
     m.add_function(wrap_pyfunction!(steer_segments, m)?)?;
     m.add_function(wrap_pyfunction!(extremal, m)?)?;
+    m.add_function(wrap_pyfunction!(steer_segments_hessians, m)?)?;
+    m.add_function(wrap_pyfunction!(extremal_flows, m)?)?;
     m.add_function(wrap_pyfunction!(growth_vector, m)?)?;
     m.add_function(wrap_pyfunction!(abnormal_basis_exact, m)?)?;
     m.add_function(wrap_pyfunction!(drift_brackets, m)?)?;

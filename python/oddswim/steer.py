@@ -1,0 +1,362 @@
+"""Point-to-point steering (Problem prob:opt): the least control energy
+J(u) = (1/2) int_0^T u^T W u dt that takes the swimmer from q_start to q_target in time T under
+the full nonlinear dynamics, and its check against the Pontryagin conditions of eq. (H).
+
+The direct method is multiple shooting. The control is piecewise linear on ``nodes`` equally
+spaced times and the state is a free variable at every node. Each segment is integrated by
+Dormand-Prince with order-1 jets, which give its Jacobian exactly to integrator accuracy; order-2
+jets (with fixed-step RK4, which is enough for a Hessian) give the exact Hessian of the Lagrangian.
+The NLP (continuity defects and both end states as equality constraints, the exact quadratic
+energy of the piecewise-linear control as objective) goes to scipy's ``trust-constr``. It is
+solved first on a grid a quarter and then half as fine, each solution interpolated as the next
+start.
+
+The costate at the nodes is read off the continuity multipliers: p(t_k+1) = -lambda_k (scipy's
+sign), and p(0) = A_0^T p(t_1) with A_0 the first segment's Jacobian in its start state. Single
+shooting of the extremal from p(0) over the whole horizon is hopeless in floating point: the
+shape relaxes at rates up to ~15 per unit time, so the costate's equation expands perturbations
+like exp(15 T), which the result reports as ``pmp["amplification"]``. The Pontryagin check is
+therefore done by multiple shooting as well:
+
+* ``segment_miss``: the extremal integrated over each segment from the direct method's (q_k, p_k)
+  misses q_k+1 by the discretisation error of the piecewise-linear control (second order in
+  the node spacing);
+* the Pontryagin boundary-value problem, solved by Newton's method (scipy's ``hybr`` with the
+  exact transition matrices) from the direct method's states and costate, gives an extremal
+  through all nodes; ``refined_miss`` is its residual (continuity and both end states) and
+  ``costate_change`` how far its costate moved from the direct method's;
+* ``refined_single_shot_miss``: single shooting from the refined p(0) over the whole horizon,
+  which lands on the target where the amplification allows it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Dict, List, Optional, Tuple
+
+import numpy as np
+
+from . import PiecewiseLinear, Swimmer, _core
+from ._args import _count, _floats, _real
+
+__all__ = ["Steering", "steer", "manoeuvres", "SteeringCurve", "cost_curve"]
+
+# The segments' tolerance; the Hessians only shape the steps, so fixed-step RK4 suffices there.
+_METHOD = ("dopri", 0, 1e-10, 1e-12)
+_HESSIAN_STEPS = 10
+# The Pontryagin Newton iteration: its transition matrices, like the Hessians, only shape steps.
+_FLOW_JACOBIAN = ("rk4", 20, 0.0, 0.0)
+
+
+@dataclasses.dataclass(frozen=True)
+class Steering:
+    """The result of :func:`steer`.
+
+    ``control`` is the optimal piecewise-linear control (accepted by :meth:`Swimmer.simulate`);
+    ``cost`` its energy (1/2) int u^T W u dt; ``times``, ``states`` and ``costate`` the nodes of the
+    direct solution; ``target_miss`` the largest component of q(T) - q_target when ``control`` is
+    re-simulated by :meth:`Swimmer.simulate`. ``converged`` is True only if the NLP solver
+    reported success, the constraints hold to 1e-9 and the re-simulation lands within 1e-8.
+    ``pmp`` holds the Pontryagin check (see the module's docstring) and ``runs`` every
+    optimiser run.
+    """
+
+    control: PiecewiseLinear
+    cost: float
+    converged: bool
+    times: np.ndarray
+    states: np.ndarray
+    costate: np.ndarray
+    target_miss: float
+    pmp: Dict[str, object]
+    runs: List[dict]
+
+
+def _weight(W) -> np.ndarray:
+    w = np.eye(2) if W is None else _floats("W", W)
+    if w.shape != (2, 2) or not np.all(np.isfinite(w)) or not np.allclose(w, w.T):
+        raise ValueError(f"W must be a finite symmetric 2 x 2 matrix, got {W!r}")
+    if np.linalg.eigvalsh(w)[0] <= 0:
+        raise ValueError(f"W must be positive definite, got eigenvalues {np.linalg.eigvalsh(w)}")
+    return w
+
+
+def _state(name: str, q) -> np.ndarray:
+    q = _floats(name, q).ravel()
+    if q.size != 5 or not np.all(np.isfinite(q)):
+        raise ValueError(f"{name} must be 5 finite numbers (x, y, theta, alpha_m1, alpha_p1), got {q!r}")
+    return q
+
+
+class _Shooting:
+    """The multiple-shooting NLP on ``n`` nodes over [0, T]: variables z = (Q (n x 5), U (n x 2))."""
+
+    def __init__(self, s: Swimmer, q_start, q_target, T: float, n: int, W: np.ndarray):
+        import scipy.sparse as sp
+
+        self.s, self.qs, self.qt, self.T, self.n, self.W = s, q_start, q_target, T, n, W
+        N = n - 1
+        self.h = T / N
+        self.nq = 5 * n
+        self.nz = self.nq + 2 * n
+        h = self.h
+        # The exact energy of a piecewise-linear control: int over a segment of (linear)^T W (linear).
+        mass = sp.diags([np.r_[h / 3, np.full(N - 1, 2 * h / 3), h / 3], np.full(N, h / 6), np.full(N, h / 6)],
+                        [0, 1, -1])
+        self.H = sp.block_diag([sp.csr_matrix((self.nq, self.nq)), sp.kron(mass, W)]).tocsr()
+        k = np.arange(N)
+        # Segment k depends on (Q_k, U_k, U_k+1): its 9 variable columns.
+        self.idx = np.c_[5 * k[:, None] + np.arange(5), self.nq + 2 * k[:, None] + np.arange(4)]
+        self.jrows = np.r_[np.repeat(np.arange(5 * N).reshape(N, 5)[:, :, None], 9, 2).ravel(), np.arange(5 * N),
+                           5 * N + np.arange(10)]
+        self.jcols = np.r_[np.repeat(self.idx[:, None, :], 5, 1).ravel(), 5 + np.arange(5 * N), np.arange(5),
+                           5 * (n - 1) + np.arange(5)]
+        self.hrows = np.repeat(self.idx[:, :, None], 9, 2).ravel()
+        self.hcols = np.repeat(self.idx[:, None, :], 9, 1).ravel()
+        self._seg: Tuple[bytes, tuple] = (b"", ())
+        self._hess: Tuple[bytes, object] = (b"", None)
+
+    def split(self, z):
+        return z[: self.nq].reshape(self.n, 5), z[self.nq:].reshape(self.n, 2)
+
+    def segments(self, z):
+        key = z.tobytes()
+        if self._seg[0] != key:
+            Q, U = self.split(z)
+            self._seg = (key, _core.steer_segments(self.s._core, Q, U, self.h, _METHOD))
+        return self._seg[1]
+
+    def objective(self, z):
+        g = self.H @ z
+        return 0.5 * float(z @ g), g
+
+    def constraints(self, z):
+        Q, _ = self.split(z)
+        ends, _ = self.segments(z)
+        return np.concatenate([(ends - Q[1:]).ravel(), Q[0] - self.qs, Q[-1] - self.qt])
+
+    def jacobian(self, z):
+        import scipy.sparse as sp
+
+        _, jac = self.segments(z)
+        data = np.r_[jac.ravel(), -np.ones(5 * (self.n - 1)), np.ones(10)]
+        return sp.csr_matrix((data, (self.jrows, self.jcols)), shape=(5 * (self.n - 1) + 10, self.nz))
+
+    def hessian(self, z, v):
+        import scipy.sparse as sp
+
+        key = z.tobytes()
+        if self._hess[0] != key:
+            Q, U = self.split(z)
+            hs = _core.steer_segments_hessians(self.s._core, Q, U, self.h, ("rk4", _HESSIAN_STEPS, 0.0, 0.0))[2]
+            self._hess = (key, hs)
+        hs = self._hess[1]
+        blocks = np.einsum("ki,kiab->kab", v[: 5 * (self.n - 1)].reshape(self.n - 1, 5), hs)
+        return sp.csr_matrix((blocks.ravel(), (self.hrows, self.hcols)), shape=(self.nz, self.nz))
+
+    def solve(self, Q0, U0, maxiter: int, gtol: float):
+        from scipy.optimize import NonlinearConstraint, minimize
+
+        z0 = np.r_[Q0.ravel(), U0.ravel()]
+        con = NonlinearConstraint(self.constraints, 0.0, 0.0, jac=self.jacobian, hess=self.hessian)
+        return minimize(self.objective, z0, jac=True, hess=lambda z: self.H, method="trust-constr",
+                        constraints=[con],
+                        options={"maxiter": maxiter, "gtol": gtol, "xtol": 1e-14, "initial_tr_radius": 0.1})
+
+    def costate(self, z, multipliers) -> np.ndarray:
+        _, jac = self.segments(z)
+        P = np.zeros((self.n, 5))
+        P[1:] = -np.asarray(multipliers[: 5 * (self.n - 1)]).reshape(self.n - 1, 5)
+        P[0] = jac[0][:, :5].T @ P[1]
+        return P
+
+
+def _loops(T: float, sense: float, loops: int) -> PiecewiseLinear:
+    """Circular loops of the control about the straight shape."""
+    t = np.linspace(0.0, T, 16 * loops + 1)
+    phase = 2 * np.pi * loops * t / T
+    return PiecewiseLinear(t, 0.5 * np.stack([np.cos(phase) - 1, sense * np.sin(phase)], axis=1))
+
+
+def _start(s: Swimmer, q_start, control: PiecewiseLinear, T: float, t: np.ndarray):
+    """A control sampled at the nodes t, and the states it drives."""
+    _, Q = s.simulate(control, T, q0=q_start, t_eval=t)
+    return Q, control.u(t)
+
+
+def _transitions(s: Swimmer, Y, h: float, winv) -> np.ndarray:
+    _, phi = _core.extremal_flows(s._core, Y, h, winv, _FLOW_JACOBIAN, True)
+    assert phi is not None
+    return phi
+
+
+def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
+    """The Pontryagin check of a direct solution (see the module's docstring)."""
+    from scipy.optimize import root
+
+    n, h, winv = len(times), times[1] - times[0], np.linalg.inv(W)
+    Y0 = np.c_[Q, P]
+    ends, _ = _core.extremal_flows(s._core, Y0[:-1], h, winv, _METHOD, False)
+    out: Dict[str, object] = {"segment_miss": float(np.abs(ends[:, :5] - Q[1:]).max())}
+    try:
+        q_end, _ = _core.extremal(s._core, Q[0], P[0], times[-1] - times[0], winv, _METHOD)
+        out["single_shot_miss"] = float(np.abs(q_end - q_target).max())
+    except ValueError:
+        out["single_shot_miss"] = float("inf")  # the extremal left every finite range
+
+    def residual(y):
+        Y = y.reshape(n, 10)
+        e, _ = _core.extremal_flows(s._core, Y[:-1], h, winv, _METHOD, False)
+        return np.r_[(e - Y[1:]).ravel(), Y[0, :5] - q_start, Y[-1, :5] - q_target]
+
+    def jacobian(y):
+        Y = y.reshape(n, 10)
+        phi = _transitions(s, Y[:-1], h, winv)
+        J = np.zeros((10 * n, 10 * n))
+        for k in range(n - 1):
+            J[10 * k:10 * k + 10, 10 * k:10 * k + 10] = phi[k]
+            J[10 * k:10 * k + 10, 10 * k + 10:10 * k + 20] = -np.eye(10)
+        J[10 * (n - 1):10 * (n - 1) + 5, :5] = np.eye(5)
+        J[10 * (n - 1) + 5:, 10 * (n - 1):10 * (n - 1) + 5] = np.eye(5)
+        return J
+
+    phi = _transitions(s, Y0[:-1], h, winv)
+    prod = np.eye(10)
+    for m in phi:
+        prod = m @ prod
+    out["amplification"] = float(np.linalg.norm(prod, 2))
+    try:
+        r = root(residual, Y0.ravel(), jac=jacobian, method="hybr", options={"xtol": 1e-13})
+        Y = r.x.reshape(n, 10)
+        miss = float(np.abs(residual(r.x)).max())
+        out.update(refined=bool(miss <= 1e-9), refined_miss=miss, refined_states=Y[:, :5], refined_costate=Y[:, 5:],
+                   costate_change=float(np.abs(Y[:, 5:] - P).max() / max(np.abs(P).max(), 1e-300)),
+                   message=str(r.message))
+        try:
+            q_end, _ = _core.extremal(s._core, q_start, Y[0, 5:], times[-1] - times[0], winv, _METHOD)
+            out["refined_single_shot_miss"] = float(np.abs(q_end - q_target).max())
+        except ValueError:
+            out["refined_single_shot_miss"] = float("inf")
+    except ValueError as e:  # an iterate left the model's range
+        out.update(refined=False, refined_miss=float("inf"), message=str(e))
+    return out
+
+
+def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40, starts: int = 1,
+          maxiter: int = 1000, check: bool = True, guess: Optional[PiecewiseLinear] = None) -> Steering:
+    """The least-energy control from ``q_start`` to ``q_target`` in time ``T``: minimise
+    (1/2) int_0^T u^T W u dt (``W`` symmetric positive definite, default the identity) under the
+    full nonlinear dynamics, by multiple shooting on ``nodes`` nodes with exact derivatives and
+    scipy's ``trust-constr``. The states are (x, y, theta, alpha_m1, alpha_p1), as in
+    :meth:`Swimmer.simulate`.
+
+    ``starts`` initial controls are tried (two circular loops of either sense, then more loops);
+    the cheapest converged run wins. A ``guess`` (a :class:`PiecewiseLinear` control on [0, T],
+    for instance a nearby solution's) replaces them. ``check=True`` runs the Pontryagin check of eq. (H) (see
+    :mod:`oddswim.steer`).
+    """
+    if not isinstance(swimmer, Swimmer):
+        raise TypeError(f"swimmer must be an oddswim.Swimmer, got {type(swimmer).__name__}")
+    qs, qt = _state("q_start", q_start), _state("q_target", q_target)
+    T = _real("T", T)
+    if not np.isfinite(T) or T <= 0:
+        raise ValueError(f"T must be positive and finite, got {T}")
+    W = _weight(W)
+    nodes = _count("nodes", nodes, 4)
+    starts = _count("starts", starts, 1)
+    maxiter = _count("maxiter", maxiter, 1)
+    grids = sorted({max(4, nodes // 4), max(4, nodes // 2), nodes})
+    runs: List[dict] = []
+    best: Optional[tuple] = None
+    if guess is not None and not isinstance(guess, PiecewiseLinear):
+        raise TypeError(f"guess must be an oddswim.PiecewiseLinear, got {type(guess).__name__}")
+    tries = [("guess", guess)] if guess is not None else [
+        (f"{2 + i // 2} loops of sense {(-1) ** i:+d}", _loops(T, (-1.0) ** i, 2 + i // 2)) for i in range(starts)]
+    for name, first in tries:
+        t0 = np.linspace(0.0, T, grids[0])
+        Q, U = _start(swimmer, qs, first, T, t0)
+        ok, iterations = True, 0
+        for n in grids:
+            t = np.linspace(0.0, T, n)
+            Q = np.stack([np.interp(t, t0, Q[:, j]) for j in range(5)], axis=1)
+            U = np.stack([np.interp(t, t0, U[:, j]) for j in range(2)], axis=1)
+            nlp = _Shooting(swimmer, qs, qt, T, n, W)
+            # The coarse grids only make starts: a loose tolerance is enough there.
+            res = nlp.solve(Q, U, maxiter, 1e-10 if n == nodes else 1e-7)
+            Q, U = nlp.split(res.x)
+            t0, iterations = t, iterations + int(res.nit)
+            ok = ok and res.status in (1, 2)
+        feasible = bool(res.constr_violation <= 1e-9)
+        run = {"start": name, "success": bool(ok and feasible), "cost": float(res.fun),
+               "iterations": iterations, "optimality": float(res.optimality), "message": str(res.message)}
+        runs.append(run)
+        if best is None or (run["success"], -res.fun) > (best[0]["success"], -best[2].fun):
+            best = (run, nlp, res)
+    assert best is not None
+    run, nlp, res = best
+    Q, U = nlp.split(res.x)
+    times = np.linspace(0.0, T, nodes)
+    control = PiecewiseLinear(times, U.copy())
+    _, q_end = swimmer.simulate(control, T, q0=qs, t_eval=[T])
+    miss = float(np.abs(q_end[-1] - qt).max())
+    P = nlp.costate(res.x, res.v[0])
+    pmp = _pmp(swimmer, times, Q, P, qs, qt, W) if check else {}
+    return Steering(control, float(res.fun), bool(run["success"] and miss <= 1e-8), times, Q.copy(), P, miss, pmp,
+                    runs)
+
+
+def manoeuvres(swimmer: Swimmer) -> Dict[str, np.ndarray]:
+    """The four test manoeuvres from rest: a translation along x, a pure turn, a lateral shift
+    along y, and a small x-displacement ending on Sigma = {det L = 0} (the point of Sigma on the
+    diagonal alpha_m1 = alpha_p1 between 0.5 and 1.5; Sigma does not depend on k_o)."""
+    sigma = swimmer.sigma_point([0.5, 0.5], [1.5, 1.5])
+    return {"x": np.array([0.02, 0, 0, 0, 0.0]), "turn": np.array([0, 0, 0.05, 0, 0.0]),
+            "y": np.array([0, 0.01, 0, 0, 0.0]), "sigma": np.r_[0.005, 0.0, 0.0, sigma]}
+
+
+@dataclasses.dataclass(frozen=True)
+class SteeringCurve:
+    """J*(chi) for each manoeuvre: ``cost[name][j]`` at ``chis[j]``, with ``converged`` and the
+    Pontryagin refinement's success ``refined`` alongside."""
+
+    chis: np.ndarray
+    T: float
+    targets: Dict[str, np.ndarray]
+    cost: Dict[str, np.ndarray]
+    converged: Dict[str, np.ndarray]
+    refined: Dict[str, np.ndarray]
+
+    def ratio(self, name: str) -> np.ndarray:
+        """J*(chi) / J*(chi_0), chi_0 the first chi."""
+        return self.cost[name] / self.cost[name][0]
+
+
+def cost_curve(nu: float, k: float, chis, T: float = 2.0, names=("x", "turn", "y", "sigma"), nodes: int = 40,
+               starts: int = 2, progress: Optional[bool] = None) -> SteeringCurve:
+    """J*(chi) of each manoeuvre of :func:`manoeuvres` over ``chis`` (k_o = chi k), by
+    continuation: ``starts`` starts at the first chi, then each solution starts the next chi."""
+    chi_axis = np.atleast_1d(_floats("chis", chis))
+    if chi_axis.ndim != 1 or chi_axis.size == 0 or not np.all(np.isfinite(chi_axis)):
+        raise ValueError(f"chis must be a non-empty 1-D array of finite numbers, got {chis!r}")
+    targets = manoeuvres(Swimmer(nu, k, 0.0))
+    unknown = [n for n in names if n not in targets]
+    if unknown:
+        raise ValueError(f"unknown manoeuvres {unknown}; choose from {sorted(targets)}")
+    from tqdm import tqdm
+
+    show = (len(names) * chi_axis.size > 4) if progress is None else bool(progress)
+    cost, conv, refined = {}, {}, {}
+    bar = tqdm(total=len(names) * chi_axis.size, desc="steer", unit="solve", disable=not show)
+    for name in names:
+        c, ok, ref, guess = [], [], [], None
+        for chi in chi_axis:
+            r = steer(Swimmer(nu, k, chi * k), np.zeros(5), targets[name], T, nodes=nodes, starts=starts,
+                      guess=guess)
+            guess = r.control if r.converged else None
+            c.append(r.cost)
+            ok.append(r.converged)
+            ref.append(bool(r.pmp.get("refined", False)))
+            bar.update()
+        cost[name], conv[name], refined[name] = np.array(c), np.array(ok), np.array(ref)
+    bar.close()
+    return SteeringCurve(chi_axis, float(T), {n: targets[n] for n in names}, cost, conv, refined)
