@@ -3,7 +3,7 @@
     python3 benches/bench.py [--quick] [--markdown FILE]
 
 Baselines: a vectorised NumPy central-difference implementation and an mpmath one at 50 digits
-(benches/baselines.py). Accuracy is stated against double-double det L and exact values.
+(benches/baselines/). Accuracy is stated against double-double det L and exact values.
 """
 
 from __future__ import annotations
@@ -46,25 +46,39 @@ def machine() -> str:
 
 
 def bench_det_l_grid(rows, quick):
+    from baselines import numpy_grid
+
     s = oddswim.Swimmer(2.0, 1.0, 0.6)
     n = 256 if quick else 1024
     a = -np.pi + 2 * np.pi * np.arange(n) / n
-    t_eng, grid = best_of(lambda: s.det_l_grid(a, a))
-    m = 24 if quick else 64
+    t_eng, _ = best_of(lambda: s.det_l_grid(a, a))
+    per_eng = t_eng / n**2
+    # The honest baseline: vectorised over the whole grid (see benches/baselines/numpy_grid.py).
+    m = 64 if quick else 256
     b = -np.pi + 2 * np.pi * np.arange(m) / m
-    am, ap = np.meshgrid(b, b)
-    t_np, ref = best_of(lambda: baselines.det_l_numpy(2.0, 1.0, 0.6, am, ap, h=2e-3, order=6), repeat=1)
-    # accuracy against double-double jets at the baseline's points, away from Sigma
+    t_np, ref = best_of(lambda: numpy_grid.det_l_grid(2.0, 1.0, 0.6, b, b), repeat=1)
+    am, ap = np.meshgrid(b, b, indexing="ij")
     dd = np.array([sum(s.det_l_dd([x, y])) for x, y in zip(am.ravel(), ap.ravel())]).reshape(am.shape)
     eng = s.det_l_grid(b, b)
-    mask = np.abs(dd) > 1e-2 * np.abs(dd).max()
-    err_eng = np.max(np.abs(eng - dd)[mask] / np.abs(dd)[mask])
-    err_np = np.max(np.abs(ref - dd)[mask] / np.abs(dd)[mask])
-    per_eng = t_eng / n**2
+
+    def rel(x, floor):
+        mask = np.abs(dd) >= floor * np.abs(dd).max()
+        return np.max(np.abs(x - dd)[mask] / np.abs(dd)[mask])
+
     per_np = t_np / m**2
     rows.append((f"det_l_grid {n}x{n}", f"{t_eng:.3f} s ({per_eng * 1e9:.0f} ns/point)",
-                 f"NumPy FD order 6, {m}x{m}: {t_np:.2f} s ({per_np * 1e6:.1f} us/point)",
-                 f"{per_np / per_eng:.0f}x", f"engine {err_eng:.1e}, NumPy {err_np:.1e} (max rel. vs double-double)"))
+                 f"NumPy, grid-vectorised, 3x3 stencil + product rule, {m}x{m}: {t_np:.2f} s "
+                 f"({per_np * 1e6:.1f} us/point)", f"{per_np / per_eng:.0f}x",
+                 f"max rel. vs double-double where |det L| >= 1e-6 max: engine {rel(eng, 1e-6):.1e}, NumPy "
+                 f"{rel(ref, 1e-6):.1e}; where >= 1e-2 max: NumPy {rel(ref, 1e-2):.1e}"))
+    # The slow reference (nested differences in all three variables, order 6), labelled as such.
+    k = 16 if quick else 32
+    c = -np.pi + 2 * np.pi * np.arange(k) / k
+    cm, cp = np.meshgrid(c, c)
+    t_slow, _ = best_of(lambda: baselines.det_l_numpy(2.0, 1.0, 0.6, cm, cp, h=2e-3, order=6), repeat=1)
+    rows.append((f"det_l_grid {n}x{n} (slow reference baseline)", f"{per_eng * 1e9:.0f} ns/point",
+                 f"NumPy nested FD in (theta, alpha), order 6, {k}x{k}: {t_slow / k**2 * 1e6:.0f} us/point "
+                 "(not a fair baseline: ~20x the solves per point)", f"{t_slow / k**2 / per_eng:.0f}x", "-"))
 
 
 def bench_singular_values(rows, quick):
@@ -182,21 +196,58 @@ def bench_optimal(rows, quick):
                  f"dx {st.value:.10f} vs {-res.fun:.10f}"))
 
 
+def bench_steer(rows, quick):
+    from scipy.optimize import BFGS, NonlinearConstraint, minimize
+
+    from oddswim import optimal
+    from oddswim import steer as st
+
+    s = oddswim.Swimmer(2.0, 1.0, 0.6)
+    qt = np.array([0.02, 0, 0, 0, 0])
+    for nodes in (10, 40):
+        t_eng, r = best_of(lambda: optimal.steer(s, np.zeros(5), qt, 2.0, nodes=nodes), repeat=2)
+        it = r.runs[0]["iterations"]
+        if nodes == 40:
+            rows.append((f"optimal.steer, x by 0.02 in T = 2, {nodes} nodes, one start",
+                         f"{t_eng:.2f} s ({it} iterations over 3 grids, incl. the Pontryagin check)", "-", "-",
+                         f"re-simulated miss {r.target_miss:.1e}; PMP refined miss {r.pmp['refined_miss']:.1e}"))
+            continue
+        # Baseline: the same multiple-shooting NLP from the same start, with trust-constr's
+        # finite-difference Jacobian and a BFGS Hessian (one grid, no Pontryagin check).
+        nlp = st._Shooting(s, np.zeros(5), qt, 2.0, nodes, np.eye(2))
+        t = np.linspace(0, 2.0, nodes)
+        Q0, U0 = st._start(s, np.zeros(5), st._loops(2.0, 1.0, 2), 2.0, t)
+
+        def fd_run():
+            con = NonlinearConstraint(nlp.constraints, 0.0, 0.0, jac="2-point", hess=BFGS())
+            return minimize(nlp.objective, np.r_[Q0.ravel(), U0.ravel()], jac=True, hess=lambda z: nlp.H,
+                            method="trust-constr", constraints=[con],
+                            options={"maxiter": 300, "gtol": 1e-10, "xtol": 1e-14, "initial_tr_radius": 0.1})
+
+        t_fd, res = best_of(fd_run, repeat=1)
+        rows.append((f"optimal.steer, x by 0.02 in T = 2, {nodes} nodes, one start",
+                     f"{t_eng:.2f} s ({it} iterations over 3 grids, incl. the Pontryagin check)",
+                     f"same NLP, finite-difference Jacobian + BFGS: {t_fd:.2f} s ({res.nit} iterations, "
+                     f"status {res.status})", f"{t_fd / t_eng:.1f}x", f"cost {r.cost:.10f} vs {res.fun:.10f}"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true", help="smaller sizes, for a smoke run")
     ap.add_argument("--markdown", help="write the table to this file")
     ap.add_argument("--only", nargs="*", help="run only these benchmarks (det_l_grid, singular_values, "
-                    "trace_sigma, steady_cycle, cost, optimal)")
+                    "trace_sigma, steady_cycle, cost, optimal, steer)")
     args = ap.parse_args()
     rows = []
     benches = (bench_det_l_grid, bench_singular_values, bench_trace_sigma, bench_steady_cycle, bench_cost,
-               bench_optimal)
+               bench_optimal, bench_steer)
     for fn in benches:
         if args.only and fn.__name__.removeprefix("bench_") not in args.only:
             continue
+        before = len(rows)
         fn(rows, args.quick)
-        print(" | ".join(rows[-1]), flush=True)
+        for row in rows[before:]:
+            print(" | ".join(row), flush=True)
     table = ["| benchmark | oddswim | baseline | ratio | accuracy |", "|---|---|---|---|---|"]
     table += ["| " + " | ".join(c.replace("|", "\\|") for c in r) + " |" for r in rows]
     text = f"Machine: {machine()}\n\n" + "\n".join(table) + "\n"

@@ -1,5 +1,13 @@
-"""Independent baselines: a vectorised NumPy finite-difference implementation and an mpmath
-high-precision one, like the paper's. They share no code with the engine: R is assembled here from
+"""Independent baselines: NumPy finite-difference implementations and an mpmath high-precision
+one, like the paper's.
+
+- :func:`numpy_grid.det_l_grid` (module ``numpy_grid``): what a competent user writes in an
+  afternoon, vectorised over the whole grid at once: body-frame fields by batched solves, the
+  theta-dependence of every bracket exactly (rotation equivariance), central differences in
+  alpha only. This is the baseline the det L map is measured against.
+- :func:`det_l_numpy` here: nested central differences in all three of (theta, alpha_m1,
+  alpha_p1) at order 6, also vectorised over points, but with about 20 times as many solves per
+  point. It is kept as a slow high-accuracy reference, labelled as such in BENCHMARKS.md. They share no code with the engine: R is assembled here from
 eq. (Rassembly) in closed form per link, the fields by batched solves, and the brackets by nested
 central differences of the full (theta, alpha) dependence.
 
