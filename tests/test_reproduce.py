@@ -23,7 +23,8 @@ def test_reproduce_writes_report_and_figures(tmp_path):
     assert verdicts.count("model disagrees") == 9
     # Appendix B: k_o -> -k_o in six components (one with a further sign), and the caption's 0.66
     assert verdicts.count("misprint") == 7
-    assert verdicts.count("beyond the paper") == 2  # the optimal stroke and the finite-amplitude cost
+    # the optimal stroke, the finite-amplitude cost, and point-to-point steering
+    assert verdicts.count("beyond the paper") == 3
 
 
 def test_reproduce_rejects_bad_arguments():

@@ -534,6 +534,29 @@ def finite_amplitude_cost() -> Claim:
                  f"at Table 1's amplitude the ratio moves by at most {100 * worst:.2f}% from its small-amplitude limit")
 
 
+@claim
+def steering() -> Claim:
+    from . import steer as st
+
+    s = Swimmer(2.0, 1.0, 0.6)
+    targets = st.manoeuvres(s)
+    rows, ok = [], True
+    for name in ("x", "turn"):
+        a = st.steer(Swimmer(2.0, 1.0, 0.0), np.zeros(5), targets[name], 2.0)
+        b = st.steer(s, np.zeros(5), targets[name], 2.0, guess=a.control)
+        ok = ok and a.converged and b.converged
+        rows.append(f"{name}: J*(0) = {a.cost:.5f}, J*(0.6)/J*(0) = {b.cost / a.cost:.3f} (re-simulated miss "
+                    f"{max(a.target_miss, b.target_miss):.0e}; Pontryagin extremal through every node: "
+                    f"{a.pmp['refined'] and b.pmp['refined']})")
+    return Claim("Problem 6.3 (open), Thm. 6.4", "the least energy of a finite point-to-point manoeuvre, in the full model",
+                 "open: Thm. 6.4 covers vanishing closed strokes only",
+                 "from rest in T = 2, 40 shooting nodes, nu = 2: " + "; ".join(rows),
+                 "beyond the paper" if ok else "differs",
+                 "multiple shooting with exact Jacobians and Hessians (trust-constr), then Newton on the Pontryagin "
+                 "boundary-value problem of eq. (H) from the direct costate; the x move's ratio is close to Table 2's "
+                 "small-amplitude steady-orbit +x value, the turn's is not (rest at both ends)")
+
+
 def render(claims: List[Claim], seconds: float) -> str:
     lines = ["# oddswim reproduction report", "",
              "Every numerical claim of the paper set against what the engine computes. Appendix A coordinates;",

@@ -59,3 +59,14 @@ impl Flag {
         }
     }
 }
+
+/// `f(0..n)` in parallel on rayon's pool, each task under the caller's cancellation flag; the
+/// results keep their order, so they do not depend on the thread count.
+pub fn par_map<R: Send>(n: usize, f: impl Fn(usize) -> Result<R> + Sync) -> Result<Vec<R>> {
+    use rayon::prelude::*;
+    let flag = current();
+    (0..n)
+        .into_par_iter()
+        .map(|k| with_flag_of(&flag, || f(k)))
+        .collect()
+}

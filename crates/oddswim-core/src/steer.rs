@@ -8,6 +8,7 @@
 //!   qdot = f(q, u*), pdot = -dH/dq, u* = W^{-1} F(q)^T p, with H = p . (F (u - alpha)) - u^T W u / 2
 //!   in the physical sign (eq. (H) up to that sign).
 
+use crate::cancel::par_map;
 use crate::error::{check_finite, check_positive, Error, Result};
 use crate::fields::field_jets_of;
 use crate::jet::Jet;
@@ -129,13 +130,8 @@ pub fn segments(
     h: f64,
     method: Integrator,
 ) -> Result<Vec<SegmentResult>> {
-    use rayon::prelude::*;
     check_grid(q, u)?;
-    let flag = crate::cancel::current();
-    (0..q.len() - 1)
-        .into_par_iter()
-        .map(|k| crate::cancel::with_flag_of(&flag, || segment(p, q[k], u[k], u[k + 1], h, method)))
-        .collect()
+    par_map(q.len() - 1, |k| segment(p, q[k], u[k], u[k + 1], h, method))
 }
 
 /// [`segments`] with Hessians ([`segment2`]).
@@ -146,15 +142,10 @@ pub fn segments2(
     h: f64,
     method: Integrator,
 ) -> Result<Vec<SegmentHessians>> {
-    use rayon::prelude::*;
     check_grid(q, u)?;
-    let flag = crate::cancel::current();
-    (0..q.len() - 1)
-        .into_par_iter()
-        .map(|k| {
-            crate::cancel::with_flag_of(&flag, || segment2(p, q[k], u[k], u[k + 1], h, method))
-        })
-        .collect()
+    par_map(q.len() - 1, |k| {
+        segment2(p, q[k], u[k], u[k + 1], h, method)
+    })
 }
 
 fn check_grid(q: &[[f64; 5]], u: &[[f64; 2]]) -> Result<()> {
@@ -334,18 +325,12 @@ pub fn extremal_ends(
     winv: [[f64; 2]; 2],
     method: Integrator,
 ) -> Result<Vec<[f64; 10]>> {
-    use rayon::prelude::*;
-    let flag = crate::cancel::current();
-    y.par_iter()
-        .map(|yk| {
-            crate::cancel::with_flag_of(&flag, || {
-                let q0 = std::array::from_fn(|k| yk[k]);
-                let p0 = std::array::from_fn(|k| yk[5 + k]);
-                let (q, c) = extremal(p, q0, p0, h, winv, method)?;
-                Ok(std::array::from_fn(|k| if k < 5 { q[k] } else { c[k - 5] }))
-            })
-        })
-        .collect()
+    par_map(y.len(), |i| {
+        let q0 = std::array::from_fn(|k| y[i][k]);
+        let p0 = std::array::from_fn(|k| y[i][5 + k]);
+        let (q, c) = extremal(p, q0, p0, h, winv, method)?;
+        Ok(std::array::from_fn(|k| if k < 5 { q[k] } else { c[k - 5] }))
+    })
 }
 
 /// [`extremal_flow`] from every node of a multiple-shooting grid over one step h, in parallel.
@@ -356,9 +341,5 @@ pub fn extremal_flows(
     winv: [[f64; 2]; 2],
     method: Integrator,
 ) -> Result<Vec<ExtremalFlow>> {
-    use rayon::prelude::*;
-    let flag = crate::cancel::current();
-    y.par_iter()
-        .map(|yk| crate::cancel::with_flag_of(&flag, || extremal_flow(p, *yk, h, winv, method)))
-        .collect()
+    par_map(y.len(), |i| extremal_flow(p, y[i], h, winv, method))
 }

@@ -238,16 +238,7 @@ fn piecewise(
     times: &PyReadonlyArray1<'_, f64>,
     values: &PyReadonlyArray2<'_, f64>,
 ) -> CoreResult<oddswim_core::gait::PiecewiseLinear> {
-    let v = values.as_array();
-    if v.ncols() != 2 {
-        return Err(oddswim_core::Error::BadLength {
-            what: "control values per time (columns)",
-            got: v.ncols(),
-            expected: 2,
-        }
-        .into());
-    }
-    let vals = (0..v.nrows()).map(|i| [v[(i, 0)], v[(i, 1)]]).collect();
+    let vals = rows::<2>(values, "control values per time (columns)")?;
     Ok(oddswim_core::gait::PiecewiseLinear::new(
         times.as_array().to_vec(),
         vals,
@@ -282,28 +273,32 @@ fn simulate_piecewise<'py>(
     Ok((traj.t.into_pyarray(py), q.into_pyarray(py)))
 }
 
-/// State rows (N, 5) and control rows (M, 2) as fixed-size arrays.
+/// The rows of an (N, C) array as fixed-size arrays, refusing any other column count.
+fn rows<const C: usize>(
+    a: &PyReadonlyArray2<'_, f64>,
+    what: &'static str,
+) -> CoreResult<Vec<[f64; C]>> {
+    let a = a.as_array();
+    if a.ncols() != C {
+        return Err(oddswim_core::Error::BadLength {
+            what,
+            got: a.ncols(),
+            expected: C,
+        }
+        .into());
+    }
+    Ok((0..a.nrows())
+        .map(|i| std::array::from_fn(|j| a[(i, j)]))
+        .collect())
+}
+
+/// State rows (N, 5) and control rows (M, 2).
 #[allow(clippy::type_complexity)]
 fn node_rows(
     q: &PyReadonlyArray2<'_, f64>,
     u: &PyReadonlyArray2<'_, f64>,
 ) -> CoreResult<(Vec<[f64; 5]>, Vec<[f64; 2]>)> {
-    let (qa, ua) = (q.as_array(), u.as_array());
-    if qa.ncols() != 5 || ua.ncols() != 2 {
-        return Err(oddswim_core::Error::BadLength {
-            what: "columns of q (5) and u (2)",
-            got: qa.ncols(),
-            expected: 5,
-        }
-        .into());
-    }
-    let qs = (0..qa.nrows())
-        .map(|i| std::array::from_fn(|j| qa[(i, j)]))
-        .collect();
-    let us = (0..ua.nrows())
-        .map(|i| std::array::from_fn(|j| ua[(i, j)]))
-        .collect();
-    Ok((qs, us))
+    Ok((rows(q, "columns of q")?, rows(u, "columns of u")?))
 }
 
 /// Every shooting segment of a grid: (end states (N, 5), Jacobians (N, 5, 9) in (q_k, u_k, u_k+1)).
@@ -372,18 +367,7 @@ fn extremal_flows<'py>(
     method: MethodSpec,
     jacobian: bool,
 ) -> CoreResult<(Bound<'py, PyArray2<f64>>, Option<Bound<'py, PyArray3<f64>>>)> {
-    let ya = y.as_array();
-    if ya.ncols() != 10 {
-        return Err(oddswim_core::Error::BadLength {
-            what: "columns of y (q and p)",
-            got: ya.ncols(),
-            expected: 10,
-        }
-        .into());
-    }
-    let ys: Vec<[f64; 10]> = (0..ya.nrows())
-        .map(|i| std::array::from_fn(|j| ya[(i, j)]))
-        .collect();
+    let ys = rows::<10>(&y, "columns of y (q and p)")?;
     let (winv, m, params) = (winv2(&winv)?, method.build()?, sw.inner.params);
     if !jacobian {
         let out = crate::interruptible(py, move || {
