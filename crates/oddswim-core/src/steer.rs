@@ -120,32 +120,15 @@ pub fn segment2(
 }
 
 /// Every segment k of a multiple-shooting grid, from the node states q[k] under the linear
-/// control from u[k] to u[k + 1], in parallel (independent, so thread-count independent).
-pub type SegmentResult = ([f64; 5], [[f64; 9]; 5]);
-
-pub fn segments(
-    p: &Params,
+/// control from u[k] to u[k + 1]: `segment_fn(q[k], u[k], u[k + 1])` (for instance [`segment`] or
+/// [`segment2`]) in parallel; independent segments, so thread-count independent.
+pub fn on_grid<R: Send>(
     q: &[[f64; 5]],
     u: &[[f64; 2]],
-    h: f64,
-    method: Integrator,
-) -> Result<Vec<SegmentResult>> {
+    segment_fn: impl Fn([f64; 5], [f64; 2], [f64; 2]) -> Result<R> + Sync,
+) -> Result<Vec<R>> {
     check_grid(q, u)?;
-    par_map(q.len() - 1, |k| segment(p, q[k], u[k], u[k + 1], h, method))
-}
-
-/// [`segments`] with Hessians ([`segment2`]).
-pub fn segments2(
-    p: &Params,
-    q: &[[f64; 5]],
-    u: &[[f64; 2]],
-    h: f64,
-    method: Integrator,
-) -> Result<Vec<SegmentHessians>> {
-    check_grid(q, u)?;
-    par_map(q.len() - 1, |k| {
-        segment2(p, q[k], u[k], u[k + 1], h, method)
-    })
+    par_map(q.len() - 1, |k| segment_fn(q[k], u[k], u[k + 1]))
 }
 
 fn check_grid(q: &[[f64; 5]], u: &[[f64; 2]]) -> Result<()> {

@@ -314,7 +314,9 @@ fn steer_segments<'py>(
     let (qs, us) = node_rows(&q, &u)?;
     let (m, params) = (method.build()?, sw.inner.params);
     let out = crate::interruptible(py, move || {
-        oddswim_core::steer::segments(&params, &qs, &us, h, m)
+        oddswim_core::steer::on_grid(&qs, &us, |q0, ua, ub| {
+            oddswim_core::steer::segment(&params, q0, ua, ub, h, m)
+        })
     })?;
     let ends = Array2::from_shape_fn((out.len(), 5), |(k, i)| out[k].0[i]);
     let jac = Array3::from_shape_fn((out.len(), 5, 9), |(k, i, v)| out[k].1[i][v]);
@@ -339,7 +341,9 @@ fn steer_segments_hessians<'py>(
     let (qs, us) = node_rows(&q, &u)?;
     let (m, params) = (method.build()?, sw.inner.params);
     let out = crate::interruptible(py, move || {
-        oddswim_core::steer::segments2(&params, &qs, &us, h, m)
+        oddswim_core::steer::on_grid(&qs, &us, |q0, ua, ub| {
+            oddswim_core::steer::segment2(&params, q0, ua, ub, h, m)
+        })
     })?;
     let ends = Array2::from_shape_fn((out.len(), 5), |(k, i)| out[k].0[i]);
     let jac = Array3::from_shape_fn((out.len(), 5, 9), |(k, i, v)| out[k].1[i][v]);
