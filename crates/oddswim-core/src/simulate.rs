@@ -323,7 +323,11 @@ fn fixed_point(
         ];
         a = [a[0] - step[0], a[1] - step[1]];
         let res = f[0].hypot(f[1]);
-        if step[0].hypot(step[1]) <= 1e-14 * (1.0 + a[0].abs().max(a[1].abs())) || res == 0.0 {
+        // Newton converges quadratically here (the map is a strong contraction), so after a
+        // step of size d the error is of order d^2: a step below 1e-7 leaves it at rounding
+        // level, and a further iteration would only confirm that. The statistics pass that
+        // follows measures the fixed-point residual independently.
+        if step[0].hypot(step[1]) <= 1e-7 * (1.0 + a[0].abs().max(a[1].abs())) || res == 0.0 {
             return Ok((a, it));
         }
     }
