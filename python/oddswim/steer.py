@@ -196,22 +196,30 @@ def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
 
     n, h, winv = len(times), times[1] - times[0], np.linalg.inv(W)
     Y0 = np.c_[Q, P]
-    ends, _ = _core.extremal_flows(s._core, Y0[:-1], h, winv, _METHOD, False)
-    out: Dict[str, object] = {"segment_miss": float(np.abs(ends[:, :5] - Q[1:]).max())}
-    try:
-        q_end, _ = _core.extremal(s._core, Q[0], P[0], times[-1] - times[0], winv, _METHOD)
-        out["single_shot_miss"] = float(np.abs(q_end - q_target).max())
-    except ValueError:
-        out["single_shot_miss"] = float("inf")  # the extremal left every finite range
+
+    def single_shot(p0) -> float:
+        try:
+            q_end, _ = _core.extremal(s._core, q_start, p0, times[-1] - times[0], winv, _METHOD)
+            return float(np.abs(q_end - q_target).max())
+        except ValueError:
+            return float("inf")  # the extremal left every finite range
+
+    def defects(Y, ends):
+        return np.r_[(ends - Y[1:]).ravel(), Y[0, :5] - q_start, Y[-1, :5] - q_target]
+
+    ends0, _ = _core.extremal_flows(s._core, Y0[:-1], h, winv, _METHOD, False)
+    phi0 = _transitions(s, Y0[:-1], h, winv)
+    # Newton's first residual and Jacobian are at Y0, already computed for the diagnostics.
+    first = Y0.ravel().tobytes()
 
     def residual(y):
         Y = y.reshape(n, 10)
-        e, _ = _core.extremal_flows(s._core, Y[:-1], h, winv, _METHOD, False)
-        return np.r_[(e - Y[1:]).ravel(), Y[0, :5] - q_start, Y[-1, :5] - q_target]
+        if y.tobytes() == first:
+            return defects(Y, ends0)
+        return defects(Y, _core.extremal_flows(s._core, Y[:-1], h, winv, _METHOD, False)[0])
 
     def jacobian(y):
-        Y = y.reshape(n, 10)
-        phi = _transitions(s, Y[:-1], h, winv)
+        phi = phi0 if y.tobytes() == first else _transitions(s, y.reshape(n, 10)[:-1], h, winv)
         J = np.zeros((10 * n, 10 * n))
         for k in range(n - 1):
             J[10 * k:10 * k + 10, 10 * k:10 * k + 10] = phi[k]
@@ -220,25 +228,22 @@ def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
         J[10 * (n - 1) + 5:, 10 * (n - 1):10 * (n - 1) + 5] = np.eye(5)
         return J
 
-    phi = _transitions(s, Y0[:-1], h, winv)
     prod = np.eye(10)
-    for m in phi:
+    for m in phi0:
         prod = m @ prod
-    out["amplification"] = float(np.linalg.norm(prod, 2))
+    out: Dict[str, object] = {"segment_miss": float(np.abs(ends0[:, :5] - Q[1:]).max()),
+                              "single_shot_miss": single_shot(P[0]),
+                              "amplification": float(np.linalg.norm(prod, 2))}
     try:
         r = root(residual, Y0.ravel(), jac=jacobian, method="hybr", options={"xtol": 1e-13})
-        Y = r.x.reshape(n, 10)
-        miss = float(np.abs(residual(r.x)).max())
-        out.update(refined=bool(miss <= 1e-9), refined_miss=miss, refined_states=Y[:, :5], refined_costate=Y[:, 5:],
-                   costate_change=float(np.abs(Y[:, 5:] - P).max() / max(np.abs(P).max(), 1e-300)),
-                   message=str(r.message))
-        try:
-            q_end, _ = _core.extremal(s._core, q_start, Y[0, 5:], times[-1] - times[0], winv, _METHOD)
-            out["refined_single_shot_miss"] = float(np.abs(q_end - q_target).max())
-        except ValueError:
-            out["refined_single_shot_miss"] = float("inf")
     except ValueError as e:  # an iterate left the model's range
         out.update(refined=False, refined_miss=float("inf"), message=str(e))
+        return out
+    Y = r.x.reshape(n, 10)
+    miss = float(np.abs(r.fun).max())
+    out.update(refined=bool(miss <= 1e-9), refined_miss=miss, refined_states=Y[:, :5], refined_costate=Y[:, 5:],
+               costate_change=float(np.abs(Y[:, 5:] - P).max() / max(np.abs(P).max(), 1e-300)),
+               message=str(r.message), refined_single_shot_miss=single_shot(Y[0, 5:]))
     return out
 
 

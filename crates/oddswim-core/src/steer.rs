@@ -82,8 +82,20 @@ fn segment_jets<const ORD: usize, const LEN: usize, const N: usize>(
     Ok(unflatten(&solve(rhs, y0, h, method)?))
 }
 
+/// A segment's end state and its Jacobian (5 x 9) in (q0, ua, ub).
+pub type Segment = ([f64; 5], [[f64; 9]; 5]);
+
+fn value_and_jacobian<const ORD: usize, const LEN: usize>(
+    e: &[Jet<f64, 9, ORD, LEN>; 5],
+) -> Segment {
+    (
+        std::array::from_fn(|k| e[k].c[0]),
+        std::array::from_fn(|k| e[k].gradient()),
+    )
+}
+
 /// End state of a segment of length h from q0 under u = ua + (ub - ua) t / h, and its
-/// Jacobian (5 x 9) in (q0, ua, ub).
+/// Jacobian in (q0, ua, ub).
 pub fn segment(
     p: &Params,
     q0: [f64; 5],
@@ -91,17 +103,15 @@ pub fn segment(
     ub: [f64; 2],
     h: f64,
     method: Integrator,
-) -> Result<([f64; 5], [[f64; 9]; 5])> {
-    let e = segment_jets::<1, 10, 50>(p, q0, ua, ub, h, method)?;
-    Ok((
-        std::array::from_fn(|k| e[k].c[0]),
-        std::array::from_fn(|k| e[k].gradient()),
-    ))
+) -> Result<Segment> {
+    Ok(value_and_jacobian(&segment_jets::<1, 10, 50>(
+        p, q0, ua, ub, h, method,
+    )?))
 }
 
 /// [`segment`] with the Hessians (5 x 9 x 9) of the end state as well: the second-order
 /// information an SQP solver needs for the exact Hessian of the Lagrangian.
-pub type SegmentHessians = ([f64; 5], [[f64; 9]; 5], [[[f64; 9]; 9]; 5]);
+pub type SegmentHessians = (Segment, [[[f64; 9]; 9]; 5]);
 
 pub fn segment2(
     p: &Params,
@@ -112,11 +122,8 @@ pub fn segment2(
     method: Integrator,
 ) -> Result<SegmentHessians> {
     let e = segment_jets::<2, 55, 275>(p, q0, ua, ub, h, method)?;
-    Ok((
-        std::array::from_fn(|k| e[k].c[0]),
-        std::array::from_fn(|k| e[k].gradient()),
-        std::array::from_fn(|k| std::array::from_fn(|i| e[k].deriv(i).gradient())),
-    ))
+    let hess = std::array::from_fn(|k| std::array::from_fn(|i| e[k].deriv(i).gradient()));
+    Ok((value_and_jacobian(&e), hess))
 }
 
 /// Every segment k of a multiple-shooting grid, from the node states q[k] under the linear

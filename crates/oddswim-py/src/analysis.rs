@@ -7,8 +7,10 @@ use crate::{
 use num_rational::BigRational;
 use numpy::ndarray::{Array2, Array3};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
+use oddswim_core::ode::Integrator;
+use oddswim_core::steer;
 use oddswim_core::structure::{self, PolyField};
-use oddswim_core::{cost, ParamsS, Scalar};
+use oddswim_core::{cost, Params, ParamsS, Scalar};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -301,6 +303,34 @@ fn node_rows(
     Ok((rows(q, "columns of q")?, rows(u, "columns of u")?))
 }
 
+/// Every shooting segment of the grid (q, u) by `seg` (an order of [`steer::segment`]), on a
+/// worker thread.
+fn shooting_grid<R: Send + 'static>(
+    py: Python<'_>,
+    sw: &PySwimmer,
+    q: &PyReadonlyArray2<'_, f64>,
+    u: &PyReadonlyArray2<'_, f64>,
+    h: f64,
+    method: MethodSpec,
+    seg: fn(&Params, [f64; 5], [f64; 2], [f64; 2], f64, Integrator) -> oddswim_core::Result<R>,
+) -> CoreResult<Vec<R>> {
+    let (qs, us) = node_rows(q, u)?;
+    let (m, params) = (method.build()?, sw.inner.params);
+    Ok(crate::interruptible(py, move || {
+        steer::on_grid(&qs, &us, |q0, ua, ub| seg(&params, q0, ua, ub, h, m))
+    })?)
+}
+
+/// End states (N, 5) and Jacobians (N, 5, 9) as arrays.
+fn segment_arrays<'py>(
+    py: Python<'py>,
+    segs: &[&steer::Segment],
+) -> (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray3<f64>>) {
+    let ends = Array2::from_shape_fn((segs.len(), 5), |(k, i)| segs[k].0[i]);
+    let jac = Array3::from_shape_fn((segs.len(), 5, 9), |(k, i, v)| segs[k].1[i][v]);
+    (ends.into_pyarray(py), jac.into_pyarray(py))
+}
+
 /// Every shooting segment of a grid: (end states (N, 5), Jacobians (N, 5, 9) in (q_k, u_k, u_k+1)).
 #[pyfunction]
 fn steer_segments<'py>(
@@ -311,16 +341,8 @@ fn steer_segments<'py>(
     h: f64,
     method: MethodSpec,
 ) -> CoreResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray3<f64>>)> {
-    let (qs, us) = node_rows(&q, &u)?;
-    let (m, params) = (method.build()?, sw.inner.params);
-    let out = crate::interruptible(py, move || {
-        oddswim_core::steer::on_grid(&qs, &us, |q0, ua, ub| {
-            oddswim_core::steer::segment(&params, q0, ua, ub, h, m)
-        })
-    })?;
-    let ends = Array2::from_shape_fn((out.len(), 5), |(k, i)| out[k].0[i]);
-    let jac = Array3::from_shape_fn((out.len(), 5, 9), |(k, i, v)| out[k].1[i][v]);
-    Ok((ends.into_pyarray(py), jac.into_pyarray(py)))
+    let out = shooting_grid(py, sw, &q, &u, h, method, steer::segment)?;
+    Ok(segment_arrays(py, &out.iter().collect::<Vec<_>>()))
 }
 
 /// [`steer_segments`] with the Hessians (N, 5, 9, 9) of each end state in (q_k, u_k, u_k+1).
@@ -338,23 +360,12 @@ fn steer_segments_hessians<'py>(
     Bound<'py, PyArray3<f64>>,
     Bound<'py, numpy::PyArray4<f64>>,
 )> {
-    let (qs, us) = node_rows(&q, &u)?;
-    let (m, params) = (method.build()?, sw.inner.params);
-    let out = crate::interruptible(py, move || {
-        oddswim_core::steer::on_grid(&qs, &us, |q0, ua, ub| {
-            oddswim_core::steer::segment2(&params, q0, ua, ub, h, m)
-        })
-    })?;
-    let ends = Array2::from_shape_fn((out.len(), 5), |(k, i)| out[k].0[i]);
-    let jac = Array3::from_shape_fn((out.len(), 5, 9), |(k, i, v)| out[k].1[i][v]);
+    let out = shooting_grid(py, sw, &q, &u, h, method, steer::segment2)?;
+    let (ends, jac) = segment_arrays(py, &out.iter().map(|s| &s.0).collect::<Vec<_>>());
     let hess = numpy::ndarray::Array4::from_shape_fn((out.len(), 5, 9, 9), |(k, i, v, w)| {
-        out[k].2[i][v][w]
+        out[k].1[i][v][w]
     });
-    Ok((
-        ends.into_pyarray(py),
-        jac.into_pyarray(py),
-        hess.into_pyarray(py),
-    ))
+    Ok((ends, jac, hess.into_pyarray(py)))
 }
 
 /// The normal extremal from every row (q, p) of y (N, 10) over h: (ends (N, 10), transition
