@@ -305,6 +305,10 @@ fn node_rows(
 
 /// Every shooting segment of the grid (q, u) by `seg` (an order of [`steer::segment`]), on a
 /// worker thread.
+/// One shooting segment of either derivative order: [`steer::segment`] or [`steer::segment2`].
+type SegmentFn<R> =
+    fn(&Params, [f64; 5], [f64; 2], [f64; 2], f64, Integrator) -> oddswim_core::Result<R>;
+
 fn shooting_grid<R: Send + 'static>(
     py: Python<'_>,
     sw: &PySwimmer,
@@ -312,13 +316,13 @@ fn shooting_grid<R: Send + 'static>(
     u: &PyReadonlyArray2<'_, f64>,
     h: f64,
     method: MethodSpec,
-    seg: fn(&Params, [f64; 5], [f64; 2], [f64; 2], f64, Integrator) -> oddswim_core::Result<R>,
+    seg: SegmentFn<R>,
 ) -> CoreResult<Vec<R>> {
     let (qs, us) = node_rows(q, u)?;
     let (m, params) = (method.build()?, sw.inner.params);
-    Ok(crate::interruptible(py, move || {
+    crate::interruptible(py, move || {
         steer::on_grid(&qs, &us, |q0, ua, ub| seg(&params, q0, ua, ub, h, m))
-    })?)
+    })
 }
 
 /// End states (N, 5) and Jacobians (N, 5, 9) as arrays.
