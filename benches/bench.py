@@ -231,16 +231,37 @@ def bench_steer(rows, quick):
                      f"status {res.status})", f"{t_fd / t_eng:.1f}x", f"cost {r.cost:.10f} vs {res.fun:.10f}"))
 
 
+def bench_certify(rows, quick):
+    import tempfile
+
+    from oddswim import certify
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = pathlib.Path(tmp) / "nu2.json"
+        t = time.perf_counter()
+        c = certify.certify(2, 1, out=str(path), progress=False)
+        t_search = time.perf_counter() - t
+        t = time.perf_counter()
+        v = certify.check(path)
+        t_check = time.perf_counter() - t
+    counts = np.bincount(c.verdicts(), minlength=4)
+    rows.append(("certify nu = 2, k = 1: bracket generation on the whole torus",
+                 f"search {t_search:.1f} s for {c.n_boxes} boxes ({1e3 * t_search / c.n_boxes:.1f} ms/box on 2 threads; "
+                 f"{counts[0] + counts[1]} by det L, {counts[2]} by a degree-4 minor, deepest level {c.deepest_level}); "
+                 f"check {t_check:.1f} s", "plain interval evaluation: no box wider than 1e-5 decided (see docs/certificate.md)",
+                 "-", f"certified {c.certified}, area {c.certified_area}; re-verified {v.certified}"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true", help="smaller sizes, for a smoke run")
     ap.add_argument("--markdown", help="write the table to this file")
     ap.add_argument("--only", nargs="*", help="run only these benchmarks (det_l_grid, singular_values, "
-                    "trace_sigma, steady_cycle, cost, optimal, steer)")
+                    "trace_sigma, steady_cycle, cost, optimal, steer, certify)")
     args = ap.parse_args()
     rows = []
     benches = (bench_det_l_grid, bench_singular_values, bench_trace_sigma, bench_steady_cycle, bench_cost,
-               bench_optimal, bench_steer)
+               bench_optimal, bench_steer, bench_certify)
     for fn in benches:
         if args.only and fn.__name__.removeprefix("bench_") not in args.only:
             continue

@@ -20,7 +20,7 @@ def test_version_is_the_package_version():
     assert r.returncode == 0 and r.stdout.strip() == f"oddswim {oddswim.__version__}"
 
 
-@pytest.mark.parametrize("sub", ["detl", "sigma", "exact", "cycle"])
+@pytest.mark.parametrize("sub", ["detl", "sigma", "exact", "cycle", "certify"])
 def test_every_subcommand_has_an_example(sub):
     r = run(sub, "--help")
     assert r.returncode == 0 and "Example" in r.stdout and f"oddswim {sub}" in r.stdout

@@ -1,18 +1,32 @@
 """The main job end to end: it writes the figures and a report with one row per claim, and no
 claim has drifted to "differs" (each verdict is computed, so this fails if the engine changes)."""
 
+import json
 import subprocess
 import sys
+from fractions import Fraction
+
+import pytest
+
+from oddswim import certify
 
 from oddswim import reproduce
 
 
-def test_reproduce_writes_report_and_figures(tmp_path):
-    out = tmp_path / "rep"
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    """One run of the main job (with the nu = 2 certificate search), shared by the tests here."""
+    out = tmp_path_factory.mktemp("rep")
     r = subprocess.run([sys.executable, "-m", "oddswim", "reproduce", "--out", str(out), "--grid", "64"],
                        capture_output=True, text=True)
+    return r, out
+
+
+def test_reproduce_writes_report_and_figures(report):
+    r, out = report
     assert r.returncode == 0, r.stderr
-    for name in ("REPORT.md", "fig_detL.png", "fig_num.png", "fig_rotator.png", "fig_cost.png", "fig_optimal.png"):
+    for name in ("REPORT.md", "fig_detL.png", "fig_num.png", "fig_rotator.png", "fig_cost.png", "fig_optimal.png",
+                 "fig_certificate.png"):
         assert (out / name).stat().st_size > 1000, name
     rows = [line for line in (out / "REPORT.md").read_text().splitlines() if line.startswith("| ") and "**" in line]
     assert len(rows) == len(reproduce.CLAIMS)
@@ -23,8 +37,8 @@ def test_reproduce_writes_report_and_figures(tmp_path):
     assert verdicts.count("model disagrees") == 9
     # Appendix B: k_o -> -k_o in six components (one with a further sign), and the caption's 0.66
     assert verdicts.count("misprint") == 7
-    # the optimal stroke, the finite-amplitude cost, and point-to-point steering
-    assert verdicts.count("beyond the paper") == 3
+    # the optimal stroke, the finite-amplitude cost, point-to-point steering, and the certificate
+    assert verdicts.count("beyond the paper") == 4
 
 
 def test_reproduce_rejects_bad_arguments():
@@ -32,3 +46,52 @@ def test_reproduce_rejects_bad_arguments():
     assert r.returncode == 2 and "--grid" in r.stderr
     r = subprocess.run([sys.executable, "-m", "oddswim"], capture_output=True, text=True)
     assert r.returncode == 2
+
+
+# The certificate the main job writes (its report row says "proved for nu = 2").
+
+CLI = [sys.executable, "-m", "oddswim._cli"]
+
+
+def run(*args):
+    return subprocess.run([*CLI, *args], capture_output=True, text=True)
+
+
+def test_nu2_certificate_covers_the_torus(report):
+    r, out = report
+    path = out / "certificate_nu2.json"
+    doc = json.loads(path.read_text())
+    assert doc["certified"] is True and doc["certified_area"] == "1" and doc["undecided"] == 0
+    # Exact covering, recomputed here from the claims alone (independent of the engine):
+    # dyadic areas sum to exactly 1 and no box lies inside another.
+    cells = {(b["level"], b["i"], b["j"]) for b in doc["boxes"]}
+    assert len(cells) == len(doc["boxes"])
+    assert sum(Fraction(1, 4 ** b["level"]) for b in doc["boxes"]) == 1
+    for level, i, j in cells:
+        for up in range(1, level + 1):
+            assert (level - up, i >> up, j >> up) not in cells
+    # Both kinds of verdict occur: Sigma crosses the torus, so det L alone cannot do it.
+    det_l = [b for b in doc["boxes"] if b["columns"] == [0, 1, 2, 3, 4]]
+    assert 0 < len(det_l) < len(doc["boxes"])
+    assert {b["sign"] for b in det_l} == {-1, 1}
+
+
+def test_the_checker_reverifies_the_certificate(report, tmp_path):
+    _, out = report
+    path = out / "certificate_nu2.json"
+    r = run("certify", "--check", str(path))
+    assert r.returncode == 0 and "certificate holds" in r.stdout, r.stdout + r.stderr
+    # Wrong claims on real boxes: the first 40 boxes with a flipped sign each fail, and the same
+    # claims at nu = 1 fail too (the check recomputes every enclosure; the file's are ignored).
+    doc = json.loads(path.read_text())
+    part = doc["boxes"][:40]
+    flipped = [{**b, "sign": -b["sign"], "enclosure": [-b["enclosure"][1], -b["enclosure"][0]]} for b in part]
+    for name, params, boxes in (("flipped", {}, flipped), ("nu1", {"nu": "1"}, part), ("kept", {}, part)):
+        p = tmp_path / f"{name}.json"
+        p.write_text(json.dumps({**doc, **params, "boxes": boxes}))
+        c = certify.check(p)
+        assert not c.certified, name  # 40 boxes never cover the torus
+        assert c.failed == ([] if name == "kept" else list(range(40))), name
+        r = run("certify", "--check", str(p))
+        assert r.returncode == 1, name
+        assert ("index 0" in r.stderr) == (name != "kept"), name

@@ -25,7 +25,7 @@ from . import _core
 from ._args import ArgumentTypeError, RationalLike, _count, _floats, _real, as_fraction, fraction_pair, from_pair
 from .gait import Gait, PiecewiseLinear, SteadyCycle, Transient
 
-__all__ = ["Swimmer", "Gait", "PiecewiseLinear", "ArgumentTypeError", "structure", "cost", "SteadyCycle", "Transient", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
+__all__ = ["Swimmer", "Gait", "PiecewiseLinear", "ArgumentTypeError", "structure", "cost", "certify", "SteadyCycle", "Transient", "SigmaCurve", "SigmaCurves", "det_l_straight_exact", "BRACKET_COLUMNS", "__version__"]
 __version__: str = _core.__version__
 
 #: Column labels of :meth:`Swimmer.bracket_matrix` (degree 4 uses all nine).
@@ -312,6 +312,16 @@ class Swimmer:
         return Transient(d["placements"], d["shape_error"], np.asarray(d["one_time"]), d["cycles_to_converge"],
                          SteadyCycle._from(d["steady"]))
 
+    def certify(self, **options) -> "certify.Certificate":
+        """A certificate that the distribution is bracket-generating of step <= 4 at every shape,
+        at this swimmer's parameters taken exactly (a float is a dyadic rational). See
+        :func:`oddswim.certify.certify` for the options; for a decimal nu such as 1.1 call it
+        with the string ``'1.1'`` instead, since the float 1.1 is not 11/10. By the K-scaling
+        lemma the answer does not depend on k or ko."""
+        from .certify import certify as search
+
+        return search(Fraction(self.nu), Fraction(self.k), Fraction(self.ko), **options)
+
     def singular_values(self, alpha, degree: int = 3) -> np.ndarray:
         """Singular values, largest first, of the degree-3 (5 columns) or degree-4 (9 columns) family."""
         return self._core.singular_values(_vector("alpha", alpha, 2), _count("degree", degree, 0))
@@ -339,4 +349,4 @@ def det_l_straight_exact(nu: RationalLike, k: RationalLike, ko: RationalLike) ->
 
 
 # Analysis modules sit above Swimmer; imported last so that they can use it.
-from . import cost, structure  # noqa: E402
+from . import certify, cost, structure  # noqa: E402

@@ -1,6 +1,6 @@
 """Type stubs for the compiled extension oddswim._core."""
 
-from typing import Any, final
+from typing import Any, Optional, final
 
 import numpy as np
 import numpy.typing as npt
@@ -27,6 +27,8 @@ __all__ = [
     "extremal",
     "steer_segments_hessians",
     "extremal_flows",
+    "CertifySearch",
+    "check_certificate",
     "__version__",
 ]
 
@@ -108,6 +110,12 @@ def one_period(
 def bracket_column_names() -> list[str]: ...
 def gait_u(gait: _GaitSpec, t: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]: ...
 def cli_main(args: list[str]) -> int: ...
+@final
+class CertifySearch:
+    def __new__(cls, nu: str, k: str, ko: str, start_level: int, max_level: int, minors: int) -> CertifySearch: ...
+    def step(self, batch: int) -> tuple[int, float, int, bool]: ...
+    def finish(self, out: Optional[str] = None) -> dict[str, Any]: ...
+def check_certificate(path: str) -> dict[str, Any]: ...
 def simulate_piecewise(
     sw: Swimmer,
     times: npt.NDArray[np.float64],

@@ -557,6 +557,37 @@ def steering() -> Claim:
                  "small-amplitude steady-orbit +x value, the turn's is not (rest at both ends)")
 
 
+#: The certificate the report's row computes, kept for its figure; main() sets "path", where
+#: the row writes the certificate file.
+_CERTIFICATE: dict = {}
+
+
+@claim
+def bracket_generation_certificate() -> Claim:
+    from .certify import certify
+
+    c = certify(2, 1, progress=False, out=_CERTIFICATE.get("path"))
+    _CERTIFICATE["nu2"] = c
+    counts = np.bincount(c.verdicts(), minlength=4)
+    return Claim("Remark rem:detL, open question 2", "bracket generation on the whole torus, step <= 4",
+                 "established numerically (dense sampling of Sigma); a symbolic proof is asked for",
+                 f"proved for nu = 2 (any chi, by the K-scaling lemma): {c.n_boxes} boxes, {counts[0] + counts[1]} by det L "
+                 f"and {counts[2]} by a degree-4 minor, smallest side {c.smallest_box:.2g}, certified area "
+                 f"{c.certified_area} of 4 pi^2, in {c.seconds:.0f} s",
+                 "beyond the paper" if c.certified else "differs",
+                 "a computer-assisted proof: rigorous Taylor-model enclosures (outward-rounded intervals) of det L "
+                 "or of a 5 x 5 minor of the degree-4 family on every box of a dyadic cover; `oddswim certify "
+                 "--check` re-verifies the file; docs/certificate.md")
+
+
+def certificate_figure():
+    """The nu = 2 certificate's boxes over the det L map (computed by the report's row)."""
+    from .certify import certify
+
+    c = _CERTIFICATE.get("nu2") or certify(2, 1, progress=False)
+    return c.plot()
+
+
 def render(claims: List[Claim], seconds: float) -> str:
     lines = ["# oddswim reproduction report", "",
              "Every numerical claim of the paper set against what the engine computes. Appendix A coordinates;",
@@ -593,17 +624,18 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     exact = det_l_straight_exact(2, 1, "3/5")
     print(f"det L at the straight shape (nu = 2, k = 1, k_o = 3/5): {exact} = {float(exact):.12g}")
+    _CERTIFICATE["path"] = str(out / "certificate_nu2.json")
     results = [fn() for fn in tqdm(CLAIMS, desc="claims", unit="claim")]
 
     from .plot import cost_figure, det_l_heatmap, optimal_figure, rotator_figure, simulation_figure
 
     figures = [("fig_detL.png", lambda: det_l_heatmap(Swimmer(2.0, 1.0, 0.6), n=args.grid, weak_drift=True)),
                ("fig_num.png", simulation_figure), ("fig_rotator.png", rotator_figure), ("fig_cost.png", cost_figure),
-               ("fig_optimal.png", optimal_figure)]
+               ("fig_optimal.png", optimal_figure), ("fig_certificate.png", certificate_figure)]
     for name, make in tqdm(figures, desc="figures", unit="fig"):
         make().savefig(out / name, dpi=150)
     report = render(results, time.perf_counter() - t0)
     (out / "REPORT.md").write_text(report)
     print(report)
-    print(f"wrote {out / 'REPORT.md'} and " + ", ".join(str(out / n) for n, _ in figures))
+    print(f"wrote {out / 'REPORT.md'}, {_CERTIFICATE['path']} and " + ", ".join(str(out / n) for n, _ in figures))
     return 0

@@ -2,6 +2,7 @@
 //! The same entry point serves the `oddswim` binary and, through the Python extension, the
 //! `oddswim` command that `pip install` puts on the PATH.
 
+pub mod certificate;
 mod output;
 
 use clap::{Args, Parser, Subcommand};
@@ -98,6 +99,41 @@ enum Command {
         k: String,
         #[arg(long, default_value = "0", allow_hyphen_values = true)]
         ko: String,
+    },
+    /// Prove that the bracket family up to degree 4 has rank 5 on the whole shape torus, by
+    /// interval enclosures on adaptive boxes; or re-check a certificate file with --check.
+    #[command(
+        after_help = "By the K-scaling lemma the result holds for every k and ko at this nu.\n\n\
+                      Examples:\n  oddswim certify --nu 2 --k 1 --out cert.json\n  \
+                      oddswim certify --check cert.json\n\n\
+                      Exit status: 0 when the torus is certified (or the file re-verifies), \
+                      1 when it is not, 2 for bad input."
+    )]
+    Certify {
+        /// Drag ratio, exactly: an integer, a fraction (3/2) or a decimal (1.1).
+        #[arg(long, default_value = "2")]
+        nu: String,
+        /// Joint stiffness, exactly.
+        #[arg(long, default_value = "1")]
+        k: String,
+        /// Odd modulus, exactly.
+        #[arg(long, default_value = "0", allow_hyphen_values = true)]
+        ko: String,
+        /// The uniform grid the search starts from: 4^LEVEL boxes.
+        #[arg(long, default_value_t = 6)]
+        start_level: u8,
+        /// Boxes undecided at this level (side 2 pi / 2^LEVEL) stay undecided.
+        #[arg(long, default_value_t = 12)]
+        max_level: u8,
+        /// Degree-4 minors tried on a box that det L does not decide.
+        #[arg(long, default_value_t = 3)]
+        minors: usize,
+        /// Write the certificate here (JSON).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Re-verify this certificate file instead of searching.
+        #[arg(long, conflicts_with = "out")]
+        check: Option<PathBuf>,
     },
     /// The steady periodic orbit of one gait and its per-cycle statistics, as JSON.
     #[command(
@@ -243,6 +279,27 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             Ok(())
         }
+        Command::Certify {
+            nu,
+            k,
+            ko,
+            start_level,
+            max_level,
+            minors,
+            out,
+            check,
+        } => match check {
+            Some(path) => check_certificate(&path),
+            None => {
+                let exact = certificate::Exact { nu, k, ko };
+                let options = oddswim_core::certify::Options {
+                    start_level,
+                    max_level,
+                    minors,
+                };
+                search_certificate(&exact, &options, out.as_deref())
+            }
+        },
         Command::Exact { nu, k, ko } => {
             let p = oddswim_core::ParamsS::rational(
                 rational("nu", &nu)?,
@@ -254,6 +311,95 @@ fn run(cli: Cli) -> Result<(), String> {
             output::emit(&format!("{d}\n"))?;
             Ok(())
         }
+    }
+}
+
+/// The outcome "not certified": reported, with exit status 1, but not an error of the input.
+pub const NOT_CERTIFIED: &str = "not certified";
+
+fn search_certificate(
+    exact: &certificate::Exact,
+    options: &oddswim_core::certify::Options,
+    out: Option<&std::path::Path>,
+) -> Result<(), String> {
+    let p = oddswim_core::certify::enclose(&exact.params()?);
+    let bar = output::Progress::new("certifying (per mille of the torus settled)");
+    let start = std::time::Instant::now();
+    let cert = oddswim_core::certify::certify(&p, options, &|g| {
+        bar.update((g.settled * 1000.0).round() as usize, 1000)
+    })
+    .map_err(|e| e.to_string())?;
+    bar.finish();
+    let seconds = start.elapsed().as_secs_f64();
+    if let Some(path) = out {
+        let text = certificate::to_json(&cert, exact, seconds).to_string();
+        std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    let undecided: Vec<String> = cert
+        .undecided()
+        .take(5)
+        .map(|b| {
+            let x = b.cell.sides();
+            format!(
+                "[{:.6}, {:.6}] x [{:.6}, {:.6}]",
+                x[0].inf(),
+                x[0].sup(),
+                x[1].inf(),
+                x[1].sup()
+            )
+        })
+        .collect();
+    output::emit(&format!(
+        "nu = {}: {} boxes (deepest level {}), certified area {} of 4 pi^2, {} undecided, {seconds:.1} s: {}\n{}",
+        exact.nu,
+        cert.boxes.len(),
+        cert.deepest_level(),
+        cert.certified_area,
+        cert.undecided().count(),
+        if cert.certified {
+            "bracket-generating of step <= 4 on the whole torus (any k, ko)"
+        } else {
+            NOT_CERTIFIED
+        },
+        if undecided.is_empty() {
+            String::new()
+        } else {
+            format!("first undecided boxes: {}\n", undecided.join("; "))
+        }
+    ))?;
+    if cert.certified {
+        Ok(())
+    } else {
+        Err(NOT_CERTIFIED.into())
+    }
+}
+
+fn check_certificate(path: &std::path::Path) -> Result<(), String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let (exact, cert, failed) = certificate::check(&text)?;
+    let overlaps = oddswim_core::certify::overlaps(&cert.boxes);
+    output::emit(&format!(
+        "{}: nu = {}, {} boxes, {} fail to re-verify, {} overlapping pairs, re-verified area {} of 4 pi^2: {}\n",
+        path.display(),
+        exact.nu,
+        cert.boxes.len(),
+        failed.len(),
+        overlaps.len(),
+        cert.certified_area,
+        if cert.certified { "certificate holds" } else { NOT_CERTIFIED }
+    ))?;
+    if let Some(&n) = failed.first() {
+        let b = &cert.boxes[n];
+        eprintln!(
+            "first failing box: index {n}, level {}, (i, j) = ({}, {}), columns {:?}, enclosure [{:e}, {:e}]",
+            b.cell.level, b.cell.i, b.cell.j, b.columns, b.enclosure.inf(), b.enclosure.sup()
+        );
+    }
+    if cert.certified {
+        Ok(())
+    } else {
+        Err(NOT_CERTIFIED.into())
     }
 }
 
@@ -274,7 +420,7 @@ fn interrupt_flag() -> Arc<AtomicBool> {
 pub const EXIT_INTERRUPTED: i32 = 130;
 
 /// Run the command line `args` (the program name first); returns the exit status:
-/// 0 on success, 2 for bad arguments or failed work (with a message on stderr), 130 after Ctrl-C.
+/// 0 on success, 1 when `certify` does not certify, 2 for bad arguments or failed work (with a message on stderr), 130 after Ctrl-C.
 pub fn run_from(args: Vec<String>) -> i32 {
     let cli = match Cli::try_parse_from(args) {
         Ok(cli) => cli,
@@ -292,6 +438,7 @@ pub fn run_from(args: Vec<String>) -> i32 {
             eprintln!("interrupted");
             EXIT_INTERRUPTED
         }
+        Err(msg) if msg == NOT_CERTIFIED => 1,
         Err(msg) => {
             eprintln!("error: {msg}");
             2

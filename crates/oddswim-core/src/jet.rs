@@ -489,6 +489,17 @@ impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Scalar
     fn magnitude(&self) -> f64 {
         self.c[0].magnitude()
     }
+    const PRECONDITION: bool = S::PRECONDITION;
+    fn lift(x: f64) -> Self {
+        Jet::constant(S::lift(x))
+    }
+    /// Every coefficient indeterminate: a jet whose value alone were unknown would claim a
+    /// known (zero) gradient.
+    fn indeterminate() -> Self {
+        Jet {
+            c: std::array::from_fn(|_| S::indeterminate()),
+        }
+    }
 }
 
 impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Add for Jet<S, NV, ORD, LEN> {

@@ -8,6 +8,7 @@
 
 pub mod brackets;
 pub mod cancel;
+pub mod certify;
 pub mod cost;
 pub mod dd;
 pub mod detl;
@@ -15,6 +16,7 @@ pub mod error;
 pub mod fd;
 pub mod fields;
 pub mod gait;
+pub mod interval;
 pub mod jet;
 pub mod linalg;
 pub mod model;
@@ -27,6 +29,7 @@ pub mod simulate;
 pub mod steer;
 pub mod structure;
 pub mod svd;
+pub mod taylor_model;
 
 pub use dd::DD;
 pub use error::{Error, Result};

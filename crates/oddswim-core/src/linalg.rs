@@ -11,6 +11,50 @@ pub struct SmallLu<S, const N: usize> {
     perm: [usize; N],
     /// 1 / pivot, so that every solve multiplies instead of dividing.
     inv_pivot: [S; N],
+    /// For enclosure types: the preconditioner Y the factorised matrix was multiplied by.
+    pre: Option<[[f64; N]; N]>,
+}
+
+/// For enclosure types ([`Scalar::PRECONDITION`]): an approximate inverse Y of the midpoint
+/// matrix. Y A is then close to the identity, and elimination on it does not inflate the widths
+/// (without it, one 5 x 5 interval solve widened thin inputs by 1e4, and the jets compound it).
+fn preconditioner<S: Scalar, const N: usize>(a: &[[S; N]; N]) -> Option<[[f64; N]; N]> {
+    if !S::PRECONDITION {
+        return None;
+    }
+    let lu = SmallLu::<f64, N>::new(std::array::from_fn(|r| {
+        std::array::from_fn(|c| a[r][c].to_f64())
+    }))
+    .ok()?;
+    let mut y = [[0.0; N]; N];
+    for c in 0..N {
+        let mut e = [0.0; N];
+        e[c] = 1.0;
+        for (r, v) in lu.solve(&e).into_iter().enumerate() {
+            y[r][c] = v;
+        }
+    }
+    y.iter().flatten().all(|v| v.is_finite()).then_some(y)
+}
+
+/// Y v in the scalar type (Y's entries are exact f64).
+fn apply<S: Scalar, const N: usize>(y: &[[f64; N]; N], v: &[S; N]) -> [S; N] {
+    std::array::from_fn(|r| (0..N).fold(S::zero(), |acc, c| acc + S::lift(y[r][c]) * v[c].clone()))
+}
+
+/// Y A in the scalar type.
+fn apply_rows<S: Scalar, const N: usize>(y: &[[f64; N]; N], a: &[[S; N]; N]) -> [[S; N]; N] {
+    let cols: [[S; N]; N] =
+        std::array::from_fn(|c| apply(y, &std::array::from_fn(|r| a[r][c].clone())));
+    std::array::from_fn(|r| std::array::from_fn(|c| cols[c][r].clone()))
+}
+
+/// Why elimination stopped early.
+enum Stop {
+    /// A column with no non-zero pivot: the matrix is singular.
+    ZeroPivot,
+    /// A pivot that is not a finite number (overflow, or an unbounded interval).
+    NonFinitePivot,
 }
 
 /// Elimination with partial pivoting in place. A zero pivot stops it, except in the last column,
@@ -19,7 +63,7 @@ pub struct SmallLu<S, const N: usize> {
 fn eliminate<S: Scalar, const N: usize>(
     a: &mut [[S; N]; N],
     perm: &mut [usize; N],
-) -> Option<usize> {
+) -> std::result::Result<usize, Stop> {
     let mut flips = 0;
     for col in 0..N {
         let best = (col..N)
@@ -34,8 +78,11 @@ fn eliminate<S: Scalar, const N: usize>(
             break;
         }
         let pivot = a[col][col].clone();
-        if pivot.is_zero() || !pivot.magnitude().is_finite() {
-            return None;
+        if pivot.is_zero() {
+            return Err(Stop::ZeroPivot);
+        }
+        if !pivot.magnitude().is_finite() {
+            return Err(Stop::NonFinitePivot);
         }
         for r in col + 1..N {
             let factor = a[r][col].clone() / pivot.clone();
@@ -46,19 +93,24 @@ fn eliminate<S: Scalar, const N: usize>(
             }
         }
     }
-    Some(flips)
+    Ok(flips)
 }
 
 impl<S: Scalar, const N: usize> SmallLu<S, N> {
     pub fn new(mut a: [[S; N]; N]) -> Result<Self> {
+        let pre = preconditioner(&a);
+        if let Some(y) = &pre {
+            a = apply_rows(y, &a);
+        }
         let mut perm: [usize; N] = std::array::from_fn(|i| i);
         match eliminate(&mut a, &mut perm) {
-            Some(_) if N == 0 || !a[N - 1][N - 1].is_zero() => {
+            Ok(_) if N == 0 || !a[N - 1][N - 1].is_zero() => {
                 let inv_pivot = std::array::from_fn(|i| S::one() / a[i][i].clone());
                 Ok(SmallLu {
                     lu: a,
                     perm,
                     inv_pivot,
+                    pre,
                 })
             }
             _ => Err(Error::Singular("small LU")),
@@ -66,6 +118,14 @@ impl<S: Scalar, const N: usize> SmallLu<S, N> {
     }
 
     pub fn solve(&self, b: &[S; N]) -> [S; N] {
+        let pre;
+        let b = match &self.pre {
+            Some(y) => {
+                pre = apply(y, b);
+                &pre
+            }
+            None => b,
+        };
         let mut x: [S; N] = std::array::from_fn(|i| b[self.perm[i]].clone());
         for r in 1..N {
             for c in 0..r {
@@ -84,11 +144,25 @@ impl<S: Scalar, const N: usize> SmallLu<S, N> {
     }
 }
 
-/// Determinant of an N x N matrix given by rows (zero when elimination finds no pivot).
-pub fn det<S: Scalar, const N: usize>(mut a: [[S; N]; N]) -> S {
+/// Determinant of an N x N matrix given by rows: zero when elimination finds no non-zero pivot,
+/// [`Scalar::indeterminate`] when a pivot is not finite (never a made-up zero, which an
+/// interval enclosure would then wrongly claim).
+pub fn det<S: Scalar, const N: usize>(a: [[S; N]; N]) -> S {
+    match preconditioner(&a) {
+        // det A = det(Y A) / det Y, with det Y enclosed from Y's exact entries.
+        Some(y) => {
+            let lifted: [[S; N]; N] =
+                std::array::from_fn(|r| std::array::from_fn(|c| S::lift(y[r][c])));
+            det_unconditioned(apply_rows(&y, &a)) / det_unconditioned(lifted)
+        }
+        None => det_unconditioned(a),
+    }
+}
+
+fn det_unconditioned<S: Scalar, const N: usize>(mut a: [[S; N]; N]) -> S {
     let mut perm: [usize; N] = std::array::from_fn(|i| i);
     match eliminate(&mut a, &mut perm) {
-        Some(flips) => {
+        Ok(flips) => {
             let d = (0..N).fold(S::one(), |d, i| d * a[i][i].clone());
             if flips % 2 == 1 {
                 -d
@@ -96,7 +170,8 @@ pub fn det<S: Scalar, const N: usize>(mut a: [[S; N]; N]) -> S {
                 d
             }
         }
-        None => S::zero(),
+        Err(Stop::ZeroPivot) => S::zero(),
+        Err(Stop::NonFinitePivot) => S::indeterminate(),
     }
 }
 

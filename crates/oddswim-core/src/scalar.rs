@@ -36,6 +36,17 @@ pub trait Scalar:
     fn magnitude(&self) -> f64 {
         self.to_f64().abs()
     }
+    /// Whether the linear algebra should precondition by an f64 approximate inverse: for
+    /// enclosure types, where elimination would otherwise inflate the widths.
+    const PRECONDITION: bool = false;
+    /// An f64 as this type; only the preconditioned types need it, and their f64 values are
+    /// exact (the default rounds to the nearest i64 and is never used).
+    fn lift(x: f64) -> Self {
+        Self::from_i64(x as i64)
+    }
+    /// The result of an undefined operation (a non-finite pivot): NaN, or the whole line for
+    /// intervals, so that it is never mistaken for a number.
+    fn indeterminate() -> Self;
 }
 
 impl Scalar for f64 {
@@ -67,6 +78,9 @@ impl Scalar for f64 {
     fn sin_cos(&self) -> Result<(f64, f64)> {
         Ok(f64::sin_cos(*self))
     }
+    fn indeterminate() -> f64 {
+        f64::NAN
+    }
 }
 
 impl Scalar for DD {
@@ -94,6 +108,9 @@ impl Scalar for DD {
     #[inline]
     fn sin_cos(&self) -> Result<(DD, DD)> {
         Ok(DD::sin_cos(*self))
+    }
+    fn indeterminate() -> DD {
+        DD::from_f64(f64::NAN)
     }
 }
 
@@ -127,5 +144,9 @@ impl Scalar for BigRational {
         } else {
             ToPrimitive::to_f64(&num_traits::Signed::abs(self)).unwrap_or(f64::MAX)
         }
+    }
+    /// Never needed: every rational pivot is finite. Zero keeps the type total.
+    fn indeterminate() -> Self {
+        <Self as Scalar>::zero()
     }
 }

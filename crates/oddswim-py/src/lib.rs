@@ -96,6 +96,7 @@ pub(crate) fn interruptible<T: Send>(
 pub(crate) type CoreResult<T> = Result<T, CoreError>;
 
 mod analysis;
+mod certify;
 
 pub(crate) fn fixed<const N: usize>(
     what: &'static str,
@@ -537,6 +538,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(gait_u, m)?)?;
     m.add_function(wrap_pyfunction!(cli_main, m)?)?;
     analysis::register(m)?;
+    certify::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

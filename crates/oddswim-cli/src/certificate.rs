@@ -1,0 +1,152 @@
+//! The certificate file: JSON written after a search and read back by `certify --check`. The
+//! format lives here only; the Python package reads and writes it through these functions.
+
+use num_rational::BigRational;
+use oddswim_core::certify::{self, Cell, Certificate, Claim};
+use oddswim_core::ParamsS;
+use serde_json::{json, Value};
+
+pub const FORMAT: &str = "oddswim-certificate/1";
+
+/// The exact parameters of a certificate, as the strings they were given in.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Exact {
+    pub nu: String,
+    pub k: String,
+    pub ko: String,
+}
+
+impl Exact {
+    pub fn params(&self) -> Result<ParamsS<BigRational>, String> {
+        let q = |name: &str, s: &str| -> Result<BigRational, String> {
+            parse_rational(s).ok_or_else(|| {
+                format!("{name} must be a rational number like 2, 3/5 or 1.1, got {s:?}")
+            })
+        };
+        ParamsS::rational(q("nu", &self.nu)?, q("k", &self.k)?, q("ko", &self.ko)?)
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// A rational from "3/5", "-2" or a terminating decimal "1.1" (read exactly as 11/10).
+pub fn parse_rational(s: &str) -> Option<BigRational> {
+    let s = s.trim();
+    if let Ok(q) = s.parse::<BigRational>() {
+        return Some(q);
+    }
+    let (int, frac) = s.split_once('.')?;
+    if frac.is_empty() || !frac.chars().all(|c| c.is_ascii_digit()) {
+        return None;
+    }
+    let digits = format!("{int}{frac}");
+    let num: num_bigint::BigInt = digits.parse().ok()?;
+    let den = num_bigint::BigInt::from(10u8).pow(frac.len() as u32);
+    Some(BigRational::new(num, den))
+}
+
+pub fn to_json(cert: &Certificate, exact: &Exact, seconds: f64) -> Value {
+    let boxes: Vec<Value> = cert
+        .boxes
+        .iter()
+        .map(|b| {
+            json!({
+                "level": b.cell.level,
+                "i": b.cell.i,
+                "j": b.cell.j,
+                "columns": b.columns,
+                "sign": b.sign(),
+                "enclosure": [b.enclosure.inf(), b.enclosure.sup()],
+            })
+        })
+        .collect();
+    json!({
+        "format": FORMAT,
+        "claim": "the bracket family up to degree 4 has rank 5 at every shape of the torus \
+                  [-pi, pi]^2: on each box det L (columns 0-4), or the named 5 x 5 minor of the \
+                  degree-4 family, keeps the given sign",
+        "nu": exact.nu,
+        "k": exact.k,
+        "ko": exact.ko,
+        "certified": cert.certified,
+        "certified_area": cert.certified_area.to_string(),
+        "boxes_total": cert.boxes.len(),
+        "undecided": cert.undecided().count(),
+        "deepest_level": cert.deepest_level(),
+        "seconds": seconds,
+        "columns_legend": oddswim_core::brackets::COLUMN_NAMES,
+        "boxes": boxes,
+    })
+}
+
+/// The parameters and claims of a certificate file (its enclosures are ignored: the check
+/// recomputes them).
+pub fn from_json(text: &str) -> Result<(Exact, Vec<Claim>), String> {
+    let v: Value = serde_json::from_str(text).map_err(|e| format!("not a certificate: {e}"))?;
+    if v["format"] != FORMAT {
+        return Err(format!(
+            "not an oddswim certificate (format {}, expected {FORMAT:?})",
+            v["format"]
+        ));
+    }
+    let text_field = |name: &str| -> Result<String, String> {
+        v[name]
+            .as_str()
+            .map(str::to_string)
+            .ok_or_else(|| format!("the certificate has no {name:?} string"))
+    };
+    let exact = Exact {
+        nu: text_field("nu")?,
+        k: text_field("k")?,
+        ko: text_field("ko")?,
+    };
+    let boxes = v["boxes"]
+        .as_array()
+        .ok_or("the certificate has no \"boxes\" list")?;
+    let claims = boxes
+        .iter()
+        .enumerate()
+        .map(|(n, b)| claim(b).map_err(|e| format!("box {n}: {e}")))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((exact, claims))
+}
+
+fn claim(b: &Value) -> Result<Claim, String> {
+    let int = |name: &str| b[name].as_u64().ok_or(format!("no integer {name:?}"));
+    let level = u8::try_from(int("level")?).map_err(|_| "level out of range".to_string())?;
+    let cell = Cell::new(level, int("i")?, int("j")?).map_err(|e| e.to_string())?;
+    let cols = b["columns"].as_array().ok_or("no \"columns\" list")?;
+    let cols: Vec<u8> = cols
+        .iter()
+        .map(|c| c.as_u64().and_then(|c| u8::try_from(c).ok()))
+        .collect::<Option<_>>()
+        .ok_or("columns must be integers 0-8")?;
+    let columns: [u8; 5] = cols
+        .try_into()
+        .map_err(|_| "columns must list 5 integers".to_string())?;
+    let sign = b["sign"].as_i64().ok_or("no integer \"sign\"")?;
+    if !(-1..=1).contains(&sign) {
+        return Err(format!("sign must be -1, 0 or 1, got {sign}"));
+    }
+    Ok(Claim {
+        cell,
+        columns,
+        sign: sign as i8,
+    })
+}
+
+/// Re-verify a certificate file: every box must re-verify, the boxes must not overlap, and
+/// they must cover the torus. Returns the re-checked certificate and the indices of failed
+/// boxes.
+pub fn check(text: &str) -> Result<(Exact, Certificate, Vec<usize>), String> {
+    let (exact, claims) = from_json(text)?;
+    let p = certify::enclose(&exact.params()?);
+    let cert = certify::verify(&p, &claims).map_err(|e| e.to_string())?;
+    let failed = cert
+        .boxes
+        .iter()
+        .enumerate()
+        .filter(|(_, b)| !b.decided)
+        .map(|(n, _)| n)
+        .collect();
+    Ok((exact, cert, failed))
+}

@@ -1,0 +1,633 @@
+//! A computer-assisted proof that the distribution span(f1, f2) is bracket-generating, of step
+//! at most 4, at every shape of the torus [-pi, pi]^2.
+//!
+//! The torus is covered by dyadic boxes. On each box a rigorous enclosure excludes 0 either from
+//! det L (the degree-3 family has rank 5 on the whole box) or from a 5 x 5 minor of the degree-4
+//! family (rank 5 there, on Sigma or not). Enclosures are interval evaluations of the generic
+//! jets: the mean-value form f(c) + grad f(X) . (X - c), intersected with the naive f(X).
+//!
+//! By the K-scaling lemma, (f1 f2) = (-R)^{-1} B K with K constant and invertible: the span, and
+//! so the whole bracket filtration, does not depend on k or k_o. A certificate at one nu holds
+//! for every chi at that nu.
+
+use crate::brackets::{family, family_from_jets};
+use crate::error::{Error, Result};
+use crate::fields::field_jets;
+use crate::interval::Iv;
+use crate::linalg::det;
+use crate::params::ParamsS;
+use crate::taylor_model::Tm;
+use inari::Interval;
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+use std::collections::HashSet;
+
+/// The columns of det L within the degree-4 family (f1, f2, [f1,f2] and the degree-3 pair).
+pub const DET_L: [u8; 5] = [0, 1, 2, 3, 4];
+/// From this level on (half-width pi / 128), a box that det L does not decide tries minors.
+pub const MINORS_FROM_LEVEL: u8 = 7;
+/// The deepest level a certificate may use (boxes of side 2 pi / 2^30).
+pub const MAX_LEVEL: u8 = 30;
+
+/// A dyadic box of the torus: side 2 pi / 2^level, numbered (i, j) from (-pi, -pi) in
+/// (alpha_-1, alpha_+1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Cell {
+    pub level: u8,
+    pub i: u64,
+    pub j: u64,
+}
+
+impl Cell {
+    pub fn new(level: u8, i: u64, j: u64) -> Result<Cell> {
+        if level > MAX_LEVEL {
+            return Err(Error::InvalidParameter {
+                name: "level",
+                requirement: "at most 30",
+                value: level.to_string(),
+            });
+        }
+        let n = 1u64 << level;
+        for (name, v) in [("i", i), ("j", j)] {
+            if v >= n {
+                return Err(Error::InvalidParameter {
+                    name,
+                    requirement: "below 2^level",
+                    value: format!("{v} at level {level}"),
+                });
+            }
+        }
+        Ok(Cell { level, i, j })
+    }
+
+    /// Enclosures of the two sides [-pi + 2 pi i / 2^level, -pi + 2 pi (i + 1) / 2^level].
+    pub fn sides(&self) -> [Iv; 2] {
+        let scale = (-(self.level as f64)).exp2();
+        let at = |n: u64| Iv(Interval::TAU) * Iv::point(n as f64 * scale) - Iv(Interval::PI);
+        [
+            at(self.i).hull(at(self.i + 1)),
+            at(self.j).hull(at(self.j + 1)),
+        ]
+    }
+
+    pub fn children(&self) -> [Cell; 4] {
+        let (l, i, j) = (self.level + 1, 2 * self.i, 2 * self.j);
+        [
+            Cell { level: l, i, j },
+            Cell {
+                level: l,
+                i: i + 1,
+                j,
+            },
+            Cell {
+                level: l,
+                i,
+                j: j + 1,
+            },
+            Cell {
+                level: l,
+                i: i + 1,
+                j: j + 1,
+            },
+        ]
+    }
+
+    pub fn parent(&self) -> Option<Cell> {
+        (self.level > 0).then(|| Cell {
+            level: self.level - 1,
+            i: self.i / 2,
+            j: self.j / 2,
+        })
+    }
+
+    /// The area as a fraction of the torus, 4^-level.
+    pub fn area(&self) -> BigRational {
+        BigRational::new(
+            BigInt::one(),
+            BigInt::from(1u8) << (2 * self.level as usize),
+        )
+    }
+}
+
+/// Enclosures of exact rational parameters (from [`ParamsS::rational`], which validates them).
+pub fn enclose(p: &ParamsS<BigRational>) -> ParamsS<Iv> {
+    ParamsS {
+        nu: Iv::from_rational(&p.nu),
+        k: Iv::from_rational(&p.k),
+        ko: Iv::from_rational(&p.ko),
+    }
+}
+
+/// The centre of the box x (exact f64) and half-widths rounded up, so that x lies within.
+pub fn centre_radius(x: &[Iv; 2]) -> ([f64; 2], [f64; 2]) {
+    let c = [x[0].mid(), x[1].mid()];
+    let r = |v: &Iv, c: f64| {
+        (Iv::point(v.sup()) - Iv::point(c))
+            .sup()
+            .max((Iv::point(c) - Iv::point(v.inf())).sup())
+    };
+    (c, [r(&x[0], c[0]), r(&x[1], c[1])])
+}
+
+/// A rigorous enclosure, over the box x, of the 5 x 5 minor of the degree-4 family with these
+/// columns (0-4 are det L's, 5-8 the degree-4 brackets in `brackets::COLUMN_NAMES` order):
+/// the generic fields, brackets and determinant evaluated on Taylor models in the offset from
+/// the box centre. An evaluation that fails (a singular resistance matrix over the box)
+/// encloses nothing: the whole line.
+pub fn minor_enclosure(p: &ParamsS<Iv>, x: &[Iv; 2], columns: &[u8; 5]) -> Iv {
+    if columns.iter().any(|&c| c > 8) {
+        return Iv::ENTIRE;
+    }
+    let degree = if columns.iter().all(|&c| c < 5) { 3 } else { 4 };
+    Family::over(p, x, degree).map_or(Iv::ENTIRE, |f| f.minor(columns))
+}
+
+/// The bracket family as Taylor models over a box. Their degree follows the box: the
+/// remainder of degree N falls like rad^(N+1), so wide boxes need a higher N to be decided at
+/// all, and small ones are decided at a lower N, which costs less (measured on nu = 2: degree
+/// 6 decides det L on boxes of half-width 0.05, degree 4 up to 0.03, degree 3 up to 0.01;
+/// degree 4 on the level-8 boxes saved a level of refinement near Sigma).
+pub enum Family {
+    Degree6(Vec<[Tm<6, 28>; 5]>),
+    Degree4(Vec<[Tm<4, 15>; 5]>),
+    Degree3(Vec<[Tm<3, 10>; 5]>),
+}
+
+impl Family {
+    /// The family up to `degree` (3 or 4) over the box x.
+    pub fn over(p: &ParamsS<Iv>, x: &[Iv; 2], degree: usize) -> Result<Family> {
+        let (_, rad) = centre_radius(x);
+        let r = rad[0].max(rad[1]);
+        Ok(if r > 0.03 {
+            Family::Degree6(family_models(p, x, degree)?)
+        } else if r > 0.006 {
+            Family::Degree4(family_models(p, x, degree)?)
+        } else {
+            Family::Degree3(family_models(p, x, degree)?)
+        })
+    }
+
+    /// The enclosure of one of its minors (columns out of range give the whole line).
+    pub fn minor(&self, columns: &[u8; 5]) -> Iv {
+        match self {
+            Family::Degree6(f) => minor_of(f, columns),
+            Family::Degree4(f) => minor_of(f, columns),
+            Family::Degree3(f) => minor_of(f, columns),
+        }
+    }
+}
+
+/// The family as Taylor models of degree N, from jets of the order the bracket degree needs.
+fn family_models<const N: usize, const L: usize>(
+    p: &ParamsS<Iv>,
+    x: &[Iv; 2],
+    degree: usize,
+) -> Result<Vec<[Tm<N, L>; 5]>> {
+    let (c, rad) = centre_radius(x);
+    let alpha = [Tm::variable(0, c[0], rad), Tm::variable(1, c[1], rad)];
+    let pm = ParamsS {
+        nu: Tm::constant(p.nu),
+        k: Tm::constant(p.k),
+        ko: Tm::constant(p.ko),
+    };
+    if degree == 3 {
+        family_from_jets(&field_jets::<Tm<N, L>, 2, 6>(&pm, &alpha)?, 3)
+    } else {
+        family_from_jets(&field_jets::<Tm<N, L>, 3, 10>(&pm, &alpha)?, degree)
+    }
+}
+
+fn minor_of<const N: usize, const L: usize>(family: &[[Tm<N, L>; 5]], columns: &[u8; 5]) -> Iv {
+    match columns
+        .iter()
+        .map(|&c| family.get(c as usize))
+        .collect::<Option<Vec<_>>>()
+    {
+        Some(cols) => det(std::array::from_fn(|r| cols[r].clone())).bound(),
+        None => Iv::ENTIRE,
+    }
+}
+
+/// The degree-4 minors (other than det L) ordered by |value| at the point alpha in f64: the
+/// candidates most likely to be bounded away from 0 on a box around it.
+fn best_minors(p: &ParamsS<f64>, alpha: [f64; 2], count: usize) -> Vec<[u8; 5]> {
+    let Ok(cols) = family(p, &alpha, 4) else {
+        return Vec::new();
+    };
+    let mut scored: Vec<(f64, [u8; 5])> = five_subsets()
+        .filter(|s| *s != DET_L)
+        .map(|s| {
+            let d: f64 = det(std::array::from_fn(|r| cols[s[r] as usize]));
+            (d.abs(), s)
+        })
+        .filter(|(d, _)| d.is_finite() && *d > 0.0)
+        .collect();
+    scored.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    scored.into_iter().take(count).map(|(_, s)| s).collect()
+}
+
+/// All 126 increasing 5-subsets of the 9 columns.
+fn five_subsets() -> impl Iterator<Item = [u8; 5]> {
+    (0u16..512).filter(|m| m.count_ones() == 5).map(|m| {
+        let mut s = [0u8; 5];
+        let mut n = 0;
+        for c in 0..9u8 {
+            if m & (1 << c) != 0 {
+                s[n] = c;
+                n += 1;
+            }
+        }
+        s
+    })
+}
+
+/// What a box was shown to satisfy.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BoxVerdict {
+    pub cell: Cell,
+    /// The minor's columns (DET_L for det L). For an undecided box, det L's.
+    pub columns: [u8; 5],
+    /// Its enclosure over the box.
+    pub enclosure: Iv,
+    /// The enclosure excludes 0.
+    pub decided: bool,
+}
+
+impl BoxVerdict {
+    /// +1 or -1 for a decided box, 0 otherwise.
+    pub fn sign(&self) -> i8 {
+        if !self.decided {
+            0
+        } else if self.enclosure.inf() > 0.0 {
+            1
+        } else {
+            -1
+        }
+    }
+}
+
+fn excludes_zero(e: &Iv) -> bool {
+    e.is_bounded() && !e.contains_zero()
+}
+
+/// The verdict on one box: det L first; then, where det L changes sign in the box (Sigma
+/// crosses it) or the box is small, the `minors` best degree-4 minors at its centre. A large box
+/// that det L does not decide is better split: its enclosure is wide because the box is.
+/// Measured on nu = 2: trying minors from level 7 on (half-width 0.025) took 12 000 boxes,
+/// against 31 000 when only boxes crossed by Sigma tried them.
+pub fn decide(p: &ParamsS<Iv>, cell: Cell, minors: usize, max_level: u8) -> BoxVerdict {
+    let x = cell.sides();
+    let det_l = minor_enclosure(p, &x, &DET_L);
+    let verdict = |columns, enclosure, decided| BoxVerdict {
+        cell,
+        columns,
+        enclosure,
+        decided,
+    };
+    if excludes_zero(&det_l) {
+        return verdict(DET_L, det_l, true);
+    }
+    let pf = ParamsS {
+        nu: p.nu.mid(),
+        k: p.k.mid(),
+        ko: p.ko.mid(),
+    };
+    let small = cell.level >= MINORS_FROM_LEVEL || cell.level + 2 >= max_level;
+    if minors > 0 && (small || sign_changes(&pf, &x)) {
+        if let Ok(family) = Family::over(p, &x, 4) {
+            for columns in best_minors(&pf, [x[0].mid(), x[1].mid()], minors) {
+                let e = family.minor(&columns);
+                if excludes_zero(&e) {
+                    return verdict(columns, e, true);
+                }
+            }
+        }
+    }
+    verdict(DET_L, det_l, false)
+}
+
+/// Whether det L (in f64) takes both signs, or a zero, at the corners and centre of the box.
+fn sign_changes(p: &ParamsS<f64>, x: &[Iv; 2]) -> bool {
+    let pts = [
+        [x[0].inf(), x[1].inf()],
+        [x[0].sup(), x[1].inf()],
+        [x[0].inf(), x[1].sup()],
+        [x[0].sup(), x[1].sup()],
+        [x[0].mid(), x[1].mid()],
+    ];
+    let signs: Vec<f64> = pts
+        .iter()
+        .map(|a| crate::detl::det_l_generic(p, a).map_or(0.0, f64::signum))
+        .collect();
+    signs.iter().any(|&s| s == 0.0 || s != signs[0])
+}
+
+/// How the search subdivides.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// The uniform grid the search starts from: 4^start_level boxes.
+    pub start_level: u8,
+    /// Boxes still undecided at this level stay undecided.
+    pub max_level: u8,
+    /// Degree-4 minors tried on a box where det L is not excluded from 0.
+    pub minors: usize,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            start_level: 6,
+            max_level: 12,
+            minors: 3,
+        }
+    }
+}
+
+impl Options {
+    pub fn validate(&self) -> Result<()> {
+        if self.start_level > self.max_level || self.max_level > MAX_LEVEL {
+            return Err(Error::InvalidParameter {
+                name: "max_level",
+                requirement: "between start_level and 30",
+                value: format!("{} (start_level {})", self.max_level, self.start_level),
+            });
+        }
+        if self.start_level > 12 {
+            return Err(Error::InvalidParameter {
+                name: "start_level",
+                requirement: "at most 12 (4^12 boxes)",
+                value: self.start_level.to_string(),
+            });
+        }
+        if self.minors > 125 {
+            return Err(Error::InvalidParameter {
+                name: "minors",
+                requirement: "at most 125 (the degree-4 minors other than det L)",
+                value: self.minors.to_string(),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The outcome of a search, or of re-checking one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Certificate {
+    /// Every box, sorted by (level, i, j).
+    pub boxes: Vec<BoxVerdict>,
+    /// The area of the decided boxes, as a fraction of the torus (4 pi^2).
+    pub certified_area: BigRational,
+    /// The whole torus is covered by decided boxes, with no overlap.
+    pub certified: bool,
+}
+
+impl Certificate {
+    fn from_boxes(mut boxes: Vec<BoxVerdict>) -> Certificate {
+        boxes.sort_by_key(|b| b.cell);
+        let certified_area = boxes
+            .iter()
+            .filter(|b| b.decided)
+            .fold(BigRational::zero(), |a, b| a + b.cell.area());
+        let certified = certified_area.is_one() && overlaps(&boxes).is_empty();
+        Certificate {
+            boxes,
+            certified_area,
+            certified,
+        }
+    }
+
+    pub fn undecided(&self) -> impl Iterator<Item = &BoxVerdict> {
+        self.boxes.iter().filter(|b| !b.decided)
+    }
+
+    /// The deepest level used (the smallest box).
+    pub fn deepest_level(&self) -> u8 {
+        self.boxes.iter().map(|b| b.cell.level).max().unwrap_or(0)
+    }
+}
+
+/// Pairs (box, box inside it or equal to it), by index: dyadic boxes either nest or meet in at
+/// most an edge, so these are the only overlaps of positive area.
+pub fn overlaps(boxes: &[BoxVerdict]) -> Vec<(usize, usize)> {
+    let mut seen: std::collections::HashMap<Cell, usize> = Default::default();
+    let mut out = Vec::new();
+    for (n, b) in boxes.iter().enumerate() {
+        if let Some(&m) = seen.get(&b.cell) {
+            out.push((m, n));
+        } else {
+            seen.insert(b.cell, n);
+        }
+    }
+    let cells: HashSet<Cell> = seen.keys().copied().collect();
+    for (n, b) in boxes.iter().enumerate() {
+        let mut up = b.cell.parent();
+        while let Some(c) = up {
+            if cells.contains(&c) {
+                out.push((seen[&c], n));
+            }
+            up = c.parent();
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    out
+}
+
+/// Progress of a search: boxes evaluated, and the area settled (decided, or undecided at the
+/// depth limit) as a fraction of the torus.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Progress {
+    pub boxes: usize,
+    pub settled: f64,
+    pub level: u8,
+}
+
+/// A search in progress: the boxes still to evaluate, level by level, and those settled.
+/// [`Search::step`] evaluates a batch, so that callers can show progress and stop in between.
+pub struct Search {
+    params: ParamsS<Iv>,
+    options: Options,
+    frontier: Vec<Cell>,
+    next: Vec<Cell>,
+    boxes: Vec<BoxVerdict>,
+    evaluated: usize,
+    settled: f64,
+}
+
+impl Search {
+    pub fn new(params: ParamsS<Iv>, options: Options) -> Result<Search> {
+        options.validate()?;
+        let n = 1u64 << options.start_level;
+        let level = options.start_level;
+        // Reversed, so that popping from the end visits (level, j, i) in increasing order.
+        let mut frontier: Vec<Cell> = (0..n)
+            .flat_map(|j| (0..n).map(move |i| Cell { level, i, j }))
+            .collect();
+        frontier.reverse();
+        Ok(Search {
+            params,
+            options,
+            frontier,
+            next: Vec::new(),
+            boxes: Vec::new(),
+            evaluated: 0,
+            settled: 0.0,
+        })
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.frontier.is_empty() && self.next.is_empty()
+    }
+
+    pub fn progress(&self) -> Progress {
+        Progress {
+            boxes: self.evaluated,
+            settled: self.settled,
+            level: self
+                .frontier
+                .last()
+                .or(self.next.last())
+                .map_or(self.options.max_level, |c| c.level),
+        }
+    }
+
+    /// Evaluate up to `batch` boxes of the current level, in parallel. Each box is decided on
+    /// its own, so the result does not depend on the thread count or the batch size.
+    pub fn step(&mut self, batch: usize) -> Result<Progress> {
+        if self.frontier.is_empty() {
+            self.next.reverse();
+            std::mem::swap(&mut self.frontier, &mut self.next);
+        }
+        let take = batch.max(1).min(self.frontier.len());
+        let chunk: Vec<Cell> = (0..take).filter_map(|_| self.frontier.pop()).collect();
+        let (p, o) = (&self.params, &self.options);
+        let verdicts = crate::cancel::par_map(chunk.len(), |m| {
+            Ok(decide(p, chunk[m], o.minors, o.max_level))
+        })?;
+        for v in verdicts {
+            if v.decided || v.cell.level >= o.max_level {
+                self.settled += (-2.0 * v.cell.level as f64).exp2();
+                self.boxes.push(v);
+            } else {
+                self.next.extend(v.cell.children());
+            }
+        }
+        self.evaluated += chunk.len();
+        Ok(self.progress())
+    }
+
+    pub fn finish(self) -> Certificate {
+        Certificate::from_boxes(self.boxes)
+    }
+}
+
+/// Subdivide the torus until every box is decided or at `options.max_level`.
+pub fn certify(
+    p: &ParamsS<Iv>,
+    options: &Options,
+    progress: &(dyn Fn(Progress) + Sync),
+) -> Result<Certificate> {
+    let mut search = Search::new(p.clone(), *options)?;
+    while !search.is_done() {
+        progress(search.step(1024)?);
+    }
+    Ok(search.finish())
+}
+
+/// A claim to re-check: a box, the minor said to keep one sign on it, and that sign.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Claim {
+    pub cell: Cell,
+    pub columns: [u8; 5],
+    /// +1 or -1; 0 claims nothing (an undecided box).
+    pub sign: i8,
+}
+
+/// Re-verify claims independently of the search that made them: each box's minor is enclosed
+/// afresh and must have the claimed sign; the boxes must not overlap and, for `certified`,
+/// must cover the torus.
+pub fn verify(p: &ParamsS<Iv>, claims: &[Claim]) -> Result<Certificate> {
+    let boxes = crate::cancel::par_map(claims.len(), |n| {
+        let c = &claims[n];
+        let enclosure = minor_enclosure(p, &c.cell.sides(), &c.columns);
+        let holds = match c.sign {
+            1 => enclosure.is_bounded() && enclosure.inf() > 0.0,
+            -1 => enclosure.is_bounded() && enclosure.sup() < 0.0,
+            _ => false,
+        };
+        Ok(BoxVerdict {
+            cell: c.cell,
+            columns: c.columns,
+            enclosure,
+            decided: holds,
+        })
+    })?;
+    // Keep the claims' order, so that a failure can be reported by its index.
+    let mut cert = Certificate::from_boxes(boxes.clone());
+    cert.boxes = boxes;
+    Ok(cert)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn decided(level: u8, i: u64, j: u64) -> BoxVerdict {
+        BoxVerdict {
+            cell: Cell { level, i, j },
+            columns: DET_L,
+            enclosure: Iv::new(1.0, 2.0),
+            decided: true,
+        }
+    }
+
+    #[test]
+    fn coverage_is_exact_area_without_overlap() {
+        // The four level-1 boxes tile the torus; three leave a gap of 1/4; a child of one of
+        // them, or a duplicate, overlaps. Areas are exact rationals (expected by hand).
+        let four: Vec<_> = [(0, 0), (1, 0), (0, 1), (1, 1)]
+            .iter()
+            .map(|&(i, j)| decided(1, i, j))
+            .collect();
+        let c = Certificate::from_boxes(four.clone());
+        assert!(c.certified && c.certified_area.is_one());
+        let c = Certificate::from_boxes(four[..3].to_vec());
+        assert!(!c.certified);
+        assert_eq!(c.certified_area, BigRational::new(3.into(), 4.into()));
+        // A level-2 tiling of the first quadrant in place of its level-1 box: still exact.
+        let mut fine = four[1..].to_vec();
+        fine.extend(
+            [(0, 0), (1, 0), (0, 1), (1, 1)]
+                .iter()
+                .map(|&(i, j)| decided(2, i, j)),
+        );
+        assert!(Certificate::from_boxes(fine).certified);
+        let mut nested = four.clone();
+        nested.push(decided(2, 3, 3));
+        let c = Certificate::from_boxes(nested);
+        assert!(!c.certified && !overlaps(&c.boxes).is_empty());
+        let mut twice = four.clone();
+        twice.push(decided(1, 0, 0));
+        assert!(!Certificate::from_boxes(twice).certified);
+        // An undecided box covers area but certifies none.
+        let mut open = four;
+        open[2].decided = false;
+        let c = Certificate::from_boxes(open);
+        assert!(!c.certified);
+        assert_eq!(c.certified_area, BigRational::new(3.into(), 4.into()));
+    }
+
+    #[test]
+    fn cell_sides_enclose_the_dyadic_box() {
+        // Level 2, i = 1: [-pi + pi/2, 0] exactly; the enclosure must contain both ends.
+        let x = Cell::new(2, 1, 3).expect("valid").sides();
+        let pi = std::f64::consts::PI;
+        assert!(x[0].inf() <= -pi / 2.0 && x[0].sup() >= 0.0 && x[0].sup() < 1e-15);
+        assert!(x[1].inf() <= pi / 2.0 && x[1].sup() >= pi);
+        assert_eq!(
+            Cell::new(3, 5, 6).expect("valid").children()[3].parent(),
+            Cell::new(3, 5, 6).ok()
+        );
+    }
+}

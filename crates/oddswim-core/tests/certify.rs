@@ -1,0 +1,325 @@
+//! The rigorous enclosures behind the certificate, against independent values: double-double
+//! evaluations of det L and of the degree-4 minors at points inside each box. A deliberately
+//! narrow enclosure (the same pipeline with the outward rounding dropped) must be caught.
+
+use num_rational::BigRational;
+use oddswim_core::brackets::family;
+use oddswim_core::certify::{
+    enclose, minor_enclosure, verify, Cell, Claim, Options, DET_L, MAX_LEVEL,
+};
+use oddswim_core::interval::Iv;
+use oddswim_core::linalg::det;
+use oddswim_core::{Params, ParamsS, Scalar, DD};
+use proptest::prelude::*;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+fn rational_params(nu: i64, k: i64) -> ParamsS<Iv> {
+    let q = |n: i64| BigRational::from_integer(n.into());
+    enclose(&ParamsS::rational(q(nu), q(k), q(0)).expect("valid parameters"))
+}
+
+/// A minor of the degree-4 family at one point, in double-double (the independent value).
+fn minor_dd(nu: f64, alpha: [f64; 2], columns: &[u8; 5]) -> DD {
+    let p = Params::new(nu, 1.0, 0.0).expect("valid").to_scalar::<DD>();
+    let a = [DD::from_f64(alpha[0]), DD::from_f64(alpha[1])];
+    let cols = family(&p, &a, 4).expect("finite family");
+    det(std::array::from_fn(|r| cols[columns[r] as usize]))
+}
+
+/// The DD value lies in the enclosure. DD carries about 1e-30 relative error, far below the
+/// enclosures' widths; `slack` allows that much and nothing more.
+fn contains(e: &Iv, v: DD) -> bool {
+    let slack = 1e-28 * v.hi.abs();
+    e.inf() <= v.hi + v.lo + slack && v.hi + v.lo - slack <= e.sup()
+}
+
+/// Points of the box x: its corners, centre, and `n` more from the unit-square samples `u`.
+fn points(x: &[Iv; 2], u: &[(f64, f64)]) -> Vec<[f64; 2]> {
+    let (lo, hi) = ([x[0].inf(), x[1].inf()], [x[0].sup(), x[1].sup()]);
+    // Corners rounded inwards: the enclosure of the box may be an ulp wider than the box.
+    let mut out = vec![[x[0].mid(), x[1].mid()]];
+    for (s, t) in u {
+        out.push([lo[0] + s * (hi[0] - lo[0]), lo[1] + t * (hi[1] - lo[1])]);
+    }
+    out.into_iter()
+        .map(|[a, b]| [a.clamp(lo[0], hi[0]), b.clamp(lo[1], hi[1])])
+        .collect()
+}
+
+fn boxed(centre: [f64; 2], half: f64) -> [Iv; 2] {
+    [
+        Iv::new(centre[0] - half, centre[0] + half),
+        Iv::new(centre[1] - half, centre[1] + half),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(160))]
+
+    /// det L over random boxes anywhere on the torus, of half-widths 1e-7 to 0.03: 10 points each.
+    #[test]
+    fn det_l_enclosures_contain_double_double_values(
+        a in -3.2f64..3.2, b in -3.2f64..3.2, log_half in -7.0f64..-1.5,
+        u in proptest::collection::vec((0.0f64..=1.0, 0.0f64..=1.0), 9),
+    ) {
+        let p = rational_params(2, 1);
+        let x = boxed([a, b], 10f64.powf(log_half));
+        let e = minor_enclosure(&p, &x, &DET_L);
+        for pt in points(&x, &u) {
+            let v = minor_dd(2.0, pt, &DET_L);
+            prop_assert!(contains(&e, v), "det L({pt:?}) = {v:?} outside {e:?}");
+        }
+    }
+
+    /// A degree-4 minor over random boxes (the ones the certifier uses near Sigma).
+    #[test]
+    fn degree_4_minor_enclosures_contain_double_double_values(
+        a in -3.2f64..3.2, b in -3.2f64..3.2, log_half in -7.0f64..-2.0, pick in 0usize..125,
+        u in proptest::collection::vec((0.0f64..=1.0, 0.0f64..=1.0), 9),
+    ) {
+        let p = rational_params(2, 1);
+        let x = boxed([a, b], 10f64.powf(log_half));
+        let columns = five_subsets()[pick];
+        let e = minor_enclosure(&p, &x, &columns);
+        for pt in points(&x, &u) {
+            let v = minor_dd(2.0, pt, &columns);
+            prop_assert!(contains(&e, v), "minor {columns:?} at {pt:?} = {v:?} outside {e:?}");
+        }
+    }
+}
+
+/// Every 5-subset of the 9 columns but det L's, in increasing order.
+fn five_subsets() -> Vec<[u8; 5]> {
+    let mut out = Vec::new();
+    for m in 0u16..512 {
+        if m.count_ones() != 5 {
+            continue;
+        }
+        let s: Vec<u8> = (0..9u8).filter(|c| m & (1 << c) != 0).collect();
+        let s = [s[0], s[1], s[2], s[3], s[4]];
+        if s != DET_L {
+            out.push(s);
+        }
+    }
+    out
+}
+
+/// Points of Sigma (det L = 0), found by bisection along short segments where det L changes
+/// sign, and boxes of several sizes centred on them: they straddle Sigma.
+#[test]
+fn enclosures_of_boxes_straddling_sigma_contain_double_double_values() {
+    let params = Params::new(2.0, 1.0, 0.0).expect("valid");
+    let p = rational_params(2, 1);
+    let mut on_sigma = Vec::new();
+    let n = 48;
+    for i in 0..n {
+        let b = -3.1 + 6.2 * i as f64 / n as f64;
+        for j in 0..n {
+            let a0 = -3.1 + 6.2 * j as f64 / n as f64;
+            let a1 = a0 + 6.2 / n as f64;
+            let d0 = oddswim_core::detl::det_l(&params, [a0, b]).expect("finite");
+            let d1 = oddswim_core::detl::det_l(&params, [a1, b]).expect("finite");
+            if d0.signum() != d1.signum() {
+                let s = oddswim_core::sigma::bisect(&params, [a0, b], [a1, b], 1e-14)
+                    .expect("a sign change");
+                on_sigma.push(s.alpha);
+            }
+        }
+    }
+    assert!(
+        on_sigma.len() >= 40,
+        "only {} points of Sigma",
+        on_sigma.len()
+    );
+    let u: Vec<(f64, f64)> = (0..8)
+        .map(|k| ((k as f64 * 0.618).fract(), (k as f64 * 0.382 + 0.1).fract()))
+        .collect();
+    let mut checked = 0;
+    for (n, c) in on_sigma.iter().take(60).enumerate() {
+        let x = boxed(*c, [1e-6, 1e-4, 3e-3][n % 3]);
+        let e = minor_enclosure(&p, &x, &DET_L);
+        assert!(
+            e.contains_zero(),
+            "det L excludes 0 on a box around Sigma at {c:?}: {e:?}"
+        );
+        let columns = five_subsets()[n % 125];
+        let m = minor_enclosure(&p, &x, &columns);
+        for pt in points(&x, &u) {
+            let v = minor_dd(2.0, pt, &DET_L);
+            assert!(contains(&e, v), "det L({pt:?}) = {v:?} outside {e:?}");
+            let v = minor_dd(2.0, pt, &columns);
+            assert!(
+                contains(&m, v),
+                "minor {columns:?}({pt:?}) = {v:?} outside {m:?}"
+            );
+            checked += 2;
+        }
+    }
+    assert!(checked >= 1000);
+}
+
+/// The same pipeline with the rounding dropped: "intervals" whose ends are computed in
+/// round-to-nearest. At a point they collapse to the f64 value, which the double-double value
+/// differs from: the containment test must catch that.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Unrounded(f64, f64);
+
+impl Add for Unrounded {
+    type Output = Self;
+    fn add(self, o: Self) -> Self {
+        Unrounded(self.0 + o.0, self.1 + o.1)
+    }
+}
+impl Sub for Unrounded {
+    type Output = Self;
+    fn sub(self, o: Self) -> Self {
+        Unrounded(self.0 - o.1, self.1 - o.0)
+    }
+}
+impl Neg for Unrounded {
+    type Output = Self;
+    fn neg(self) -> Self {
+        Unrounded(-self.1, -self.0)
+    }
+}
+impl Mul for Unrounded {
+    type Output = Self;
+    fn mul(self, o: Self) -> Self {
+        let p = [self.0 * o.0, self.0 * o.1, self.1 * o.0, self.1 * o.1];
+        Unrounded(
+            p.iter().copied().fold(f64::INFINITY, f64::min),
+            p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        )
+    }
+}
+impl Div for Unrounded {
+    type Output = Self;
+    fn div(self, o: Self) -> Self {
+        self * Unrounded(1.0 / o.1, 1.0 / o.0)
+    }
+}
+impl Scalar for Unrounded {
+    fn zero() -> Self {
+        Unrounded(0.0, 0.0)
+    }
+    fn one() -> Self {
+        Unrounded(1.0, 1.0)
+    }
+    fn from_i64(n: i64) -> Self {
+        Unrounded(n as f64, n as f64)
+    }
+    fn to_f64(&self) -> f64 {
+        0.5 * (self.0 + self.1)
+    }
+    fn is_zero(&self) -> bool {
+        self.0 == 0.0 && self.1 == 0.0
+    }
+    fn sin_cos(&self) -> oddswim_core::Result<(Self, Self)> {
+        let (s, c) = self.to_f64().sin_cos();
+        Ok((Unrounded(s, s), Unrounded(c, c)))
+    }
+    fn magnitude(&self) -> f64 {
+        self.0.abs().max(self.1.abs())
+    }
+    const PRECONDITION: bool = true;
+    fn lift(x: f64) -> Self {
+        Unrounded(x, x)
+    }
+    fn indeterminate() -> Self {
+        Unrounded(f64::NEG_INFINITY, f64::INFINITY)
+    }
+}
+
+#[test]
+fn an_enclosure_without_rounding_is_caught() {
+    let p = Params::new(2.0, 1.0, 0.0).expect("valid");
+    let pu = ParamsS {
+        nu: Unrounded(2.0, 2.0),
+        k: Unrounded(1.0, 1.0),
+        ko: Unrounded(0.0, 0.0),
+    };
+    let pr = rational_params(2, 1);
+    let (mut caught, mut rigorous_ok) = (0, 0);
+    let total = 200;
+    for n in 0..total {
+        let alpha = [-3.0 + 0.0301 * n as f64, 2.9 - 0.0287 * n as f64];
+        let v = minor_dd(2.0, alpha, &DET_L);
+        let d = oddswim_core::detl::det_l_generic(
+            &pu,
+            &[Unrounded(alpha[0], alpha[0]), Unrounded(alpha[1], alpha[1])],
+        )
+        .expect("finite");
+        if !contains(&Iv::new(d.0, d.1), v) {
+            caught += 1;
+        }
+        let x = [Iv::point(alpha[0]), Iv::point(alpha[1])];
+        if contains(&minor_enclosure(&pr, &x, &DET_L), v) {
+            rigorous_ok += 1;
+        }
+        let _ = &p;
+    }
+    assert_eq!(
+        rigorous_ok, total,
+        "the rigorous enclosure must hold everywhere"
+    );
+    assert!(
+        caught > total / 2,
+        "only {caught} of {total} unrounded enclosures were caught"
+    );
+}
+
+#[test]
+fn at_nu_one_nothing_is_certified() {
+    // nu = 1 (isotropic drag): det L vanishes identically, and so must every minor the
+    // certifier could use. A certificate here would be wrong.
+    let p = rational_params(1, 1);
+    let options = Options {
+        start_level: 2,
+        max_level: 3,
+        minors: 3,
+    };
+    let cert = oddswim_core::certify::certify(&p, &options, &|_| {}).expect("runs");
+    assert!(!cert.certified);
+    assert!(
+        cert.certified_area == BigRational::from_integer(0.into()),
+        "{}",
+        cert.certified_area
+    );
+    assert_eq!(cert.undecided().count(), cert.boxes.len());
+}
+
+#[test]
+fn the_verifier_rejects_wrong_signs_gaps_and_overlaps() {
+    let p = rational_params(2, 1);
+    // A box far from Sigma where det L is positive, found by the f64 value at its centre.
+    let params = Params::new(2.0, 1.0, 0.0).expect("valid");
+    let cell = (0..64u64)
+        .map(|i| Cell::new(6, i, 40).expect("valid"))
+        .find(|c| {
+            let x = c.sides();
+            let d = oddswim_core::detl::det_l(&params, [x[0].mid(), x[1].mid()]).expect("finite");
+            let e = minor_enclosure(&p, &x, &DET_L);
+            d > 0.0 && e.inf() > 0.0
+        })
+        .expect("a box with det L > 0");
+    let right = Claim {
+        cell,
+        columns: DET_L,
+        sign: 1,
+    };
+    let checked = verify(&p, &[right]).expect("runs");
+    assert!(checked.boxes[0].decided);
+    assert!(!checked.certified, "one box is not the torus");
+    let wrong = Claim { sign: -1, ..right };
+    assert!(!verify(&p, &[wrong]).expect("runs").boxes[0].decided);
+    let twice = verify(&p, &[right, right]).expect("runs");
+    assert_eq!(oddswim_core::certify::overlaps(&twice.boxes), vec![(0, 1)]);
+    let parent = Claim {
+        cell: cell.parent().expect("level 6"),
+        ..right
+    };
+    let nested = verify(&p, &[parent, right]).expect("runs");
+    assert_eq!(oddswim_core::certify::overlaps(&nested.boxes).len(), 1);
+    assert!(Cell::new(MAX_LEVEL + 1, 0, 0).is_err());
+    assert!(Cell::new(3, 8, 0).is_err());
+}

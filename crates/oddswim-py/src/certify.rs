@@ -1,0 +1,159 @@
+//! The certificate: a search the Python side steps (for its progress bar and Ctrl-C between
+//! batches), and the check of a certificate file. The file format is the CLI crate's.
+
+use crate::{interruptible, CoreError, CoreResult};
+use numpy::ndarray::{Array1, Array2};
+use numpy::IntoPyArray;
+use oddswim_cli::certificate::{self, Exact};
+use oddswim_core::certify::{self, Certificate, Options, Search};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+use std::time::Instant;
+
+fn value_error(msg: String) -> CoreError {
+    CoreError::Python(PyValueError::new_err(msg))
+}
+
+/// A certificate search in progress.
+#[pyclass(name = "CertifySearch", module = "oddswim._core")]
+pub(crate) struct PySearch {
+    search: Option<Search>,
+    exact: Exact,
+    start: Instant,
+}
+
+#[pymethods]
+impl PySearch {
+    #[new]
+    fn new(
+        nu: String,
+        k: String,
+        ko: String,
+        start_level: u8,
+        max_level: u8,
+        minors: usize,
+    ) -> CoreResult<Self> {
+        let exact = Exact { nu, k, ko };
+        let p = certify::enclose(&exact.params().map_err(value_error)?);
+        let options = Options {
+            start_level,
+            max_level,
+            minors,
+        };
+        Ok(PySearch {
+            search: Some(Search::new(p, options)?),
+            exact,
+            start: Instant::now(),
+        })
+    }
+
+    /// Evaluate up to `batch` boxes; returns (boxes evaluated, area settled, level, done).
+    fn step(&mut self, py: Python<'_>, batch: usize) -> CoreResult<(usize, f64, u8, bool)> {
+        let search = self
+            .search
+            .as_mut()
+            .ok_or_else(|| value_error("this search has finished".into()))?;
+        let g = interruptible(py, || search.step(batch))?;
+        Ok((g.boxes, g.settled, g.level, search.is_done()))
+    }
+
+    /// The certificate, written to `out` as JSON if given.
+    #[pyo3(signature = (out=None))]
+    fn finish<'py>(
+        &mut self,
+        py: Python<'py>,
+        out: Option<PathBuf>,
+    ) -> CoreResult<Bound<'py, PyDict>> {
+        match &self.search {
+            Some(s) if s.is_done() => {}
+            Some(_) => {
+                return Err(value_error(
+                    "the search has boxes left: step it to the end".into(),
+                ))
+            }
+            None => return Err(value_error("this search has finished".into())),
+        }
+        let cert = self
+            .search
+            .take()
+            .map(Search::finish)
+            .ok_or_else(|| value_error("this search has finished".into()))?;
+        let seconds = self.start.elapsed().as_secs_f64();
+        if let Some(path) = &out {
+            let text = certificate::to_json(&cert, &self.exact, seconds).to_string();
+            std::fs::write(path, text)
+                .map_err(|e| value_error(format!("cannot write {}: {e}", path.display())))?;
+        }
+        certificate_dict(py, &cert, seconds).map_err(CoreError::Python)
+    }
+}
+
+/// Re-verify a certificate file, independently of the search that wrote it.
+#[pyfunction]
+fn check_certificate<'py>(py: Python<'py>, path: PathBuf) -> CoreResult<Bound<'py, PyDict>> {
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| value_error(format!("cannot read {}: {e}", path.display())))?;
+    let start = Instant::now();
+    let checked = interruptible(py, || {
+        certificate::check(&text).map_err(oddswim_core::Error::Numerical)
+    });
+    let (exact, cert, failed) = match checked {
+        Err(CoreError::Core(oddswim_core::Error::Numerical(msg))) => return Err(value_error(msg)),
+        other => other?,
+    };
+    let with_params = || -> PyResult<Bound<'py, PyDict>> {
+        let d = certificate_dict(py, &cert, start.elapsed().as_secs_f64())?;
+        d.set_item("nu", exact.nu)?;
+        d.set_item("k", exact.k)?;
+        d.set_item("ko", exact.ko)?;
+        d.set_item("failed", failed)?;
+        Ok(d)
+    };
+    with_params().map_err(CoreError::Python)
+}
+
+fn certificate_dict<'py>(
+    py: Python<'py>,
+    cert: &Certificate,
+    seconds: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let b = &cert.boxes;
+    let ints = |f: &dyn Fn(&certify::BoxVerdict) -> i64| Array1::from_iter(b.iter().map(f));
+    let d = PyDict::new(py);
+    d.set_item("level", ints(&|v| v.cell.level as i64).into_pyarray(py))?;
+    d.set_item("i", ints(&|v| v.cell.i as i64).into_pyarray(py))?;
+    d.set_item("j", ints(&|v| v.cell.j as i64).into_pyarray(py))?;
+    d.set_item("sign", ints(&|v| v.sign() as i64).into_pyarray(py))?;
+    d.set_item(
+        "columns",
+        Array2::from_shape_fn((b.len(), 5), |(n, c)| b[n].columns[c] as i64).into_pyarray(py),
+    )?;
+    d.set_item(
+        "enclosure",
+        Array2::from_shape_fn((b.len(), 2), |(n, c)| {
+            if c == 0 {
+                b[n].enclosure.inf()
+            } else {
+                b[n].enclosure.sup()
+            }
+        })
+        .into_pyarray(py),
+    )?;
+    d.set_item("certified", cert.certified)?;
+    let area = &cert.certified_area;
+    d.set_item(
+        "certified_area",
+        (area.numer().to_string(), area.denom().to_string()),
+    )?;
+    d.set_item("overlaps", certify::overlaps(b))?;
+    d.set_item("seconds", seconds)?;
+    Ok(d)
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PySearch>()?;
+    m.add_function(wrap_pyfunction!(check_certificate, m)?)?;
+    Ok(())
+}

@@ -1,0 +1,183 @@
+"""A computer-assisted proof that the swimmer's distribution is bracket-generating, of step at
+most 4, at every shape of the torus [-pi, pi]^2.
+
+The torus is covered by dyadic boxes. On each box a rigorous enclosure excludes 0 either from
+det L (the degree-3 family has rank 5 on the whole box) or from a named 5 x 5 minor of the
+degree-4 family. The enclosures are the engine's own generic jets, fields and brackets evaluated
+on Taylor models with outward-rounded interval coefficients (inari), so there is no second
+implementation of the model. By the K-scaling lemma, (f1 f2) = (-R)^{-1} B K with K constant and
+invertible: the span, hence the whole bracket filtration, does not depend on k or ko. A
+certificate at one nu therefore holds for every chi at that nu.
+
+The method is described in ``docs/certificate.md``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from fractions import Fraction
+from typing import Optional
+
+import numpy as np
+
+from . import _core
+from ._args import RationalLike, as_fraction, fraction_pair
+
+__all__ = ["Certificate", "certify", "check"]
+
+#: Verdict labels, as used by :meth:`Certificate.verdicts`.
+VERDICTS = ("det L > 0", "det L < 0", "degree-4 minor", "undecided")
+
+
+@dataclasses.dataclass
+class Certificate:
+    """Boxes of the torus with their verdicts.
+
+    Box ``n`` is ``[-pi + 2 pi i/2^L, -pi + 2 pi (i + 1)/2^L] x [same with j]`` in
+    ``(alpha_m1, alpha_p1)``, with ``L = level[n]``. ``columns[n]`` names the minor (columns
+    0-4 are det L's, 5-8 the degree-4 brackets of :data:`oddswim.BRACKET_COLUMNS`),
+    ``enclosure[n]`` its enclosure over the box and ``sign[n]`` its sign (0: undecided).
+    """
+
+    nu: Fraction
+    k: Fraction
+    ko: Fraction
+    level: np.ndarray
+    i: np.ndarray
+    j: np.ndarray
+    columns: np.ndarray
+    sign: np.ndarray
+    enclosure: np.ndarray
+    certified: bool
+    certified_area: Fraction
+    overlaps: list
+    seconds: float
+    failed: list = dataclasses.field(default_factory=list)
+    path: Optional[str] = None
+
+    @property
+    def n_boxes(self) -> int:
+        return int(self.level.size)
+
+    @property
+    def undecided(self) -> np.ndarray:
+        """Indices of the boxes no enclosure decided."""
+        return np.flatnonzero(self.sign == 0)
+
+    @property
+    def deepest_level(self) -> int:
+        return int(self.level.max()) if self.level.size else 0
+
+    @property
+    def smallest_box(self) -> float:
+        """The side of the smallest box, 2 pi / 2^deepest_level."""
+        return 2 * np.pi / 2.0**self.deepest_level
+
+    def bounds(self) -> np.ndarray:
+        """Box sides, shape (n, 2, 2): ``[n, 0] = (lo, hi)`` in alpha_m1, ``[n, 1]`` in alpha_p1."""
+        side = 2 * np.pi / 2.0**self.level
+        lo = np.stack([self.i, self.j], axis=1) * side[:, None] - np.pi
+        return np.stack([lo, lo + side[:, None]], axis=2)
+
+    def verdicts(self) -> np.ndarray:
+        """Per box, the index in :data:`VERDICTS`."""
+        det_l = (self.columns == np.arange(5)).all(axis=1)
+        out = np.full(self.n_boxes, 3)
+        out[det_l & (self.sign > 0)] = 0
+        out[det_l & (self.sign < 0)] = 1
+        out[~det_l & (self.sign != 0)] = 2
+        return out
+
+    def summary(self) -> str:
+        counts = np.bincount(self.verdicts(), minlength=4)
+        parts = ", ".join(f"{c} {v}" for c, v in zip(counts, VERDICTS) if c)
+        verdict = ("bracket-generating of step <= 4 on the whole torus (any k, ko)"
+                   if self.certified else "not certified")
+        return (f"nu = {self.nu}: {self.n_boxes} boxes ({parts}), smallest side "
+                f"{self.smallest_box:.3g}, certified area {self.certified_area} of 4 pi^2, "
+                f"{self.seconds:.1f} s: {verdict}")
+
+    def plot(self, ax=None, grid: int = 256):
+        """The boxes over the det L map (at k = 1, ko = 0), coloured by verdict."""
+        import matplotlib.pyplot as plt
+        from matplotlib.collections import PatchCollection
+        from matplotlib.patches import Patch, Rectangle
+
+        from . import Swimmer
+
+        if ax is None:
+            _, ax = plt.subplots(figsize=(6.4, 5.6))
+        axis = np.linspace(-np.pi, np.pi, grid)
+        d = Swimmer(float(self.nu), 1.0, 0.0).det_l_grid(axis, axis)
+        scale = np.abs(d).max()
+        ax.imshow(np.arcsinh(d / (1e-3 * scale)), origin="lower", cmap="RdBu_r",
+                  extent=(-np.pi, np.pi, -np.pi, np.pi), alpha=0.55)
+        colours = ("#d62728", "#1f77b4", "#2ca02c", "#000000")
+        b, v = self.bounds(), self.verdicts()
+        for n, colour in enumerate(colours):
+            rects = [Rectangle((lo[0, 0], lo[1, 0]), lo[0, 1] - lo[0, 0], lo[1, 1] - lo[1, 0])
+                     for lo in b[v == n]]
+            ax.add_collection(PatchCollection(rects, facecolor="none", edgecolor=colour,
+                                              linewidth=0.25 if n < 3 else 1.0))
+        ax.set_xlim(-np.pi, np.pi)
+        ax.set_ylim(-np.pi, np.pi)
+        ax.set_xlabel(r"$\alpha_{-1}$")
+        ax.set_ylabel(r"$\alpha_{+1}$")
+        ax.set_title(f"certificate, nu = {self.nu}: {self.n_boxes} boxes"
+                     + ("" if self.certified else " (not certified)"))
+        ax.legend(handles=[Patch(facecolor="none", edgecolor=c, label=l)
+                           for c, l in zip(colours, VERDICTS)], loc="upper right", fontsize=7)
+        return ax.figure
+
+
+def _from_dict(d: dict, nu: Fraction, k: Fraction, ko: Fraction, path: Optional[str]) -> Certificate:
+    num, den = d["certified_area"]
+    return Certificate(
+        nu=nu, k=k, ko=ko, level=np.asarray(d["level"]), i=np.asarray(d["i"]),
+        j=np.asarray(d["j"]), columns=np.asarray(d["columns"]), sign=np.asarray(d["sign"]),
+        enclosure=np.asarray(d["enclosure"]), certified=bool(d["certified"]),
+        certified_area=Fraction(int(num), int(den)), overlaps=list(d["overlaps"]),
+        seconds=float(d["seconds"]), failed=list(d.get("failed", [])), path=path)
+
+
+def _level(name: str, value, lo: int, hi: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not lo <= value <= hi:
+        raise ValueError(f"{name} must be an integer from {lo} to {hi}, got {value!r}")
+    return int(value)
+
+
+def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, start_level: int = 6,
+            max_level: int = 12, minors: int = 3, out: Optional[str] = None,
+            progress: Optional[bool] = None) -> Certificate:
+    """Search for a certificate of bracket generation at exact parameters.
+
+    ``nu``, ``k`` and ``ko`` are exact: an int, a :class:`fractions.Fraction` or a string like
+    ``'2'``, ``'3/2'``. The search starts from the uniform grid of ``4**start_level`` boxes and
+    splits every undecided box, down to ``max_level``; ``minors`` degree-4 minors are tried
+    where det L changes sign in a box. ``out`` writes the certificate as JSON (the format of
+    ``oddswim certify --out``), which :func:`check` re-verifies. A progress bar shows the area
+    settled (``progress=False`` turns it off). The result does not depend on the thread count.
+    """
+    fr = [as_fraction(n, v) for n, v in (("nu", nu), ("k", k), ("ko", ko))]
+    start_level = _level("start_level", start_level, 0, 12)
+    max_level = _level("max_level", max_level, start_level, 30)
+    minors = _level("minors", minors, 0, 125)
+    nu_s, k_s, ko_s = fraction_pair(*fr)
+    search = _core.CertifySearch(nu_s, k_s, ko_s, start_level, max_level, minors)
+    from tqdm import tqdm
+
+    with tqdm(total=1000, desc="certify (per mille settled)", disable=progress is False) as bar:
+        done = False
+        while not done:
+            _, settled, _, done = search.step(1024)
+            bar.update(round(settled * 1000) - bar.n)
+    return _from_dict(search.finish(out), fr[0], fr[1], fr[2], out)
+
+
+def check(path: str) -> Certificate:
+    """Re-verify a certificate file, independently of the search that wrote it: every box's
+    minor is enclosed afresh and must keep the claimed sign, and the boxes must cover the torus
+    without overlap. ``certified`` is the verdict; ``failed`` lists the boxes that fail."""
+    d = _core.check_certificate(str(path))
+    fr = [as_fraction(n, d[n]) for n in ("nu", "k", "ko")]
+    return _from_dict(d, fr[0], fr[1], fr[2], str(path))

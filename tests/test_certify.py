@@ -1,0 +1,96 @@
+"""The certificate of bracket generation: the checker finds gaps and overlaps, at nu = 1 (where
+det L vanishes identically) nothing is certified, and bad input is refused. The full nu = 2
+certificate is written by the main job, and tests/test_reproduce.py checks it (one search, not
+two, in CI). The enclosures themselves are tested against double-double values in
+crates/oddswim-core/tests/certify.rs."""
+
+import json
+import subprocess
+import sys
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import oddswim
+from oddswim import certify
+
+CLI = [sys.executable, "-m", "oddswim._cli"]
+
+
+def run(*args):
+    return subprocess.run([*CLI, *args], capture_output=True, text=True)
+
+
+def _level_one(signs, extra=()):
+    """Claims on the four level-1 boxes (which no enclosure decides: they are far too big)."""
+    boxes = [{"level": 1, "i": i, "j": j, "columns": [0, 1, 2, 3, 4], "sign": s, "enclosure": [0, 0]}
+             for (i, j), s in zip([(0, 0), (1, 0), (0, 1), (1, 1)], signs)]
+    return {"format": "oddswim-certificate/1", "nu": "2", "k": "1", "ko": "0", "boxes": boxes + list(extra)}
+
+
+def test_the_checker_finds_gaps_and_overlaps(tmp_path):
+    cases = {
+        "full": (_level_one([1, 1, 1, 1]), Fraction(0), []),
+        "gap": (_level_one([1, 1, 1]), Fraction(0), []),
+        "overlap": (_level_one([1, 1, 1, 1], [{"level": 2, "i": 0, "j": 0, "columns": [0, 1, 2, 3, 4],
+                                               "sign": 1, "enclosure": [0, 0]}]), Fraction(0), [(0, 4)]),
+        "duplicate": (_level_one([1, 1, 1, 1], [{"level": 1, "i": 1, "j": 1, "columns": [0, 1, 2, 3, 4],
+                                                 "sign": 1, "enclosure": [0, 0]}]), Fraction(0), [(3, 4)]),
+    }
+    for name, (doc, area, overlaps) in cases.items():
+        p = tmp_path / f"{name}.json"
+        p.write_text(json.dumps(doc))
+        c = certify.check(p)
+        assert not c.certified and c.certified_area == area, name
+        assert [tuple(o) for o in c.overlaps] == overlaps, name
+        assert c.failed == list(range(len(doc["boxes"]))), name
+        r = run("certify", "--check", str(p))
+        assert r.returncode == 1 and f"{len(overlaps)} overlapping" in r.stdout, name
+
+
+def test_at_nu_one_nothing_is_certified():
+    cert = certify.certify(1, start_level=2, max_level=3, progress=False)
+    assert not cert.certified and cert.certified_area == 0
+    assert cert.undecided.size == cert.n_boxes == 64
+    r = run("certify", "--nu", "1", "--start-level", "2", "--max-level", "3")
+    assert r.returncode == 1 and "not certified" in r.stdout and "first undecided boxes" in r.stdout
+
+
+def test_python_api_and_the_swimmer_method_agree():
+    # A coarse search (64 boxes, none split): both entry points must give the same verdicts.
+    a = certify.certify("2", "1", start_level=3, max_level=3, progress=False)
+    b = oddswim.Swimmer(2.0, 1.0, 0.0).certify(start_level=3, max_level=3, progress=False)
+    for f in ("level", "i", "j", "columns", "sign"):
+        assert np.array_equal(getattr(a, f), getattr(b, f)), f
+    assert a.nu == Fraction(2) and a.n_boxes == b.n_boxes
+    assert a.bounds().shape == (a.n_boxes, 2, 2)
+    inside = a.bounds()
+    assert (inside >= -np.pi - 1e-12).all() and (inside <= np.pi + 1e-12).all()
+    assert "nu = 2" in a.summary()
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(nu=1.5), "nu"),
+    (dict(nu="-1"), "nu"),
+    (dict(nu="2", k="0"), "k"),
+    (dict(nu="2", max_level=2, start_level=3), "max_level"),
+    (dict(nu="2", max_level=31), "max_level"),
+    (dict(nu="2", minors=-1), "minors"),
+])
+def test_bad_input_is_a_value_error(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        certify.certify(**kwargs, progress=False)
+
+
+def test_bad_files_and_cli_input(tmp_path):
+    p = tmp_path / "x.json"
+    p.write_text('{"format": "something else"}')
+    with pytest.raises(ValueError, match="not an oddswim certificate"):
+        certify.check(p)
+    r = run("certify", "--check", str(p))
+    assert r.returncode == 2 and "not an oddswim certificate" in r.stderr
+    r = run("certify", "--nu", "abc")
+    assert r.returncode == 2 and "nu" in r.stderr
+    r = run("certify", "--check", str(tmp_path / "missing.json"))
+    assert r.returncode == 2 and "cannot read" in r.stderr
