@@ -150,3 +150,50 @@ pub fn check(text: &str) -> Result<(Exact, Certificate, Vec<usize>), String> {
         .collect();
     Ok((exact, cert, failed))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rationals_and_decimals_are_exact() {
+        let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+        assert_eq!(parse_rational("1.1"), Some(q(11, 10)));
+        assert_eq!(parse_rational(" -0.25 "), Some(q(-1, 4)));
+        assert_eq!(parse_rational("3/5"), Some(q(3, 5)));
+        assert_eq!(parse_rational("2"), Some(q(2, 1)));
+        for bad in ["1.", "1.x", "abc", "1/0x", ""] {
+            assert_eq!(parse_rational(bad), None, "{bad:?}");
+        }
+    }
+
+    #[test]
+    fn a_certificate_round_trips_through_json() {
+        let exact = Exact {
+            nu: "2".into(),
+            k: "1".into(),
+            ko: "0".into(),
+        };
+        let p = certify::enclose(&exact.params().expect("valid"));
+        let options = certify::Options {
+            start_level: 1,
+            max_level: 1,
+            minors: 0,
+        };
+        let cert = certify::certify(&p, &options, &|_| {}).expect("runs");
+        let text = to_json(&cert, &exact, 0.0).to_string();
+        let (back, claims) = from_json(&text).expect("parses");
+        assert_eq!(back, exact);
+        assert_eq!(claims.len(), 4);
+        for (c, b) in claims.iter().zip(&cert.boxes) {
+            assert_eq!((c.cell, c.columns, c.sign), (b.cell, b.columns, b.sign()));
+        }
+        assert!(from_json("{}").is_err());
+        assert!(Exact {
+            nu: "0".into(),
+            ..exact
+        }
+        .params()
+        .is_err());
+    }
+}

@@ -6,7 +6,6 @@ pub mod certificate;
 mod output;
 
 use clap::{Args, Parser, Subcommand};
-use num_rational::BigRational;
 use oddswim_core::gait::Gait;
 use oddswim_core::ode::Integrator;
 use oddswim_core::Swimmer;
@@ -44,6 +43,30 @@ struct ModelArgs {
 impl ModelArgs {
     fn swimmer(&self) -> Result<Swimmer, String> {
         Swimmer::new(self.nu, self.k, self.ko).map_err(|e| e.to_string())
+    }
+}
+
+/// Exact parameters: integers, fractions (3/5) or terminating decimals (1.1, read as 11/10).
+#[derive(Args, Clone)]
+struct ExactArgs {
+    /// Drag ratio eta/xi (> 0), exactly.
+    #[arg(long, default_value = "2")]
+    nu: String,
+    /// Joint stiffness (> 0), exactly.
+    #[arg(long, default_value = "1")]
+    k: String,
+    /// Odd modulus, exactly.
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
+    ko: String,
+}
+
+impl ExactArgs {
+    fn exact(self) -> certificate::Exact {
+        certificate::Exact {
+            nu: self.nu,
+            k: self.k,
+            ko: self.ko,
+        }
     }
 }
 
@@ -93,12 +116,8 @@ enum Command {
     /// The exact det L at the straight shape for rational parameters, e.g. --ko 3/5.
     #[command(after_help = "Example:\n  oddswim exact --nu 2 --k 1 --ko 3/5")]
     Exact {
-        #[arg(long, default_value = "2")]
-        nu: String,
-        #[arg(long, default_value = "1")]
-        k: String,
-        #[arg(long, default_value = "0", allow_hyphen_values = true)]
-        ko: String,
+        #[command(flatten)]
+        model: ExactArgs,
     },
     /// Prove that the bracket family up to degree 4 has rank 5 on the whole shape torus, by
     /// interval enclosures on adaptive boxes; or re-check a certificate file with --check.
@@ -110,15 +129,8 @@ enum Command {
                       1 when it is not, 2 for bad input."
     )]
     Certify {
-        /// Drag ratio, exactly: an integer, a fraction (3/2) or a decimal (1.1).
-        #[arg(long, default_value = "2")]
-        nu: String,
-        /// Joint stiffness, exactly.
-        #[arg(long, default_value = "1")]
-        k: String,
-        /// Odd modulus, exactly.
-        #[arg(long, default_value = "0", allow_hyphen_values = true)]
-        ko: String,
+        #[command(flatten)]
+        model: ExactArgs,
         /// The uniform grid the search starts from: 4^LEVEL boxes.
         #[arg(long, default_value_t = 6)]
         start_level: u8,
@@ -173,12 +185,6 @@ fn torus_axis(n: usize) -> Vec<f64> {
     (0..n)
         .map(|i| -PI + 2.0 * PI * i as f64 / n as f64)
         .collect()
-}
-
-fn rational(name: &str, s: &str) -> Result<BigRational, String> {
-    s.trim()
-        .parse()
-        .map_err(|_| format!("--{name} must be a rational like 3/5, got {s:?}"))
 }
 
 fn run(cli: Cli) -> Result<(), String> {
@@ -280,9 +286,7 @@ fn run(cli: Cli) -> Result<(), String> {
             Ok(())
         }
         Command::Certify {
-            nu,
-            k,
-            ko,
+            model,
             start_level,
             max_level,
             minors,
@@ -291,7 +295,7 @@ fn run(cli: Cli) -> Result<(), String> {
         } => match check {
             Some(path) => check_certificate(&path),
             None => {
-                let exact = certificate::Exact { nu, k, ko };
+                let exact = model.exact();
                 let options = oddswim_core::certify::Options {
                     start_level,
                     max_level,
@@ -300,13 +304,8 @@ fn run(cli: Cli) -> Result<(), String> {
                 search_certificate(&exact, &options, out.as_deref())
             }
         },
-        Command::Exact { nu, k, ko } => {
-            let p = oddswim_core::ParamsS::rational(
-                rational("nu", &nu)?,
-                rational("k", &k)?,
-                rational("ko", &ko)?,
-            )
-            .map_err(|e| e.to_string())?;
+        Command::Exact { model } => {
+            let p = model.exact().params()?;
             let d = oddswim_core::detl::det_l_straight_exact(&p).map_err(|e| e.to_string())?;
             output::emit(&format!("{d}\n"))?;
             Ok(())
