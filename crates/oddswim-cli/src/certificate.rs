@@ -3,6 +3,7 @@
 
 use num_rational::BigRational;
 use oddswim_core::certify::{self, Cell, Certificate, Claim};
+use oddswim_core::interval::Iv;
 use oddswim_core::ParamsS;
 use serde_json::{json, Value};
 
@@ -134,21 +135,20 @@ fn claim(b: &Value) -> Result<Claim, String> {
     })
 }
 
-/// Re-verify a certificate file: every box must re-verify, the boxes must not overlap, and
-/// they must cover the torus. Returns the re-checked certificate and the indices of failed
-/// boxes.
-pub fn check(text: &str) -> Result<(Exact, Certificate, Vec<usize>), String> {
+/// What a check needs from a certificate file: its parameters as given, their enclosures,
+/// and its claims. Errors of the file's contents come out here, before any enclosure is made.
+pub fn parse(text: &str) -> Result<(Exact, ParamsS<Iv>, Vec<Claim>), String> {
     let (exact, claims) = from_json(text)?;
     let p = certify::enclose(&exact.params()?);
+    Ok((exact, p, claims))
+}
+
+/// Re-verify a certificate file: every box must re-verify, the boxes must not overlap, and
+/// they must cover the torus. The failed boxes are `undecided_indices()` of the result.
+pub fn check(text: &str) -> Result<(Exact, Certificate), String> {
+    let (exact, p, claims) = parse(text)?;
     let cert = certify::verify(&p, &claims).map_err(|e| e.to_string())?;
-    let failed = cert
-        .boxes
-        .iter()
-        .enumerate()
-        .filter(|(_, b)| !b.decided)
-        .map(|(n, _)| n)
-        .collect();
-    Ok((exact, cert, failed))
+    Ok((exact, cert))
 }
 
 #[cfg(test)]

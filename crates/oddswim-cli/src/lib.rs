@@ -376,7 +376,8 @@ fn search_certificate(
 fn check_certificate(path: &std::path::Path) -> Result<(), String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let (exact, cert, failed) = certificate::check(&text)?;
+    let (exact, cert) = certificate::check(&text)?;
+    let failed = cert.undecided_indices();
     let overlaps = oddswim_core::certify::overlaps(&cert.boxes);
     output::emit(&format!(
         "{}: nu = {}, {} boxes, {} fail to re-verify, {} overlapping pairs, re-verified area {} of 4 pi^2: {}\n",

@@ -136,9 +136,6 @@ pub fn centre_radius(x: &[Iv; 2]) -> ([f64; 2], [f64; 2]) {
 /// the box centre. An evaluation that fails (a singular resistance matrix over the box)
 /// encloses nothing: the whole line.
 pub fn minor_enclosure(p: &ParamsS<Iv>, x: &[Iv; 2], columns: &[u8; 5]) -> Iv {
-    if columns.iter().any(|&c| c > 8) {
-        return Iv::ENTIRE;
-    }
     let degree = if columns.iter().all(|&c| c < 5) { 3 } else { 4 };
     Family::over(p, x, degree).map_or(Iv::ENTIRE, |f| f.minor(columns))
 }
@@ -227,8 +224,8 @@ fn best_minors(p: &ParamsS<f64>, alpha: [f64; 2], count: usize) -> Vec<[u8; 5]> 
     scored.into_iter().take(count).map(|(_, s)| s).collect()
 }
 
-/// All 126 increasing 5-subsets of the 9 columns.
-fn five_subsets() -> impl Iterator<Item = [u8; 5]> {
+/// All 126 increasing 5-subsets of the 9 columns, in increasing bit-mask order.
+pub fn five_subsets() -> impl Iterator<Item = [u8; 5]> {
     (0u16..512).filter(|m| m.count_ones() == 5).map(|m| {
         let mut s = [0u8; 5];
         let mut n = 0;
@@ -374,7 +371,7 @@ impl Options {
 /// The outcome of a search, or of re-checking one.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Certificate {
-    /// Every box, sorted by (level, i, j).
+    /// Every box: sorted by (level, i, j) after a search, in the claims' order after a check.
     pub boxes: Vec<BoxVerdict>,
     /// The area of the decided boxes, as a fraction of the torus (4 pi^2).
     pub certified_area: BigRational,
@@ -383,8 +380,8 @@ pub struct Certificate {
 }
 
 impl Certificate {
-    fn from_boxes(mut boxes: Vec<BoxVerdict>) -> Certificate {
-        boxes.sort_by_key(|b| b.cell);
+    /// The certificate of these boxes, in the order given.
+    fn from_boxes(boxes: Vec<BoxVerdict>) -> Certificate {
         let certified_area = boxes
             .iter()
             .filter(|b| b.decided)
@@ -399,6 +396,13 @@ impl Certificate {
 
     pub fn undecided(&self) -> impl Iterator<Item = &BoxVerdict> {
         self.boxes.iter().filter(|b| !b.decided)
+    }
+
+    /// Indices of the boxes not decided (after a check: the claims that fail).
+    pub fn undecided_indices(&self) -> Vec<usize> {
+        (0..self.boxes.len())
+            .filter(|&n| !self.boxes[n].decided)
+            .collect()
     }
 
     /// The deepest level used (the smallest box).
@@ -517,7 +521,8 @@ impl Search {
         Ok(self.progress())
     }
 
-    pub fn finish(self) -> Certificate {
+    pub fn finish(mut self) -> Certificate {
+        self.boxes.sort_by_key(|b| b.cell);
         Certificate::from_boxes(self.boxes)
     }
 }
@@ -563,10 +568,8 @@ pub fn verify(p: &ParamsS<Iv>, claims: &[Claim]) -> Result<Certificate> {
             decided: holds,
         })
     })?;
-    // Keep the claims' order, so that a failure can be reported by its index.
-    let mut cert = Certificate::from_boxes(boxes.clone());
-    cert.boxes = boxes;
-    Ok(cert)
+    // In the claims' order, so that a failure is reported by its index in the file.
+    Ok(Certificate::from_boxes(boxes))
 }
 
 #[cfg(test)]

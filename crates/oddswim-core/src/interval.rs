@@ -51,9 +51,6 @@ impl Iv {
     pub fn mag(&self) -> f64 {
         self.0.mag()
     }
-    pub fn contains(&self, x: f64) -> bool {
-        self.0.contains(x)
-    }
     pub fn contains_zero(&self) -> bool {
         self.0.contains(0.0)
     }
@@ -62,9 +59,6 @@ impl Iv {
     }
     pub fn hull(self, other: Iv) -> Iv {
         Iv(self.0.convex_hull(other.0))
-    }
-    pub fn intersect(self, other: Iv) -> Iv {
-        Iv(self.0.intersection(other.0))
     }
     /// An enclosure of the rational q (its numerator and denominator rounded outwards).
     pub fn from_rational(q: &BigRational) -> Iv {

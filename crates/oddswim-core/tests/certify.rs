@@ -88,20 +88,11 @@ proptest! {
     }
 }
 
-/// Every 5-subset of the 9 columns but det L's, in increasing order.
+/// Every 5-subset of the 9 columns but det L's.
 fn five_subsets() -> Vec<[u8; 5]> {
-    let mut out = Vec::new();
-    for m in 0u16..512 {
-        if m.count_ones() != 5 {
-            continue;
-        }
-        let s: Vec<u8> = (0..9u8).filter(|c| m & (1 << c) != 0).collect();
-        let s = [s[0], s[1], s[2], s[3], s[4]];
-        if s != DET_L {
-            out.push(s);
-        }
-    }
-    out
+    oddswim_core::certify::five_subsets()
+        .filter(|s| *s != DET_L)
+        .collect()
 }
 
 /// Points of Sigma (det L = 0), found by bisection along short segments where det L changes

@@ -96,13 +96,9 @@ fn check_certificate<'py>(py: Python<'py>, path: PathBuf) -> CoreResult<Bound<'p
     let text = std::fs::read_to_string(&path)
         .map_err(|e| value_error(format!("cannot read {}: {e}", path.display())))?;
     let start = Instant::now();
-    let checked = interruptible(py, || {
-        certificate::check(&text).map_err(oddswim_core::Error::Numerical)
-    });
-    let (exact, cert, failed) = match checked {
-        Err(CoreError::Core(oddswim_core::Error::Numerical(msg))) => return Err(value_error(msg)),
-        other => other?,
-    };
+    let (exact, p, claims) = certificate::parse(&text).map_err(value_error)?;
+    let cert = interruptible(py, || certify::verify(&p, &claims))?;
+    let failed = cert.undecided_indices();
     let with_params = || -> PyResult<Bound<'py, PyDict>> {
         let d = certificate_dict(py, &cert, start.elapsed().as_secs_f64())?;
         d.set_item("nu", exact.nu)?;
