@@ -1,7 +1,7 @@
 //! `cargo bench`: the engine's hot paths. Baselines (NumPy, mpmath) are in benches/bench.py.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use oddswim_core::Swimmer;
+use oddswim_core::{certify, Swimmer};
 use std::f64::consts::PI;
 use std::hint::black_box;
 
@@ -49,6 +49,27 @@ fn bench(c: &mut Criterion) {
     g.bench_function("trace_sigma grid 512", |b| {
         b.iter(|| oddswim_core::sigma::trace(&s.params, 512, &|_, _| {}))
     });
+    g.finish();
+    // One enclosure of det L and one of a degree-4 minor over a level-7 box of the nu = 2
+    // certificate (Taylor-model degree 4), in both arithmetics.
+    let two = num_rational::BigRational::from_integer(2.into());
+    let one = num_rational::BigRational::from_integer(1.into());
+    let p =
+        certify::enclose(&oddswim_core::ParamsS::rational(two, one.clone(), one).expect("valid"));
+    let x = certify::Cell::new(7, 70, 90).expect("valid").sides();
+    let mut g = c.benchmark_group("certificate box");
+    g.sample_size(20);
+    for (name, a) in [
+        ("fast", certify::Arithmetic::Fast),
+        ("reference", certify::Arithmetic::Reference),
+    ] {
+        g.bench_function(format!("det L level 7 {name}"), |b| {
+            b.iter(|| certify::minor_enclosure(&p, black_box(&x), &certify::DET_L, a))
+        });
+        g.bench_function(format!("degree-4 minor level 7 {name}"), |b| {
+            b.iter(|| certify::minor_enclosure(&p, black_box(&x), &[0, 1, 2, 5, 6], a))
+        });
+    }
     g.finish();
 }
 

@@ -16,7 +16,7 @@ use crate::fields::field_jets;
 use crate::interval::Iv;
 use crate::linalg::det;
 use crate::params::ParamsS;
-use crate::taylor_model::Tm;
+use crate::taylor_model::{Coefficient, Tm};
 use inari::Interval;
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -130,14 +130,37 @@ pub fn centre_radius(x: &[Iv; 2]) -> ([f64; 2], [f64; 2]) {
     (c, [r(&x[0], c[0]), r(&x[1], c[1])])
 }
 
+/// How the Taylor models round (see [`crate::taylor_model`]). Both are rigorous.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Arithmetic {
+    /// Float coefficients, with a bound of their rounding swept into the remainder: what the
+    /// search uses.
+    Fast,
+    /// Interval coefficients, every operation rounded outwards by inari: what a check uses by
+    /// default, so that the proof does not rest on the fast kind's error analysis.
+    Reference,
+}
+
 /// A rigorous enclosure, over the box x, of the 5 x 5 minor of the degree-4 family with these
 /// columns (0-4 are det L's, 5-8 the degree-4 brackets in `brackets::COLUMN_NAMES` order):
 /// the generic fields, brackets and determinant evaluated on Taylor models in the offset from
 /// the box centre. An evaluation that fails (a singular resistance matrix over the box)
 /// encloses nothing: the whole line.
-pub fn minor_enclosure(p: &ParamsS<Iv>, x: &[Iv; 2], columns: &[u8; 5]) -> Iv {
+pub fn minor_enclosure(
+    p: &ParamsS<Iv>,
+    x: &[Iv; 2],
+    columns: &[u8; 5],
+    arithmetic: Arithmetic,
+) -> Iv {
     let degree = if columns.iter().all(|&c| c < 5) { 3 } else { 4 };
-    Family::over(p, x, degree).map_or(Iv::ENTIRE, |f| f.minor(columns))
+    match arithmetic {
+        Arithmetic::Fast => {
+            Family::<f64>::over(p, x, degree).map_or(Iv::ENTIRE, |f| f.minor(columns))
+        }
+        Arithmetic::Reference => {
+            Family::<Iv>::over(p, x, degree).map_or(Iv::ENTIRE, |f| f.minor(columns))
+        }
+    }
 }
 
 /// The bracket family as Taylor models over a box. Their degree follows the box: the
@@ -145,15 +168,15 @@ pub fn minor_enclosure(p: &ParamsS<Iv>, x: &[Iv; 2], columns: &[u8; 5]) -> Iv {
 /// all, and small ones are decided at a lower N, which costs less (measured on nu = 2: degree
 /// 6 decides det L on boxes of half-width 0.05, degree 4 up to 0.03, degree 3 up to 0.01;
 /// degree 4 on the level-8 boxes saved a level of refinement near Sigma).
-pub enum Family {
-    Degree6(Vec<[Tm<6, 28>; 5]>),
-    Degree4(Vec<[Tm<4, 15>; 5]>),
-    Degree3(Vec<[Tm<3, 10>; 5]>),
+pub enum Family<C> {
+    Degree6(Vec<[Tm<C, 6, 28>; 5]>),
+    Degree4(Vec<[Tm<C, 4, 15>; 5]>),
+    Degree3(Vec<[Tm<C, 3, 10>; 5]>),
 }
 
-impl Family {
+impl<C: Coefficient> Family<C> {
     /// The family up to `degree` (3 or 4) over the box x.
-    pub fn over(p: &ParamsS<Iv>, x: &[Iv; 2], degree: usize) -> Result<Family> {
+    pub fn over(p: &ParamsS<Iv>, x: &[Iv; 2], degree: usize) -> Result<Family<C>> {
         let (_, rad) = centre_radius(x);
         let r = rad[0].max(rad[1]);
         Ok(if r > 0.03 {
@@ -176,11 +199,11 @@ impl Family {
 }
 
 /// The family as Taylor models of degree N, from jets of the order the bracket degree needs.
-fn family_models<const N: usize, const L: usize>(
+fn family_models<C: Coefficient, const N: usize, const L: usize>(
     p: &ParamsS<Iv>,
     x: &[Iv; 2],
     degree: usize,
-) -> Result<Vec<[Tm<N, L>; 5]>> {
+) -> Result<Vec<[Tm<C, N, L>; 5]>> {
     let (c, rad) = centre_radius(x);
     let alpha = [Tm::variable(0, c[0], rad), Tm::variable(1, c[1], rad)];
     let pm = ParamsS {
@@ -189,13 +212,16 @@ fn family_models<const N: usize, const L: usize>(
         ko: Tm::constant(p.ko),
     };
     if degree == 3 {
-        family_from_jets(&field_jets::<Tm<N, L>, 2, 6>(&pm, &alpha)?, 3)
+        family_from_jets(&field_jets::<Tm<C, N, L>, 2, 6>(&pm, &alpha)?, 3)
     } else {
-        family_from_jets(&field_jets::<Tm<N, L>, 3, 10>(&pm, &alpha)?, degree)
+        family_from_jets(&field_jets::<Tm<C, N, L>, 3, 10>(&pm, &alpha)?, degree)
     }
 }
 
-fn minor_of<const N: usize, const L: usize>(family: &[[Tm<N, L>; 5]], columns: &[u8; 5]) -> Iv {
+fn minor_of<C: Coefficient, const N: usize, const L: usize>(
+    family: &[[Tm<C, N, L>; 5]],
+    columns: &[u8; 5],
+) -> Iv {
     match columns
         .iter()
         .map(|&c| family.get(c as usize))
@@ -275,7 +301,7 @@ fn excludes_zero(e: &Iv) -> bool {
 /// against 31 000 when only boxes crossed by Sigma tried them.
 pub fn decide(p: &ParamsS<Iv>, cell: Cell, minors: usize, max_level: u8) -> BoxVerdict {
     let x = cell.sides();
-    let det_l = minor_enclosure(p, &x, &DET_L);
+    let det_l = minor_enclosure(p, &x, &DET_L, Arithmetic::Fast);
     let verdict = |columns, enclosure, decided| BoxVerdict {
         cell,
         columns,
@@ -292,7 +318,7 @@ pub fn decide(p: &ParamsS<Iv>, cell: Cell, minors: usize, max_level: u8) -> BoxV
     };
     let small = cell.level >= MINORS_FROM_LEVEL || cell.level + 2 >= max_level;
     if minors > 0 && (small || sign_changes(&pf, &x)) {
-        if let Ok(family) = Family::over(p, &x, 4) {
+        if let Ok(family) = Family::<f64>::over(p, &x, 4) {
             for columns in best_minors(&pf, [x[0].mid(), x[1].mid()], minors) {
                 let e = family.minor(&columns);
                 if excludes_zero(&e) {
@@ -552,10 +578,10 @@ pub struct Claim {
 /// Re-verify claims independently of the search that made them: each box's minor is enclosed
 /// afresh and must have the claimed sign; the boxes must not overlap and, for `certified`,
 /// must cover the torus.
-pub fn verify(p: &ParamsS<Iv>, claims: &[Claim]) -> Result<Certificate> {
+pub fn verify(p: &ParamsS<Iv>, claims: &[Claim], arithmetic: Arithmetic) -> Result<Certificate> {
     let boxes = crate::cancel::par_map(claims.len(), |n| {
         let c = &claims[n];
-        let enclosure = minor_enclosure(p, &c.cell.sides(), &c.columns);
+        let enclosure = minor_enclosure(p, &c.cell.sides(), &c.columns, arithmetic);
         let holds = match c.sign {
             1 => enclosure.is_bounded() && enclosure.inf() > 0.0,
             -1 => enclosure.is_bounded() && enclosure.sup() < 0.0,

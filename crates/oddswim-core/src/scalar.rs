@@ -39,8 +39,9 @@ pub trait Scalar:
     /// Whether the linear algebra should precondition by an f64 approximate inverse: for
     /// enclosure types, where elimination would otherwise inflate the widths.
     const PRECONDITION: bool = false;
-    /// An f64 as this type; only the preconditioned types need it, and their f64 values are
-    /// exact (the default rounds to the nearest i64 and is never used).
+    /// An f64 as this type, exactly. The preconditioned types and the float coefficients of
+    /// Taylor models need it; the default (truncation to an i64) serves only types that never
+    /// do.
     fn lift(x: f64) -> Self {
         Self::from_i64(x as i64)
     }
@@ -81,6 +82,10 @@ impl Scalar for f64 {
     fn indeterminate() -> f64 {
         f64::NAN
     }
+    #[inline]
+    fn lift(x: f64) -> f64 {
+        x
+    }
 }
 
 impl Scalar for DD {
@@ -111,6 +116,9 @@ impl Scalar for DD {
     }
     fn indeterminate() -> DD {
         DD::from_f64(f64::NAN)
+    }
+    fn lift(x: f64) -> DD {
+        DD::from_f64(x)
     }
 }
 

@@ -1,5 +1,5 @@
-//! Taylor models: a polynomial in the offset h from a box centre, with interval coefficients,
-//! plus an interval remainder, valid for every h in the box [-rad, rad]^2.
+//! Taylor models: a polynomial in the offset h from a box centre plus an interval remainder,
+//! valid for every h in the box [-rad, rad]^2.
 //!
 //! Plain interval evaluation of the bracket family over a box loses the correlation between
 //! its many uses of alpha: measured, a box of width 1e-8 already gave det L a relative width of
@@ -7,9 +7,22 @@
 //! on h exactly up to degree N, so that only the remainder and the rounding are intervals. It is
 //! a [`Scalar`], so the same generic jets, fields and brackets run on it.
 //!
-//! Every operation is enclosed: products move their terms of degree > N into the remainder
-//! with a bound by degree, 1/x and sin/cos use their Taylor polynomials with a Lagrange
-//! remainder, and all arithmetic is inari's outward-rounded arithmetic.
+//! Two kinds of coefficient ([`Coefficient`]):
+//! - [`Iv`], the reference: every coefficient is an inari interval, so each coefficient
+//!   operation is rounded outwards by the library itself.
+//! - `f64`, the fast kind: coefficients are floats computed in round-to-nearest, and a bound of
+//!   their rounding errors is swept into the remainder (the scheme of COSY's floating-point
+//!   Taylor models). The bounds rest on three textbook facts about IEEE round-to-nearest with
+//!   unit roundoff u = 2^-53 (Higham, *Accuracy and Stability of Numerical Algorithms*,
+//!   2nd ed., Thm 2.2, eq. (2.5) and eq. (3.4)), and every bound is itself evaluated in inari:
+//!   1. a computed sum or difference c = fl(a + b) is off by at most u |c| (sums are exact in
+//!      the subnormal range);
+//!   2. a computed product is off by at most u |ab| + eta / 2, eta = 2^-1074, and an inner
+//!      product of n terms by at most gamma_n sum |a_i b_i| + n eta, gamma_n = n u / (1 - n u);
+//!   3. a computed sum s of n <= 2^12 nonnegative floats satisfies exact <= s (1 + 2^-40).
+//!
+//! Either way, products move their terms of degree > N into the remainder with a bound by
+//! degree, and 1/x and sin/cos use their Taylor polynomials with a Lagrange remainder.
 
 use crate::error::Result;
 use crate::interval::Iv;
@@ -17,20 +30,101 @@ use crate::jet::Jet;
 use crate::scalar::Scalar;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
+/// The coefficients of a Taylor model, and who accounts for their rounding.
+pub trait Coefficient: Scalar + Copy {
+    /// Round-to-nearest coefficients whose rounding errors the model bounds in its remainder.
+    const SWEEPS_ROUNDING: bool;
+    /// The coefficient as an interval (exact for a float).
+    fn to_iv(self) -> Iv;
+    /// v = c + r: a coefficient and the interval left over for the remainder.
+    fn split(v: Iv) -> (Self, Iv);
+    /// An upper bound of |c|.
+    fn mag(self) -> f64;
+    /// Upper bounds, for d = 0..=N, of the sum of |coefficients| of degree d.
+    fn degree_sums<const N: usize, const L: usize>(p: &Jet<Self, 2, N, L>) -> [f64; 32];
+}
+
+impl Coefficient for Iv {
+    const SWEEPS_ROUNDING: bool = false;
+    fn to_iv(self) -> Iv {
+        self
+    }
+    fn split(v: Iv) -> (Iv, Iv) {
+        (v, Iv::zero())
+    }
+    fn mag(self) -> f64 {
+        Iv::mag(&self)
+    }
+    fn degree_sums<const N: usize, const L: usize>(p: &Jet<Iv, 2, N, L>) -> [f64; 32] {
+        let mut sums = [Iv::zero(); 32];
+        for (m, &d) in Jet::<Iv, 2, N, L>::DEGREE.iter().enumerate() {
+            let c = p.c[m];
+            if !c.is_zero() {
+                sums[d as usize] = sums[d as usize] + Iv::point(c.mag());
+            }
+        }
+        sums.map(|s| s.sup())
+    }
+}
+
+/// Fact 3: 1 + 2^-40 bounds the relative error of a computed sum of at most 2^12 nonnegative
+/// floats, since (1 - u)^-(n - 1) <= 1 + 2 n u.
+const SUM_UP: f64 = 1.0 + 1.0 / 1_099_511_627_776.0;
+/// u (1 + 2^-40), exact in f64: the unit roundoff applied to a computed sum of magnitudes.
+const U_UP: f64 = (1.0 / 9_007_199_254_740_992.0) * SUM_UP;
+/// eta = 2^-1074, the smallest subnormal: the absolute error of a product that underflows.
+const ETA: f64 = f64::from_bits(1);
+
+impl Coefficient for f64 {
+    const SWEEPS_ROUNDING: bool = true;
+    fn to_iv(self) -> Iv {
+        Iv::point(self)
+    }
+    fn split(v: Iv) -> (f64, Iv) {
+        if !v.is_bounded() {
+            return (0.0, v);
+        }
+        let m = v.mid();
+        (m, v - Iv::point(m))
+    }
+    fn mag(self) -> f64 {
+        self.abs()
+    }
+    fn degree_sums<const N: usize, const L: usize>(p: &Jet<f64, 2, N, L>) -> [f64; 32] {
+        let mut sums = [0.0f64; 32];
+        for (m, &d) in Jet::<f64, 2, N, L>::DEGREE.iter().enumerate() {
+            sums[d as usize] += p.c[m].abs();
+        }
+        // A NaN coefficient makes its sum NaN, which inari turns into the whole line.
+        sums.map(|s| {
+            if s == 0.0 {
+                0.0
+            } else {
+                (Iv::point(s) * Iv::point(SUM_UP)).sup()
+            }
+        })
+    }
+}
+
 /// A Taylor model of degree N in the two offsets; L = (N + 1)(N + 2) / 2.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Tm<const N: usize, const L: usize> {
-    pub poly: Jet<Iv, 2, N, L>,
+pub struct Tm<C, const N: usize, const L: usize> {
+    pub poly: Jet<C, 2, N, L>,
     pub rem: Iv,
     /// The half-widths of the box (0 for a model that does not depend on h).
     pub rad: [f64; 2],
 }
 
-impl<const N: usize, const L: usize> Tm<N, L> {
+fn symmetric(b: f64) -> Iv {
+    Iv::new(-b, b)
+}
+
+impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
     pub fn constant(value: Iv) -> Self {
+        let (c, rem) = C::split(value);
         Tm {
-            poly: Jet::constant(value),
-            rem: Iv::zero(),
+            poly: Jet::constant(c),
+            rem,
             rad: [0.0; 2],
         }
     }
@@ -38,7 +132,7 @@ impl<const N: usize, const L: usize> Tm<N, L> {
     /// centre + h_v over the box [-rad, rad]^2.
     pub fn variable(v: usize, centre: f64, rad: [f64; 2]) -> Self {
         Tm {
-            poly: Jet::variable(v, Iv::point(centre)),
+            poly: Jet::variable(v, C::lift(centre)),
             rem: Iv::zero(),
             rad,
         }
@@ -51,18 +145,14 @@ impl<const N: usize, const L: usize> Tm<N, L> {
     /// Upper bounds of |degree-d part| over the box, d = 0..=N: (sum of |coefficients| of
     /// degree d) rho^d, with rho the larger half-width.
     fn graded_bounds(&self, rad: &[f64; 2]) -> [f64; 32] {
-        let mut sums = [Iv::zero(); 32];
-        for (m, &d) in Jet::<Iv, 2, N, L>::DEGREE.iter().enumerate() {
-            let c = self.poly.c[m];
-            if !c.is_zero() {
-                sums[d as usize] = sums[d as usize] + Iv::point(c.mag());
-            }
-        }
+        let sums = C::degree_sums(&self.poly);
         let rho = Iv::point(rad[0].max(rad[1]));
         let mut out = [0.0; 32];
         let mut power = Iv::one();
         for d in 0..=N {
-            out[d] = (sums[d] * power).sup();
+            if sums[d] != 0.0 {
+                out[d] = (Iv::point(sums[d]) * power).sup();
+            }
             power = power * rho;
         }
         out
@@ -76,13 +166,12 @@ impl<const N: usize, const L: usize> Tm<N, L> {
 
     fn poly_bound_from(&self, rad: &[f64; 2], g: &[f64; 32]) -> Iv {
         if N == 0 {
-            return self.poly.c[0];
+            return self.poly.c[0].to_iv();
         }
         let linear = Iv::point(self.poly.c[1].mag()) * Iv::point(rad[0])
             + Iv::point(self.poly.c[2].mag()) * Iv::point(rad[1]);
         let higher = (2..=N).fold(Iv::zero(), |a, d| a + Iv::point(g[d]));
-        let spread = (linear + higher).sup();
-        self.poly.c[0] + Iv::new(-spread, spread)
+        self.poly.c[0].to_iv() + symmetric((linear + higher).sup())
     }
 
     /// A model built from constants only: its polynomial is its constant term.
@@ -90,15 +179,34 @@ impl<const N: usize, const L: usize> Tm<N, L> {
         self.rad == [0.0; 2]
     }
 
+    fn poly_is_zero(&self) -> bool {
+        self.poly.c.iter().all(|c| c.is_zero())
+    }
+
     /// An enclosure of the model over its box.
     pub fn bound(&self) -> Iv {
         self.poly_bound(&self.rad) + self.rem
     }
 
+    /// max(1, rho)^N: bounds |h^k| over the box for every monomial of the polynomial.
+    fn monomial_bound(rad: &[f64; 2]) -> Iv {
+        let rho = rad[0].max(rad[1]);
+        if rho <= 1.0 {
+            return Iv::one();
+        }
+        (0..N).fold(Iv::one(), |a, _| a * Iv::point(rho))
+    }
+
+    /// Fact 1: the rounding of a computed sum, u sum |c_k| |h^k| over the box.
+    fn sum_rounding(&self) -> Iv {
+        let s: f64 = self.poly.c.iter().map(|c| c.mag()).sum();
+        symmetric((Iv::point(s) * Iv::point(U_UP) * Self::monomial_bound(&self.rad)).sup())
+    }
+
     /// The model minus its constant term (a model that vanishes at the centre, up to rem).
     fn without_constant(&self) -> Self {
         let mut t = self.clone();
-        t.poly.c[0] = Iv::zero();
+        t.poly.c[0] = C::zero();
         t
     }
 
@@ -120,16 +228,53 @@ impl<const N: usize, const L: usize> Tm<N, L> {
             power = power * t.clone();
             out = out + power.scale(*c);
         }
-        out.rem = out.rem + Iv::new(-tail, tail);
+        out.rem = out.rem + symmetric(tail);
         out
     }
 
+    /// s times the model. For float coefficients the polynomial is multiplied by mid(s), and
+    /// s - mid(s) and the rounding (fact 2, coefficient by coefficient) go to the remainder.
     fn scale(&self, s: Iv) -> Self {
+        if !s.is_bounded() {
+            return Self::whole_line(self.rad);
+        }
+        let (m, off) = C::split(s);
+        let poly = self.poly.scale(&m);
+        let mut rem = self.rem * s;
+        if !off.is_zero() {
+            rem = rem + self.poly_bound(&self.rad) * off;
+        }
+        if C::SWEEPS_ROUNDING && !m.is_zero() && !self.poly_is_zero() {
+            let s: f64 = self.poly.c.iter().map(|c| c.mag()).sum();
+            let e = (Iv::point(s) * Iv::point(U_UP) * Iv::point(m.mag())
+                + Iv::point(L as f64) * Iv::point(ETA))
+                * Self::monomial_bound(&self.rad);
+            rem = rem + symmetric(e.sup());
+        }
         Tm {
-            poly: self.poly.scale(&s),
-            rem: self.rem * s,
+            poly,
+            rem,
             rad: self.rad,
         }
+    }
+
+    /// The value of a constant model, as one interval.
+    fn constant_value(&self) -> Iv {
+        self.poly.c[0].to_iv() + self.rem
+    }
+
+    fn sum(self, o: Self, poly: Jet<C, 2, N, L>) -> Self {
+        let rad = self.radius_with(&o);
+        let mut out = Tm {
+            poly,
+            rem: self.rem + o.rem,
+            rad,
+        };
+        // x + 0 is exact; otherwise every coefficient may have rounded (fact 1).
+        if C::SWEEPS_ROUNDING && !self.poly_is_zero() && !o.poly_is_zero() {
+            out.rem = out.rem + out.sum_rounding();
+        }
+        out
     }
 }
 
@@ -142,31 +287,22 @@ fn lagrange_tail(bound: f64, n: usize) -> f64 {
     t.sup()
 }
 
-impl<const N: usize, const L: usize> Add for Tm<N, L> {
+impl<C: Coefficient, const N: usize, const L: usize> Add for Tm<C, N, L> {
     type Output = Self;
     fn add(self, o: Self) -> Self {
-        let rad = self.radius_with(&o);
-        Tm {
-            poly: self.poly + o.poly,
-            rem: self.rem + o.rem,
-            rad,
-        }
+        let poly = self.poly.clone() + o.poly.clone();
+        self.sum(o, poly)
     }
 }
 
-impl<const N: usize, const L: usize> Sub for Tm<N, L> {
+impl<C: Coefficient, const N: usize, const L: usize> Sub for Tm<C, N, L> {
     type Output = Self;
     fn sub(self, o: Self) -> Self {
-        let rad = self.radius_with(&o);
-        Tm {
-            poly: self.poly - o.poly,
-            rem: self.rem - o.rem,
-            rad,
-        }
+        self + (-o)
     }
 }
 
-impl<const N: usize, const L: usize> Neg for Tm<N, L> {
+impl<C: Coefficient, const N: usize, const L: usize> Neg for Tm<C, N, L> {
     type Output = Self;
     fn neg(self) -> Self {
         Tm {
@@ -177,37 +313,52 @@ impl<const N: usize, const L: usize> Neg for Tm<N, L> {
     }
 }
 
-impl<const N: usize, const L: usize> Mul for Tm<N, L> {
+impl<C: Coefficient, const N: usize, const L: usize> Mul for Tm<C, N, L> {
     type Output = Self;
     /// (P + Rp)(Q + Rq) = [PQ]_N + (the terms of PQ above degree N) + P Rq + Q Rp + Rp Rq.
     fn mul(self, o: Self) -> Self {
         // A constant factor (the model's many parameters and zeros) only scales.
-        if self.is_constant() && self.rem.is_zero() {
-            return o.scale(self.poly.c[0]);
+        if self.is_constant() {
+            return o.scale(self.constant_value());
         }
-        if o.is_constant() && o.rem.is_zero() {
-            return self.scale(o.poly.c[0]);
+        if o.is_constant() {
+            return self.scale(o.constant_value());
         }
         let rad = self.radius_with(&o);
         let poly = self.poly.mul_jet(&o.poly);
         let (gp, gq) = (self.graded_bounds(&rad), o.graded_bounds(&rad));
+        // sum over d + e > N of gp[d] gq[e], by suffix sums of gq.
         let mut dropped = Iv::zero();
+        let mut suffix = Iv::zero();
         for d in 1..=N {
-            for e in (N + 1 - d)..=N {
-                dropped = dropped + Iv::point(gp[d]) * Iv::point(gq[e]);
-            }
+            suffix = suffix + Iv::point(gq[N + 1 - d]);
+            dropped = dropped + Iv::point(gp[d]) * suffix;
         }
-        let dropped = dropped.sup();
         let (bp, bq) = (
             self.poly_bound_from(&rad, &gp),
             o.poly_bound_from(&rad, &gq),
         );
-        let rem = Iv::new(-dropped, dropped) + bp * o.rem + bq * self.rem + self.rem * o.rem;
+        let mut rem = symmetric(dropped.sup());
+        if !o.rem.is_zero() {
+            rem = rem + bp * o.rem;
+        }
+        if !self.rem.is_zero() {
+            rem = rem + bq * self.rem + self.rem * o.rem;
+        }
+        if C::SWEEPS_ROUNDING {
+            // Fact 2 with n <= L terms per coefficient: gamma_L <= 2 L u, and
+            // sum_k |h^k| sum |a_i b_j| <= (sum_d gp[d]) (sum_d gq[d]).
+            let norm = |g: &[f64; 32]| (0..=N).fold(Iv::zero(), |a, d| a + Iv::point(g[d]));
+            let two_l = Iv::point(2.0 * L as f64);
+            let e = two_l * Iv::point(U_UP) * norm(&gp) * norm(&gq)
+                + two_l * Iv::point(L as f64) * Iv::point(ETA) * Self::monomial_bound(&rad);
+            rem = rem + symmetric(e.sup());
+        }
         Tm { poly, rem, rad }
     }
 }
 
-impl<const N: usize, const L: usize> Div for Tm<N, L> {
+impl<C: Coefficient, const N: usize, const L: usize> Div for Tm<C, N, L> {
     type Output = Self;
     #[allow(clippy::suspicious_arithmetic_impl)] // a / b = a * (1 / b)
     fn div(self, o: Self) -> Self {
@@ -215,14 +366,13 @@ impl<const N: usize, const L: usize> Div for Tm<N, L> {
     }
 }
 
-impl<const N: usize, const L: usize> Tm<N, L> {
+impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
     /// 1/(a + t) = (1/a) sum_k (-t/a)^k, whose tail beyond degree N is bounded by
     /// B^(N+1) / (1 - B) for B = max |t/a| < 1.
     // `!(b < 0.5)` is meant: it also rejects NaN.
     #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn recip(&self) -> Self {
-        let a = self.poly.c[0];
-        let inv_a = Iv::one() / a;
+        let inv_a = Iv::one() / self.poly.c[0].to_iv();
         if !inv_a.is_bounded() {
             return Self::whole_line(self.rad);
         }
@@ -244,7 +394,7 @@ impl<const N: usize, const L: usize> Tm<N, L> {
 
     /// sin and cos of a + t from those of a (interval) and the series of sin t and cos t.
     pub fn sin_cos_model(&self) -> (Self, Self) {
-        let (sa, ca) = match self.poly.c[0].sin_cos() {
+        let (sa, ca) = match self.poly.c[0].to_iv().sin_cos() {
             Ok(v) => v,
             Err(_) => return (Self::whole_line(self.rad), Self::whole_line(self.rad)),
         };
@@ -278,7 +428,7 @@ impl<const N: usize, const L: usize> Tm<N, L> {
     }
 }
 
-impl<const N: usize, const L: usize> Scalar for Tm<N, L> {
+impl<C: Coefficient, const N: usize, const L: usize> Scalar for Tm<C, N, L> {
     fn zero() -> Self {
         Self::constant(Iv::zero())
     }
@@ -289,10 +439,10 @@ impl<const N: usize, const L: usize> Scalar for Tm<N, L> {
         Self::constant(Iv::from_i64(n))
     }
     fn to_f64(&self) -> f64 {
-        self.poly.c[0].mid()
+        self.poly.c[0].to_f64()
     }
     fn is_zero(&self) -> bool {
-        self.rem.is_zero() && self.poly.c.iter().all(|c| c.is_zero())
+        self.rem.is_zero() && self.poly_is_zero()
     }
     fn sin_cos(&self) -> Result<(Self, Self)> {
         Ok(self.sin_cos_model())
@@ -307,5 +457,80 @@ impl<const N: usize, const L: usize> Scalar for Tm<N, L> {
     }
     fn indeterminate() -> Self {
         Self::whole_line([0.0; 2])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_rational::BigRational;
+    use num_traits::{FromPrimitive, Signed};
+
+    type Fast = Tm<f64, 4, 15>;
+
+    /// The model at one offset h: the polynomial evaluated in inari, plus the remainder.
+    fn at(t: &Fast, h: [f64; 2]) -> Iv {
+        let mut v = t.rem;
+        for (m, e) in Jet::<f64, 2, 4, 15>::EXPONENTS.iter().enumerate() {
+            let mut term = Iv::point(t.poly.c[m]);
+            for (&hv, &ev) in h.iter().zip(e) {
+                for _ in 0..ev {
+                    term = term * Iv::point(hv);
+                }
+            }
+            v = v + term;
+        }
+        v
+    }
+
+    fn q(x: f64) -> BigRational {
+        BigRational::from_f64(x).expect("finite")
+    }
+
+    /// Many additions and products whose rounding accumulates: the recurrence
+    /// z <- z x - 0.375 y z + 0.1, in f64 Taylor models and in exact rationals at points of
+    /// the box (the independent value). The constants are floats, so that all the width at a
+    /// point comes from the rounding bound.
+    fn recurrence<S: Clone + Add<Output = S> + Sub<Output = S> + Mul<Output = S>>(
+        x: S,
+        y: S,
+        third: S,
+        tenth: S,
+    ) -> S {
+        let mut z = tenth.clone();
+        for _ in 0..40 {
+            z = z.clone() * x.clone() - y.clone() * z * third.clone() + tenth.clone();
+        }
+        z
+    }
+
+    #[test]
+    fn float_models_enclose_the_exact_value_and_need_their_rounding_bound() {
+        let third = Iv::point(0.375);
+        for (n, rad) in [[0.0, 0.0], [1e-3, 2e-3], [0.05, 0.05]]
+            .into_iter()
+            .enumerate()
+        {
+            let (cx, cy) = (0.7 + 0.01 * n as f64, -0.45);
+            let x = Fast::variable(0, cx, rad);
+            let y = Fast::variable(1, cy, rad);
+            let z = recurrence(x, y, Fast::constant(third), Fast::constant(Iv::point(0.1)));
+            assert!(z.rem.sup() > 0.0, "rounding must reach the remainder");
+            for (s, t) in [(0.0, 0.0), (1.0, -1.0), (-0.3, 0.8), (0.9, 0.9)] {
+                let h = [s * rad[0], t * rad[1]];
+                // Exact: the f64 inputs as rationals.
+                let exact = recurrence(q(cx) + q(h[0]), q(cy) + q(h[1]), q(0.375), q(0.1));
+                let e = at(&z, h);
+                let (lo, hi) = (q(e.inf()), q(e.sup()));
+                assert!(lo <= exact && exact <= hi, "{exact} outside {e:?} at {h:?}");
+                // Without the remainder the polynomial alone misses the exact value at the
+                // centre: the enclosure's width there is the rounding bound.
+                if h == [0.0, 0.0] {
+                    let c0 = q(z.poly.c[0]);
+                    assert!(c0 != exact);
+                    assert!((c0 - &exact).abs() < q(z.rem.mag()));
+                }
+            }
+        }
     }
 }

@@ -1,14 +1,16 @@
 //! The rigorous enclosures behind the certificate, against independent values: double-double
-//! evaluations of det L and of the degree-4 minors at points inside each box. A deliberately
-//! narrow enclosure (the same pipeline with the outward rounding dropped) must be caught.
+//! evaluations of det L and of the degree-4 minors at points inside each box, for both kinds of
+//! Taylor-model arithmetic. Deliberately narrow enclosures (the same pipeline with the outward
+//! rounding dropped, or with the fast kind's rounding bound left out) must be caught.
 
 use num_rational::BigRational;
 use oddswim_core::brackets::family;
 use oddswim_core::certify::{
-    enclose, minor_enclosure, verify, Cell, Claim, Options, DET_L, MAX_LEVEL,
+    enclose, minor_enclosure, verify, Arithmetic, Cell, Claim, Family, Options, DET_L, MAX_LEVEL,
 };
 use oddswim_core::interval::Iv;
 use oddswim_core::linalg::det;
+use oddswim_core::taylor_model::Coefficient;
 use oddswim_core::{Params, ParamsS, Scalar, DD};
 use proptest::prelude::*;
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -46,6 +48,11 @@ fn points(x: &[Iv; 2], u: &[(f64, f64)]) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// The enclosures of both arithmetics, fast first.
+fn both(p: &ParamsS<Iv>, x: &[Iv; 2], columns: &[u8; 5]) -> [Iv; 2] {
+    [Arithmetic::Fast, Arithmetic::Reference].map(|a| minor_enclosure(p, x, columns, a))
+}
+
 fn boxed(centre: [f64; 2], half: f64) -> [Iv; 2] {
     [
         Iv::new(centre[0] - half, centre[0] + half),
@@ -64,10 +71,11 @@ proptest! {
     ) {
         let p = rational_params(2, 1);
         let x = boxed([a, b], 10f64.powf(log_half));
-        let e = minor_enclosure(&p, &x, &DET_L);
-        for pt in points(&x, &u) {
-            let v = minor_dd(2.0, pt, &DET_L);
-            prop_assert!(contains(&e, v), "det L({pt:?}) = {v:?} outside {e:?}");
+        for e in both(&p, &x, &DET_L) {
+            for pt in points(&x, &u) {
+                let v = minor_dd(2.0, pt, &DET_L);
+                prop_assert!(contains(&e, v), "det L({pt:?}) = {v:?} outside {e:?}");
+            }
         }
     }
 
@@ -80,10 +88,11 @@ proptest! {
         let p = rational_params(2, 1);
         let x = boxed([a, b], 10f64.powf(log_half));
         let columns = five_subsets()[pick];
-        let e = minor_enclosure(&p, &x, &columns);
-        for pt in points(&x, &u) {
-            let v = minor_dd(2.0, pt, &columns);
-            prop_assert!(contains(&e, v), "minor {columns:?} at {pt:?} = {v:?} outside {e:?}");
+        for e in both(&p, &x, &columns) {
+            for pt in points(&x, &u) {
+                let v = minor_dd(2.0, pt, &columns);
+                prop_assert!(contains(&e, v), "minor {columns:?} at {pt:?} = {v:?} outside {e:?}");
+            }
         }
     }
 }
@@ -128,25 +137,25 @@ fn enclosures_of_boxes_straddling_sigma_contain_double_double_values() {
     let mut checked = 0;
     for (n, c) in on_sigma.iter().take(60).enumerate() {
         let x = boxed(*c, [1e-6, 1e-4, 3e-3][n % 3]);
-        let e = minor_enclosure(&p, &x, &DET_L);
-        assert!(
-            e.contains_zero(),
-            "det L excludes 0 on a box around Sigma at {c:?}: {e:?}"
-        );
         let columns = five_subsets()[n % 125];
-        let m = minor_enclosure(&p, &x, &columns);
-        for pt in points(&x, &u) {
-            let v = minor_dd(2.0, pt, &DET_L);
-            assert!(contains(&e, v), "det L({pt:?}) = {v:?} outside {e:?}");
-            let v = minor_dd(2.0, pt, &columns);
+        for (e, m) in both(&p, &x, &DET_L).into_iter().zip(both(&p, &x, &columns)) {
             assert!(
-                contains(&m, v),
-                "minor {columns:?}({pt:?}) = {v:?} outside {m:?}"
+                e.contains_zero(),
+                "det L excludes 0 on a box around Sigma at {c:?}: {e:?}"
             );
-            checked += 2;
+            for pt in points(&x, &u) {
+                let v = minor_dd(2.0, pt, &DET_L);
+                assert!(contains(&e, v), "det L({pt:?}) = {v:?} outside {e:?}");
+                let v = minor_dd(2.0, pt, &columns);
+                assert!(
+                    contains(&m, v),
+                    "minor {columns:?}({pt:?}) = {v:?} outside {m:?}"
+                );
+                checked += 2;
+            }
         }
     }
-    assert!(checked >= 1000);
+    assert!(checked >= 2000);
 }
 
 /// The same pipeline with the rounding dropped: "intervals" whose ends are computed in
@@ -244,7 +253,7 @@ fn an_enclosure_without_rounding_is_caught() {
             caught += 1;
         }
         let x = [Iv::point(alpha[0]), Iv::point(alpha[1])];
-        if contains(&minor_enclosure(&pr, &x, &DET_L), v) {
+        if both(&pr, &x, &DET_L).iter().all(|e| contains(e, v)) {
             rigorous_ok += 1;
         }
         let _ = &p;
@@ -289,7 +298,7 @@ fn the_verifier_rejects_wrong_signs_gaps_and_overlaps() {
         .find(|c| {
             let x = c.sides();
             let d = oddswim_core::detl::det_l(&params, [x[0].mid(), x[1].mid()]).expect("finite");
-            let e = minor_enclosure(&p, &x, &DET_L);
+            let e = minor_enclosure(&p, &x, &DET_L, Arithmetic::Reference);
             d > 0.0 && e.inf() > 0.0
         })
         .expect("a box with det L > 0");
@@ -298,19 +307,123 @@ fn the_verifier_rejects_wrong_signs_gaps_and_overlaps() {
         columns: DET_L,
         sign: 1,
     };
-    let checked = verify(&p, &[right]).expect("runs");
+    let checked = verify(&p, &[right], Arithmetic::Reference).expect("runs");
     assert!(checked.boxes[0].decided);
     assert!(!checked.certified, "one box is not the torus");
     let wrong = Claim { sign: -1, ..right };
-    assert!(!verify(&p, &[wrong]).expect("runs").boxes[0].decided);
-    let twice = verify(&p, &[right, right]).expect("runs");
+    assert!(!verify(&p, &[wrong], Arithmetic::Fast).expect("runs").boxes[0].decided);
+    let twice = verify(&p, &[right, right], Arithmetic::Fast).expect("runs");
     assert_eq!(oddswim_core::certify::overlaps(&twice.boxes), vec![(0, 1)]);
     let parent = Claim {
         cell: cell.parent().expect("level 6"),
         ..right
     };
-    let nested = verify(&p, &[parent, right]).expect("runs");
+    let nested = verify(&p, &[parent, right], Arithmetic::Reference).expect("runs");
     assert_eq!(oddswim_core::certify::overlaps(&nested.boxes).len(), 1);
     assert!(Cell::new(MAX_LEVEL + 1, 0, 0).is_err());
     assert!(Cell::new(3, 8, 0).is_err());
+}
+
+/// The fast arithmetic with its rounding left out: float coefficients that the Taylor models
+/// take as exact, and interval constants (sin and cos at the centre, 1/a, the parameters)
+/// rounded to their midpoints. At a point the enclosure collapses to the f64 value. (Dropping
+/// the swept bound alone is not caught at points: the widths of the interval constants,
+/// amplified by the elimination, happen to cover the coefficients' rounding there.)
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Unswept(f64);
+
+macro_rules! unswept_op {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl $tr for Unswept {
+            type Output = Self;
+            fn $f(self, o: Self) -> Self {
+                Unswept(self.0 $op o.0)
+            }
+        }
+    };
+}
+unswept_op!(Add, add, +);
+unswept_op!(Sub, sub, -);
+unswept_op!(Mul, mul, *);
+unswept_op!(Div, div, /);
+impl Neg for Unswept {
+    type Output = Self;
+    fn neg(self) -> Self {
+        Unswept(-self.0)
+    }
+}
+impl Scalar for Unswept {
+    fn zero() -> Self {
+        Unswept(0.0)
+    }
+    fn one() -> Self {
+        Unswept(1.0)
+    }
+    fn from_i64(n: i64) -> Self {
+        Unswept(n as f64)
+    }
+    fn to_f64(&self) -> f64 {
+        self.0
+    }
+    fn is_zero(&self) -> bool {
+        self.0 == 0.0
+    }
+    fn sin_cos(&self) -> oddswim_core::Result<(Self, Self)> {
+        let (s, c) = self.0.sin_cos();
+        Ok((Unswept(s), Unswept(c)))
+    }
+    fn lift(x: f64) -> Self {
+        Unswept(x)
+    }
+    fn indeterminate() -> Self {
+        Unswept(f64::NAN)
+    }
+}
+impl Coefficient for Unswept {
+    const SWEEPS_ROUNDING: bool = false;
+    fn to_iv(self) -> Iv {
+        Iv::point(self.0)
+    }
+    fn split(v: Iv) -> (Self, Iv) {
+        (Unswept(v.mid()), Iv::zero())
+    }
+    fn mag(self) -> f64 {
+        self.0.abs()
+    }
+    fn degree_sums<const N: usize, const L: usize>(
+        p: &oddswim_core::jet::Jet<Self, 2, N, L>,
+    ) -> [f64; 32] {
+        let mut sums = [0.0; 32];
+        for (m, &d) in oddswim_core::jet::Jet::<Self, 2, N, L>::DEGREE
+            .iter()
+            .enumerate()
+        {
+            sums[d as usize] += p.c[m].0.abs();
+        }
+        sums
+    }
+}
+
+#[test]
+fn a_fast_enclosure_without_its_rounding_bound_is_caught() {
+    let pr = rational_params(2, 1);
+    let (mut caught, mut fast_ok) = (0, 0);
+    let total = 200;
+    for n in 0..total {
+        let alpha = [-3.0 + 0.0301 * n as f64, 2.9 - 0.0287 * n as f64];
+        let v = minor_dd(2.0, alpha, &DET_L);
+        let x = [Iv::point(alpha[0]), Iv::point(alpha[1])];
+        let unswept = Family::<Unswept>::over(&pr, &x, 3).map_or(Iv::ENTIRE, |f| f.minor(&DET_L));
+        if !contains(&unswept, v) {
+            caught += 1;
+        }
+        if contains(&minor_enclosure(&pr, &x, &DET_L, Arithmetic::Fast), v) {
+            fast_ok += 1;
+        }
+    }
+    assert_eq!(fast_ok, total, "the fast enclosure must hold everywhere");
+    assert!(
+        caught > total / 2,
+        "only {caught} of {total} enclosures without the rounding bound were caught"
+    );
 }

@@ -97,7 +97,9 @@ fn check_certificate<'py>(py: Python<'py>, path: PathBuf) -> CoreResult<Bound<'p
         .map_err(|e| value_error(format!("cannot read {}: {e}", path.display())))?;
     let start = Instant::now();
     let (exact, p, claims) = certificate::parse(&text).map_err(value_error)?;
-    let cert = interruptible(py, || certify::verify(&p, &claims))?;
+    let cert = interruptible(py, || {
+        certify::verify(&p, &claims, certify::Arithmetic::Reference)
+    })?;
     let failed = cert.undecided_indices();
     let with_params = || -> PyResult<Bound<'py, PyDict>> {
         let d = certificate_dict(py, &cert, start.elapsed().as_secs_f64())?;
