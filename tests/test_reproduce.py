@@ -37,8 +37,9 @@ def test_reproduce_writes_report_and_figures(report):
     assert verdicts.count("model disagrees") == 9
     # Appendix B: k_o -> -k_o in six components (one with a further sign), and the caption's 0.66
     assert verdicts.count("misprint") == 7
-    # the optimal stroke, the finite-amplitude cost, point-to-point steering, and the certificate
-    assert verdicts.count("beyond the paper") == 4
+    # the optimal stroke, the finite-amplitude cost, point-to-point steering, the certificate at
+    # nu = 2 and the one over a slab of nu
+    assert verdicts.count("beyond the paper") == 5
 
 
 def test_reproduce_rejects_bad_arguments():
@@ -95,3 +96,31 @@ def test_the_checker_reverifies_the_certificate(report, tmp_path):
         r = run("certify", "--check", str(p))
         assert r.returncode == 1, name
         assert ("index 0" in r.stderr) == (name != "kept"), name
+
+
+def test_the_range_certificate_tiles_its_slab_and_rechecks(report, tmp_path):
+    _, out = report
+    path = out / "certificate_range.json"
+    doc = json.loads(path.read_text())
+    assert doc["certified"] is True
+    lo, hi = (Fraction(doc[k]) for k in ("nu", "nu_max"))
+    assert (lo, hi) == reproduce.RANGE
+    # The slabs tile [lo, hi] exactly, and each slab's boxes cover the torus (recomputed here).
+    ends = [(Fraction(s["nu_lo"]), Fraction(s["nu_hi"])) for s in doc["slabs"]]
+    assert ends[0][0] == lo and ends[-1][1] == hi
+    assert all(a[1] == b[0] for a, b in zip(ends, ends[1:]))
+    for s in doc["slabs"]:
+        assert sum(Fraction(1, 4 ** b["level"]) for b in s["boxes"]) == 1
+    # Re-checked in the fast arithmetic (the reference check of a whole slab takes minutes; the
+    # Rust tests re-check a slab's boxes in the reference arithmetic).
+    again = certify.check_range(path, reference=False)
+    assert again.certified
+    # Claims of the last slab over a wider one, [lo, 3], must fail box by box: Sigma moves
+    # with nu. (Its deepest boxes, near Sigma, as a sample: a check encloses every box.)
+    last = doc["slabs"][-1]
+    last["nu_hi"] = doc["nu_max"] = "3"
+    last["boxes"] = sorted(last["boxes"], key=lambda b: -b["level"])[:200]
+    wide = tmp_path / "wide.json"
+    wide.write_text(json.dumps(doc))
+    widened = certify.check_range(wide, reference=False)
+    assert not widened.certified and widened.slabs[-1][4] > 0

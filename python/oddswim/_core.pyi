@@ -29,6 +29,8 @@ __all__ = [
     "extremal_flows",
     "CertifySearch",
     "check_certificate",
+    "certify_range",
+    "check_certificate_range",
     "__version__",
 ]
 
@@ -116,6 +118,18 @@ class CertifySearch:
     def step(self, batch: int) -> tuple[int, float, int, bool]: ...
     def finish(self, out: Optional[str] = None) -> dict[str, Any]: ...
 def check_certificate(path: str) -> dict[str, Any]: ...
+def certify_range(
+    nu: str,
+    nu_max: str,
+    k: str,
+    ko: str,
+    start_level: int,
+    max_level: int,
+    minors: int,
+    halvings: int,
+    out: Optional[str] = None,
+) -> dict[str, Any]: ...
+def check_certificate_range(path: str, reference: bool = True) -> dict[str, Any]: ...
 def simulate_piecewise(
     sw: Swimmer,
     times: npt.NDArray[np.float64],

@@ -4,8 +4,10 @@ most 4, at every shape of the torus [-pi, pi]^2.
 The torus is covered by dyadic boxes. On each box a rigorous enclosure excludes 0 either from
 det L (the degree-3 family has rank 5 on the whole box) or from a named 5 x 5 minor of the
 degree-4 family. The enclosures are the engine's own generic jets, fields and brackets evaluated
-on Taylor models with outward-rounded interval coefficients (inari), so there is no second
-implementation of the model. By the K-scaling lemma, (f1 f2) = (-R)^{-1} B K with K constant and
+on Taylor models, so there is no second implementation of the model. The search uses float
+coefficients with a rigorous bound of their rounding; a check uses outward-rounded interval
+coefficients (inari). :func:`certify_range` does the same for a whole range of nu, with nu a
+third variable of the Taylor models. By the K-scaling lemma, (f1 f2) = (-R)^{-1} B K with K constant and
 invertible: the span, hence the whole bracket filtration, does not depend on k or ko. A
 certificate at one nu therefore holds for every chi at that nu.
 
@@ -23,7 +25,7 @@ import numpy as np
 from . import _core
 from ._args import RationalLike, as_fraction, fraction_pair
 
-__all__ = ["Certificate", "certify", "check"]
+__all__ = ["Certificate", "RangeCertificate", "certify", "certify_range", "check", "check_range"]
 
 #: Verdict labels, as used by :meth:`Certificate.verdicts`.
 VERDICTS = ("det L > 0", "det L < 0", "degree-4 minor", "undecided")
@@ -181,3 +183,64 @@ def check(path: str) -> Certificate:
     d = _core.check_certificate(str(path))
     fr = [as_fraction(n, d[n]) for n in ("nu", "k", "ko")]
     return _from_dict(d, fr[0], fr[1], fr[2], str(path))
+
+
+@dataclasses.dataclass
+class RangeCertificate:
+    """A certificate over a range of drag ratios: slabs ``[lo, hi]`` of nu that tile
+    ``[nu, nu_max]``, each with the torus covered by boxes on which det L or a named minor keeps
+    one sign for every nu of the slab. ``slabs[n] = (lo, hi, certified, boxes, undecided)``."""
+
+    nu: Fraction
+    nu_max: Fraction
+    slabs: list
+    certified: bool
+    seconds: float
+    path: Optional[str] = None
+
+    def failed(self) -> list:
+        """The slabs not certified, as (lo, hi) fractions."""
+        return [(lo, hi) for lo, hi, ok, _, _ in self.slabs if not ok]
+
+
+def _range_from_dict(d, nu: Fraction, nu_max: Fraction, path) -> RangeCertificate:
+    slabs = [(Fraction(lo), Fraction(hi), bool(ok), int(n), int(u)) for lo, hi, ok, n, u in d["slabs"]]
+    return RangeCertificate(nu, nu_max, slabs, bool(d["certified"]), float(d["seconds"]),
+                            None if path is None else str(path))
+
+
+def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, ko: RationalLike = 0,
+                  *, start_level: int = 6, max_level: int = 10, minors: int = 3, halvings: int = 4,
+                  out: Optional[str] = None) -> RangeCertificate:
+    """Certify bracket generation at every nu in ``[nu, nu_max]`` (exact ends), for all shapes.
+
+    The range is cut into slabs of width min(nu/32, |nu - 1|/16); on each slab nu is a third
+    variable of the Taylor models, and the torus is searched as by :func:`certify`. A slab that
+    fails is halved, at most ``halvings`` times; one that still fails stays in the result,
+    uncertified. ``out`` writes the range certificate as JSON (the format of
+    ``oddswim certify --nu-max``), which :func:`check_range` re-verifies. Ctrl-C stops it.
+    Long: about 40 s per slab near nu = 2 on two cores.
+    """
+    lo, hi = as_fraction("nu", nu), as_fraction("nu_max", nu_max)
+    if hi <= lo:
+        raise ValueError(f"nu_max must be above nu = {lo}, got {hi}")
+    fr = [as_fraction(n, v) for n, v in (("k", k), ("ko", ko))]
+    start_level = _level("start_level", start_level, 0, 12)
+    max_level = _level("max_level", max_level, start_level, 30)
+    minors = _level("minors", minors, 0, 125)
+    halvings = _level("halvings", halvings, 0, 30)
+    lo_s, hi_s, k_s, ko_s = fraction_pair(lo, hi, *fr)
+    d = _core.certify_range(lo_s, hi_s, k_s, ko_s, start_level, max_level, minors, halvings,
+                            None if out is None else str(out))
+    return _range_from_dict(d, lo, hi, out)
+
+
+def check_range(path: str, *, reference: bool = True) -> RangeCertificate:
+    """Re-verify a range certificate file: every slab's boxes are enclosed afresh with nu over
+    the slab, and the slabs must tile the range. ``reference=True`` (the default, and the
+    proof) encloses with interval coefficients; ``False`` uses the search's fast arithmetic,
+    about 5 times faster over slabs, whose rounding bound is then part of what is trusted."""
+    if not isinstance(reference, bool):
+        raise ValueError(f"reference must be True or False, got {reference!r}")
+    d = _core.check_certificate_range(str(path), reference)
+    return _range_from_dict(d, as_fraction("nu", d["nu"]), as_fraction("nu_max", d["nu_max"]), path)

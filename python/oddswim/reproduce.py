@@ -575,9 +575,30 @@ def bracket_generation_certificate() -> Claim:
                  f"and {counts[2]} by a degree-4 minor, smallest side {c.smallest_box:.2g}, certified area "
                  f"{c.certified_area} of 4 pi^2, in {c.seconds:.0f} s",
                  "beyond the paper" if c.certified else "differs",
-                 "a computer-assisted proof: rigorous Taylor-model enclosures (outward-rounded intervals) of det L "
-                 "or of a 5 x 5 minor of the degree-4 family on every box of a dyadic cover; `oddswim certify "
-                 "--check` re-verifies the file; docs/certificate.md")
+                 "a computer-assisted proof: rigorous Taylor-model enclosures of det L or of a 5 x 5 minor of the "
+                 "degree-4 family on every box of a dyadic cover (searched with float coefficients and a rounding "
+                 "bound, outward-rounded inari intervals for the check); `oddswim certify --check` re-verifies the "
+                 "file; docs/certificate.md")
+
+
+#: The range the report certifies: one slab of nu, as a sample of `oddswim certify --nu-max`
+#: (the run over [1.1, 10] is in BENCHMARKS.md: too long for the main job).
+RANGE = (Fraction(2), Fraction(33, 16))
+
+
+@claim
+def bracket_generation_over_a_range_of_nu() -> Claim:
+    from .certify import certify_range
+
+    r = certify_range(*RANGE, 1, out=_CERTIFICATE.get("range_path"))
+    boxes = sum(s[3] for s in r.slabs)
+    return Claim("Remark rem:detL, open question 2", "bracket generation for a whole range of nu at once",
+                 "not addressed (the paper fixes nu = 2)",
+                 f"proved for every nu in [{RANGE[0]}, {RANGE[1]}] (any chi): {len(r.slabs)} slab(s) with nu a "
+                 f"Taylor-model variable, {boxes} boxes, in {r.seconds:.0f} s",
+                 "beyond the paper" if r.certified else "differs",
+                 "`oddswim certify --nu 2 --nu-max 33/16`; the slabs tile the range exactly, and each slab's boxes "
+                 "cover the torus; docs/certificate.md")
 
 
 def certificate_figure():
@@ -625,6 +646,7 @@ def main(argv=None) -> int:
     exact = det_l_straight_exact(2, 1, "3/5")
     print(f"det L at the straight shape (nu = 2, k = 1, k_o = 3/5): {exact} = {float(exact):.12g}")
     _CERTIFICATE["path"] = str(out / "certificate_nu2.json")
+    _CERTIFICATE["range_path"] = str(out / "certificate_range.json")
     results = [fn() for fn in tqdm(CLAIMS, desc="claims", unit="claim")]
 
     from .plot import cost_figure, det_l_heatmap, optimal_figure, rotator_figure, simulation_figure

@@ -45,9 +45,8 @@ pub fn parse_rational(s: &str) -> Option<BigRational> {
     Some(BigRational::new(num, den))
 }
 
-pub fn to_json(cert: &Certificate, exact: &Exact, seconds: f64) -> Value {
-    let boxes: Vec<Value> = cert
-        .boxes
+fn boxes_json(cert: &Certificate) -> Vec<Value> {
+    cert.boxes
         .iter()
         .map(|b| {
             json!({
@@ -59,7 +58,11 @@ pub fn to_json(cert: &Certificate, exact: &Exact, seconds: f64) -> Value {
                 "enclosure": [b.enclosure.inf(), b.enclosure.sup()],
             })
         })
-        .collect();
+        .collect()
+}
+
+pub fn to_json(cert: &Certificate, exact: &Exact, seconds: f64) -> Value {
+    let boxes = boxes_json(cert);
     json!({
         "format": FORMAT,
         "claim": "the bracket family up to degree 4 has rank 5 at every shape of the torus \
@@ -100,15 +103,116 @@ pub fn from_json(text: &str) -> Result<(Exact, Vec<Claim>), String> {
         k: text_field("k")?,
         ko: text_field("ko")?,
     };
+    Ok((exact, claims_of(&v)?))
+}
+
+fn claims_of(v: &Value) -> Result<Vec<Claim>, String> {
     let boxes = v["boxes"]
         .as_array()
         .ok_or("the certificate has no \"boxes\" list")?;
-    let claims = boxes
+    boxes
         .iter()
         .enumerate()
         .map(|(n, b)| claim(b).map_err(|e| format!("box {n}: {e}")))
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok((exact, claims))
+        .collect()
+}
+
+pub const RANGE_FORMAT: &str = "oddswim-certificate-range/1";
+
+/// Whether the file's format is that of a range certificate.
+pub fn is_range(text: &str) -> bool {
+    serde_json::from_str::<Value>(text).is_ok_and(|v| v["format"] == RANGE_FORMAT)
+}
+
+/// A certificate over a range of nu: its slabs, each with the boxes of the torus.
+pub fn range_to_json(
+    range: &certify::RangeCertificate,
+    exact: &Exact,
+    nu_max: &str,
+    seconds: f64,
+) -> Value {
+    let slabs: Vec<Value> = range
+        .slabs
+        .iter()
+        .map(|s| {
+            json!({
+                "nu_lo": s.lo.to_string(),
+                "nu_hi": s.hi.to_string(),
+                "certified": s.certificate.certified,
+                "boxes_total": s.certificate.boxes.len(),
+                "undecided": s.certificate.undecided().count(),
+                "boxes": boxes_json(&s.certificate),
+            })
+        })
+        .collect();
+    json!({
+        "format": RANGE_FORMAT,
+        "claim": "for every nu in [nu, nu_max], the bracket family up to degree 4 has rank 5 \
+                  at every shape of the torus: on each slab of nu and each box, det L or the \
+                  named minor keeps the given sign",
+        "nu": exact.nu,
+        "nu_max": nu_max,
+        "k": exact.k,
+        "ko": exact.ko,
+        "certified": range.certified,
+        "seconds": seconds,
+        "columns_legend": oddswim_core::brackets::COLUMN_NAMES,
+        "slabs": slabs,
+    })
+}
+
+/// Re-verify a range file: every slab's boxes with nu the slab, and the slabs must tile
+/// [nu, nu_max]. Returns the range's ends as given and the re-checked slabs. The reference
+/// arithmetic is the proof's; the fast one (about 5 times faster over slabs) re-checks the
+/// claims under the fast arithmetic's error analysis.
+pub fn check_range(
+    text: &str,
+    arithmetic: certify::Arithmetic,
+) -> Result<(String, String, certify::RangeCertificate), String> {
+    let v: Value = serde_json::from_str(text).map_err(|e| format!("not a certificate: {e}"))?;
+    if v["format"] != RANGE_FORMAT {
+        return Err(format!("not a range certificate (format {})", v["format"]));
+    }
+    let field = |v: &Value, name: &str| -> Result<String, String> {
+        v[name]
+            .as_str()
+            .map(str::to_string)
+            .ok_or_else(|| format!("the certificate has no {name:?} string"))
+    };
+    let rational = |v: &Value, name: &str| -> Result<BigRational, String> {
+        let s = field(v, name)?;
+        parse_rational(&s).ok_or_else(|| format!("{name} must be a rational number, got {s:?}"))
+    };
+    let (lo, hi) = (rational(&v, "nu")?, rational(&v, "nu_max")?);
+    let (k, ko) = (rational(&v, "k")?, rational(&v, "ko")?);
+    ParamsS::rational(lo.clone(), k.clone(), ko.clone()).map_err(|e| e.to_string())?;
+    let list = v["slabs"]
+        .as_array()
+        .ok_or("the certificate has no \"slabs\" list")?;
+    let mut slabs = Vec::new();
+    for (n, s) in list.iter().enumerate() {
+        let (a, b) = (rational(s, "nu_lo")?, rational(s, "nu_hi")?);
+        if b <= a || a < lo || b > hi {
+            return Err(format!(
+                "slab {n}: [{a}, {b}] is not a slab of [{lo}, {hi}]"
+            ));
+        }
+        let claims = claims_of(s).map_err(|e| format!("slab {n}: {e}"))?;
+        let p = certify::enclose_slab(&a, &b, &k, &ko);
+        let certificate = certify::verify(&p, &claims, arithmetic).map_err(|e| e.to_string())?;
+        slabs.push(certify::Slab {
+            lo: a,
+            hi: b,
+            certificate,
+        });
+    }
+    let certified =
+        slabs.iter().all(|s| s.certificate.certified) && certify::tiles(&slabs, &lo, &hi);
+    Ok((
+        field(&v, "nu")?,
+        field(&v, "nu_max")?,
+        certify::RangeCertificate { slabs, certified },
+    ))
 }
 
 fn claim(b: &Value) -> Result<Claim, String> {

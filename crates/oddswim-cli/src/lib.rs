@@ -143,7 +143,13 @@ enum Command {
         /// Write the certificate here (JSON).
         #[arg(long)]
         out: Option<PathBuf>,
-        /// Re-verify this certificate file instead of searching.
+        /// Certify every nu in [--nu, --nu-max] (exactly), in slabs of nu.
+        #[arg(long, conflicts_with = "check")]
+        nu_max: Option<String>,
+        /// Over a range: how often a failing slab of nu is halved.
+        #[arg(long, default_value_t = 4)]
+        halvings: u8,
+        /// Re-verify this certificate file (one nu or a range) instead of searching.
         #[arg(long, conflicts_with = "out")]
         check: Option<PathBuf>,
     },
@@ -291,19 +297,23 @@ fn run(cli: Cli) -> Result<(), String> {
             max_level,
             minors,
             out,
+            nu_max,
+            halvings,
             check,
-        } => match check {
-            Some(path) => check_certificate(&path),
-            None => {
-                let exact = model.exact();
-                let options = oddswim_core::certify::Options {
-                    start_level,
-                    max_level,
-                    minors,
-                };
-                search_certificate(&exact, &options, out.as_deref())
+        } => {
+            let options = oddswim_core::certify::Options {
+                start_level,
+                max_level,
+                minors,
+            };
+            match (check, nu_max) {
+                (Some(path), _) => check_certificate(&path),
+                (None, Some(nu_max)) => {
+                    search_range(&model.exact(), &nu_max, options, halvings, out.as_deref())
+                }
+                (None, None) => search_certificate(&model.exact(), &options, out.as_deref()),
             }
-        },
+        }
         Command::Exact { model } => {
             let p = model.exact().params()?;
             let d = oddswim_core::detl::det_l_straight_exact(&p).map_err(|e| e.to_string())?;
@@ -373,9 +383,107 @@ fn search_certificate(
     }
 }
 
+fn search_range(
+    exact: &certificate::Exact,
+    nu_max: &str,
+    boxes: oddswim_core::certify::Options,
+    halvings: u8,
+    out: Option<&std::path::Path>,
+) -> Result<(), String> {
+    let p = exact.params()?;
+    let hi = certificate::parse_rational(nu_max).ok_or_else(|| {
+        format!("nu_max must be a rational number like 10 or 1.1, got {nu_max:?}")
+    })?;
+    let options = oddswim_core::certify::RangeOptions { boxes, halvings };
+    let bar = output::Progress::new("certifying (per mille of the nu range settled)");
+    let start = std::time::Instant::now();
+    let range = oddswim_core::certify::certify_range(&p.nu, &hi, &p.k, &p.ko, &options, &|g| {
+        if let Some(f) = g.finished {
+            // A log line per slab (the bar alone shows nothing when stderr is not a terminal).
+            eprintln!(
+                "slab [{:.6}, {:.6}]: {}, {} boxes evaluated, {:.1} s",
+                g.slab.0,
+                g.slab.1,
+                if f.certified {
+                    "certified"
+                } else if f.halved {
+                    "a box undecided: halved"
+                } else {
+                    "not certified"
+                },
+                f.boxes,
+                start.elapsed().as_secs_f64()
+            );
+        }
+        bar.update((g.settled * 1000.0).round() as usize, 1000)
+    })
+    .map_err(|e| e.to_string())?;
+    bar.finish();
+    let seconds = start.elapsed().as_secs_f64();
+    if let Some(path) = out {
+        let text = certificate::range_to_json(&range, exact, nu_max, seconds).to_string();
+        std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    report_range(
+        &format!("nu in [{}, {nu_max}]", exact.nu),
+        &range,
+        Some(seconds),
+    )
+}
+
+fn report_range(
+    what: &str,
+    range: &oddswim_core::certify::RangeCertificate,
+    seconds: Option<f64>,
+) -> Result<(), String> {
+    let boxes: usize = range.slabs.iter().map(|s| s.certificate.boxes.len()).sum();
+    let failed: Vec<String> = range
+        .slabs
+        .iter()
+        .filter(|s| !s.certificate.certified)
+        .map(|s| {
+            format!(
+                "[{}, {}] ({} undecided boxes)",
+                s.lo,
+                s.hi,
+                s.certificate.undecided().count()
+            )
+        })
+        .collect();
+    output::emit(&format!(
+        "{what}: {} slabs, {boxes} boxes{}: {}\n{}",
+        range.slabs.len(),
+        seconds.map_or(String::new(), |t| format!(", {t:.1} s")),
+        if range.certified {
+            "bracket-generating of step <= 4 on the whole torus at every nu of the range (any k, ko)"
+        } else {
+            NOT_CERTIFIED
+        },
+        if failed.is_empty() {
+            String::new()
+        } else {
+            format!("slabs not certified: {}\n", failed.join("; "))
+        }
+    ))?;
+    if range.certified {
+        Ok(())
+    } else {
+        Err(NOT_CERTIFIED.into())
+    }
+}
+
 fn check_certificate(path: &std::path::Path) -> Result<(), String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    if certificate::is_range(&text) {
+        let (lo, hi, range) =
+            certificate::check_range(&text, oddswim_core::certify::Arithmetic::Reference)?;
+        return report_range(
+            &format!("{}: nu in [{lo}, {hi}]", path.display()),
+            &range,
+            None,
+        );
+    }
     let (exact, cert) = certificate::check(&text)?;
     let failed = cert.undecided_indices();
     let overlaps = oddswim_core::certify::overlaps(&cert.boxes);

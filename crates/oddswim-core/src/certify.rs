@@ -3,8 +3,10 @@
 //!
 //! The torus is covered by dyadic boxes. On each box a rigorous enclosure excludes 0 either from
 //! det L (the degree-3 family has rank 5 on the whole box) or from a 5 x 5 minor of the degree-4
-//! family (rank 5 there, on Sigma or not). Enclosures are interval evaluations of the generic
-//! jets: the mean-value form f(c) + grad f(X) . (X - c), intersected with the naive f(X).
+//! family (rank 5 there, on Sigma or not). Enclosures are the generic jets, fields, brackets
+//! and determinants evaluated on Taylor models over the box ([`crate::taylor_model`]). Over a
+//! slab of drag ratios nu is a third variable of the models, and [`certify_range`] covers a
+//! range of nu by slabs.
 //!
 //! By the K-scaling lemma, (f1 f2) = (-R)^{-1} B K with K constant and invertible: the span, and
 //! so the whole bracket filtration, does not depend on k or k_o. A certificate at one nu holds
@@ -14,13 +16,13 @@ use crate::brackets::{family, family_from_jets};
 use crate::error::{Error, Result};
 use crate::fields::field_jets;
 use crate::interval::Iv;
-use crate::linalg::det;
+use crate::linalg::{det, det_expanded};
 use crate::params::ParamsS;
 use crate::taylor_model::{Coefficient, Tm};
 use inari::Interval;
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Zero};
+use num_traits::{One, ToPrimitive, Zero};
 use std::collections::HashSet;
 
 /// The columns of det L within the degree-4 family (f1, f2, [f1,f2] and the degree-3 pair).
@@ -121,13 +123,26 @@ pub fn enclose(p: &ParamsS<BigRational>) -> ParamsS<Iv> {
 
 /// The centre of the box x (exact f64) and half-widths rounded up, so that x lies within.
 pub fn centre_radius(x: &[Iv; 2]) -> ([f64; 2], [f64; 2]) {
-    let c = [x[0].mid(), x[1].mid()];
-    let r = |v: &Iv, c: f64| {
-        (Iv::point(v.sup()) - Iv::point(c))
-            .sup()
-            .max((Iv::point(c) - Iv::point(v.inf())).sup())
-    };
-    (c, [r(&x[0], c[0]), r(&x[1], c[1])])
+    let [(c0, r0), (c1, r1)] = x.map(|v| midpoint_radius(&v));
+    ([c0, c1], [r0, r1])
+}
+
+fn midpoint_radius(v: &Iv) -> (f64, f64) {
+    let c = v.mid();
+    let r = (Iv::point(v.sup()) - Iv::point(c))
+        .sup()
+        .max((Iv::point(c) - Iv::point(v.inf())).sup());
+    (c, r)
+}
+
+/// Whether the parameters hold a range of nu (a slab), not one value: wider than the few ulps
+/// of a rational's enclosure. On a slab nu is a third variable of the Taylor models: as an
+/// interval constant its dependency would swamp the enclosures.
+// `!(r <= ..)` is meant: a NaN radius (an unbounded nu) must count as a slab, never a point.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+pub fn is_slab(p: &ParamsS<Iv>) -> bool {
+    let (c, r) = midpoint_radius(&p.nu);
+    !(r <= 8.0 * f64::EPSILON * c.abs())
 }
 
 /// How the Taylor models round (see [`crate::taylor_model`]). Both are rigorous.
@@ -153,14 +168,21 @@ pub fn minor_enclosure(
     arithmetic: Arithmetic,
 ) -> Iv {
     let degree = if columns.iter().all(|&c| c < 5) { 3 } else { 4 };
-    match arithmetic {
+    on_large_stack(|| match arithmetic {
         Arithmetic::Fast => {
             Family::<f64>::over(p, x, degree).map_or(Iv::ENTIRE, |f| f.minor(columns))
         }
         Arithmetic::Reference => {
             Family::<Iv>::over(p, x, degree).map_or(Iv::ENTIRE, |f| f.minor(columns))
         }
-    }
+    })
+}
+
+/// Run f with at least 16 MB of stack: the models over a slab of nu (84 interval coefficients
+/// each, held by value in arrays of jets) need more than the 2 MB of a default thread, such
+/// as a rayon worker's or a caller's. stacker grows the stack in place when it runs short.
+fn on_large_stack<T>(f: impl FnOnce() -> T) -> T {
+    stacker::maybe_grow(16 << 20, 64 << 20, f)
 }
 
 /// The bracket family as Taylor models over a box. Their degree follows the box: the
@@ -169,17 +191,29 @@ pub fn minor_enclosure(
 /// 6 decides det L on boxes of half-width 0.05, degree 4 up to 0.03, degree 3 up to 0.01;
 /// degree 4 on the level-8 boxes saved a level of refinement near Sigma).
 pub enum Family<C> {
-    Degree6(Vec<[Tm<C, 6, 28>; 5]>),
-    Degree4(Vec<[Tm<C, 4, 15>; 5]>),
-    Degree3(Vec<[Tm<C, 3, 10>; 5]>),
+    Degree6(Vec<[Tm<C, 2, 6, 28>; 5]>),
+    Degree4(Vec<[Tm<C, 2, 4, 15>; 5]>),
+    Degree3(Vec<[Tm<C, 2, 3, 10>; 5]>),
+    /// Over a slab of nu: models in (alpha_-1, alpha_+1, nu).
+    Slab6(Vec<[Tm<C, 3, 6, 84>; 5]>),
+    Slab4(Vec<[Tm<C, 3, 4, 35>; 5]>),
+    Slab3(Vec<[Tm<C, 3, 3, 20>; 5]>),
 }
 
 impl<C: Coefficient> Family<C> {
-    /// The family up to `degree` (3 or 4) over the box x.
+    /// The family up to `degree` (3 or 4) over the box x (times the slab of nu, if p has one).
     pub fn over(p: &ParamsS<Iv>, x: &[Iv; 2], degree: usize) -> Result<Family<C>> {
         let (_, rad) = centre_radius(x);
         let r = rad[0].max(rad[1]);
-        Ok(if r > 0.03 {
+        Ok(if is_slab(p) {
+            if r > 0.03 {
+                Family::Slab6(family_models(p, x, degree)?)
+            } else if r > 0.006 {
+                Family::Slab4(family_models(p, x, degree)?)
+            } else {
+                Family::Slab3(family_models(p, x, degree)?)
+            }
+        } else if r > 0.03 {
             Family::Degree6(family_models(p, x, degree)?)
         } else if r > 0.006 {
             Family::Degree4(family_models(p, x, degree)?)
@@ -194,32 +228,42 @@ impl<C: Coefficient> Family<C> {
             Family::Degree6(f) => minor_of(f, columns),
             Family::Degree4(f) => minor_of(f, columns),
             Family::Degree3(f) => minor_of(f, columns),
+            Family::Slab6(f) => minor_of(f, columns),
+            Family::Slab4(f) => minor_of(f, columns),
+            Family::Slab3(f) => minor_of(f, columns),
         }
     }
 }
 
-/// The family as Taylor models of degree N, from jets of the order the bracket degree needs.
-fn family_models<C: Coefficient, const N: usize, const L: usize>(
+/// The family as Taylor models of degree N in NV variables (2, or 3 with nu), from jets of
+/// the order the bracket degree needs.
+fn family_models<C: Coefficient, const NV: usize, const N: usize, const L: usize>(
     p: &ParamsS<Iv>,
     x: &[Iv; 2],
     degree: usize,
-) -> Result<Vec<[Tm<C, N, L>; 5]>> {
+) -> Result<Vec<[Tm<C, NV, N, L>; 5]>> {
     let (c, rad) = centre_radius(x);
-    let alpha = [Tm::variable(0, c[0], rad), Tm::variable(1, c[1], rad)];
+    let alpha = [Tm::variable(0, c[0], rad[0]), Tm::variable(1, c[1], rad[1])];
+    let nu = if NV >= 3 {
+        let (m, r) = midpoint_radius(&p.nu);
+        Tm::variable(2, m, r)
+    } else {
+        Tm::constant(p.nu)
+    };
     let pm = ParamsS {
-        nu: Tm::constant(p.nu),
+        nu,
         k: Tm::constant(p.k),
         ko: Tm::constant(p.ko),
     };
     if degree == 3 {
-        family_from_jets(&field_jets::<Tm<C, N, L>, 2, 6>(&pm, &alpha)?, 3)
+        family_from_jets(&field_jets::<Tm<C, NV, N, L>, 2, 6>(&pm, &alpha)?, 3)
     } else {
-        family_from_jets(&field_jets::<Tm<C, N, L>, 3, 10>(&pm, &alpha)?, degree)
+        family_from_jets(&field_jets::<Tm<C, NV, N, L>, 3, 10>(&pm, &alpha)?, degree)
     }
 }
 
-fn minor_of<C: Coefficient, const N: usize, const L: usize>(
-    family: &[[Tm<C, N, L>; 5]],
+fn minor_of<C: Coefficient, const NV: usize, const N: usize, const L: usize>(
+    family: &[[Tm<C, NV, N, L>; 5]],
     columns: &[u8; 5],
 ) -> Iv {
     match columns
@@ -227,7 +271,15 @@ fn minor_of<C: Coefficient, const N: usize, const L: usize>(
         .map(|&c| family.get(c as usize))
         .collect::<Option<Vec<_>>>()
     {
-        Some(cols) => det(std::array::from_fn(|r| cols[r].clone())).bound(),
+        Some(cols) => {
+            // Elimination divides by pivots, which fails where a pivot's model is not
+            // invertible over the box; the expansion never divides. Both are rigorous, so the
+            // value lies in their intersection (an empty one would be a bug: claim nothing).
+            let a: [[Tm<C, NV, N, L>; 5]; 5] = std::array::from_fn(|r| cols[r].clone());
+            let eliminated = det(a.clone()).bound();
+            let expanded = det_expanded(&a).bound();
+            eliminated.intersect(expanded).unwrap_or(Iv::ENTIRE)
+        }
         None => Iv::ENTIRE,
     }
 }
@@ -318,13 +370,15 @@ pub fn decide(p: &ParamsS<Iv>, cell: Cell, minors: usize, max_level: u8) -> BoxV
     };
     let small = cell.level >= MINORS_FROM_LEVEL || cell.level + 2 >= max_level;
     if minors > 0 && (small || sign_changes(&pf, &x)) {
-        if let Ok(family) = Family::<f64>::over(p, &x, 4) {
-            for columns in best_minors(&pf, [x[0].mid(), x[1].mid()], minors) {
-                let e = family.minor(&columns);
-                if excludes_zero(&e) {
-                    return verdict(columns, e, true);
-                }
-            }
+        let found = on_large_stack(|| {
+            let family = Family::<f64>::over(p, &x, 4).ok()?;
+            best_minors(&pf, [x[0].mid(), x[1].mid()], minors)
+                .into_iter()
+                .map(|columns| (columns, family.minor(&columns)))
+                .find(|(_, e)| excludes_zero(e))
+        });
+        if let Some((columns, e)) = found {
+            return verdict(columns, e, true);
         }
     }
     verdict(DET_L, det_l, false)
@@ -547,6 +601,11 @@ impl Search {
         Ok(self.progress())
     }
 
+    /// Whether a box has reached the depth limit undecided (the search can no longer certify).
+    pub fn has_failed(&self) -> bool {
+        self.boxes.iter().any(|b| !b.decided)
+    }
+
     pub fn finish(mut self) -> Certificate {
         self.boxes.sort_by_key(|b| b.cell);
         Certificate::from_boxes(self.boxes)
@@ -564,6 +623,184 @@ pub fn certify(
         progress(search.step(1024)?);
     }
     Ok(search.finish())
+}
+
+/// A slab of drag ratios [lo, hi] and the certificate of the torus over all of it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Slab {
+    pub lo: BigRational,
+    pub hi: BigRational,
+    pub certificate: Certificate,
+}
+
+/// A range of nu covered by slabs, in increasing order; `certified` when every slab is and
+/// they tile [lo, hi] with no gap.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RangeCertificate {
+    pub slabs: Vec<Slab>,
+    pub certified: bool,
+}
+
+/// How a range of nu is cut: slabs start at a width of min(nu / 32, |nu - 1| / 16), at least
+/// 1/64 (measured near nu = 2: slabs of width 1/16 certify, 1/8 do not), and a slab that
+/// fails is halved, at most `halvings` times.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RangeOptions {
+    pub boxes: Options,
+    pub halvings: u8,
+}
+
+impl Default for RangeOptions {
+    fn default() -> RangeOptions {
+        RangeOptions {
+            boxes: Options {
+                max_level: 10,
+                ..Options::default()
+            },
+            halvings: 4,
+        }
+    }
+}
+
+/// Progress over a range: the slab being searched and the fraction of [lo, hi] settled.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RangeProgress {
+    pub slab: (f64, f64),
+    pub settled: f64,
+    pub boxes: Progress,
+    /// Set once per slab searched: whether it certified, its boxes evaluated, and whether it
+    /// is being halved.
+    pub finished: Option<SlabOutcome>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlabOutcome {
+    pub certified: bool,
+    pub boxes: usize,
+    pub halved: bool,
+}
+
+/// The slab's parameters: nu the hull of the enclosures of its ends.
+pub fn enclose_slab(
+    lo: &BigRational,
+    hi: &BigRational,
+    k: &BigRational,
+    ko: &BigRational,
+) -> ParamsS<Iv> {
+    ParamsS {
+        nu: Iv::from_rational(lo).hull(Iv::from_rational(hi)),
+        k: Iv::from_rational(k),
+        ko: Iv::from_rational(ko),
+    }
+}
+
+/// Certify bracket generation at every nu in [lo, hi]: slabs of nu, each searched like one
+/// nu but with nu a variable of the Taylor models. A slab's search stops at its first box
+/// undecided at the depth limit, and the slab is halved; one that fails `halvings` times is
+/// kept, uncertified, with its undecided boxes.
+pub fn certify_range(
+    lo: &BigRational,
+    hi: &BigRational,
+    k: &BigRational,
+    ko: &BigRational,
+    options: &RangeOptions,
+    progress: &(dyn Fn(RangeProgress) + Sync),
+) -> Result<RangeCertificate> {
+    ParamsS::rational(lo.clone(), k.clone(), ko.clone())?;
+    options.boxes.validate()?;
+    if hi <= lo {
+        return Err(Error::InvalidParameter {
+            name: "nu_max",
+            requirement: "above nu",
+            value: format!("{hi} (nu {lo})"),
+        });
+    }
+    let width =
+        |a: &BigRational, b: &BigRational| ToPrimitive::to_f64(&(b - a)).unwrap_or(f64::NAN);
+    let total = width(lo, hi);
+    // Initial cuts: width min(nu / 32, |nu - 1| / 16), at least 1/64, ends on a grid of 1/64
+    // (short exact numbers). Near nu = 1 every minor scales like a power of nu - 1, so the
+    // width that matters there is relative to nu - 1. Measured at max_level 10: [2, 2.125]
+    // and [2.125, 2.265625] fail (a box undecided at level 10, after 120-270 s each), while
+    // their halves certify in about 40 s each.
+    let mut todo: Vec<(BigRational, BigRational, u8)> = Vec::new();
+    let mut a = lo.clone();
+    let grid = BigRational::new(BigInt::one(), BigInt::from(64));
+    let one = BigRational::one();
+    while &a < hi {
+        let near_one = num_traits::Signed::abs(&(&a - &one)) / BigRational::from_integer(16.into());
+        let wide = (&a / BigRational::from_integer(32.into()))
+            .min(near_one)
+            .max(grid.clone());
+        let step = (wide / &grid).ceil() * &grid;
+        let b = (((&a + step) / &grid).floor() * &grid).min(hi.clone());
+        let b = if b <= a { hi.clone() } else { b };
+        todo.push((a.clone(), b.clone(), 0));
+        a = b;
+    }
+    todo.reverse();
+    let mut slabs = Vec::new();
+    let mut settled = 0.0;
+    while let Some((a, b, halved)) = todo.pop() {
+        let p = enclose_slab(&a, &b, k, ko);
+        let mut search = Search::new(p, options.boxes)?;
+        let slab = (
+            ToPrimitive::to_f64(&a).unwrap_or(f64::NAN),
+            ToPrimitive::to_f64(&b).unwrap_or(f64::NAN),
+        );
+        // Stop at the first box undecided at the depth limit if the slab may still be halved.
+        let can_halve = halved < options.halvings;
+        let stop = |s: &Search| s.is_done() || (can_halve && s.has_failed());
+        while !stop(&search) {
+            let boxes = search.step(1024)?;
+            progress(RangeProgress {
+                slab,
+                settled,
+                boxes,
+                finished: None,
+            });
+        }
+        let halve = can_halve && search.has_failed();
+        if !halve {
+            settled += width(&a, &b) / total;
+        }
+        let boxes = search.progress();
+        progress(RangeProgress {
+            slab,
+            settled,
+            boxes,
+            finished: Some(SlabOutcome {
+                certified: search.is_done() && !search.has_failed(),
+                boxes: boxes.boxes,
+                halved: halve,
+            }),
+        });
+        if halve {
+            let mid = (&a + &b) / BigRational::from_integer(2.into());
+            todo.push((mid.clone(), b, halved + 1));
+            todo.push((a, mid, halved + 1));
+            continue;
+        }
+        slabs.push(Slab {
+            lo: a,
+            hi: b,
+            certificate: search.finish(),
+        });
+    }
+    let certified = slabs.iter().all(|s| s.certificate.certified) && tiles(&slabs, lo, hi);
+    Ok(RangeCertificate { slabs, certified })
+}
+
+/// The slabs, in order, tile [lo, hi]: each starts where the last ended.
+pub fn tiles(slabs: &[Slab], lo: &BigRational, hi: &BigRational) -> bool {
+    let mut at = lo.clone();
+    for s in slabs {
+        if s.lo != at || s.hi <= s.lo {
+            return false;
+        }
+        at = s.hi.clone();
+    }
+    &at == hi
 }
 
 /// A claim to re-check: a box, the minor said to keep one sign on it, and that sign.

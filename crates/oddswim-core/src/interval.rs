@@ -60,6 +60,11 @@ impl Iv {
     pub fn hull(self, other: Iv) -> Iv {
         Iv(self.0.convex_hull(other.0))
     }
+    /// The common part of two enclosures of one value; None if they are disjoint.
+    pub fn intersect(self, other: Iv) -> Option<Iv> {
+        let i = self.0.intersection(other.0);
+        (!i.is_empty()).then_some(Iv(i))
+    }
     /// An enclosure of the rational q (its numerator and denominator rounded outwards).
     pub fn from_rational(q: &BigRational) -> Iv {
         Iv(enclose_integer(q.numer()).0) / Iv(enclose_integer(q.denom()).0)

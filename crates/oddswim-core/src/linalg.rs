@@ -159,6 +159,31 @@ pub fn det<S: Scalar, const N: usize>(a: [[S; N]; N]) -> S {
     }
 }
 
+/// Determinant by Laplace expansion, with no division: the minors of the first k rows on
+/// every k-subset of columns, built up row by row (N 2^(N-1) products). For Taylor models,
+/// where elimination must divide by pivots whose models may not be invertible over a box.
+pub fn det_expanded<S: Scalar, const N: usize>(a: &[[S; N]; N]) -> S {
+    assert!(N <= 12, "det_expanded: at most 12 x 12");
+    let full = (1usize << N) - 1;
+    // minors[mask]: the minor on rows 0..popcount(mask) and the columns in mask.
+    let mut minors: Vec<S> = vec![S::zero(); 1 << N];
+    minors[0] = S::one();
+    for mask in 1..=full {
+        let k = mask.count_ones() as usize - 1;
+        let mut acc = S::zero();
+        for (j, c) in (0..N).filter(|c| mask & (1 << c) != 0).enumerate() {
+            let term = a[k][c].clone() * minors[mask & !(1 << c)].clone();
+            acc = if (k + j).is_multiple_of(2) {
+                acc + term
+            } else {
+                acc - term
+            };
+        }
+        minors[mask] = acc;
+    }
+    minors[full].clone()
+}
+
 fn det_unconditioned<S: Scalar, const N: usize>(mut a: [[S; N]; N]) -> S {
     let mut perm: [usize; N] = std::array::from_fn(|i| i);
     match eliminate(&mut a, &mut perm) {
@@ -185,7 +210,17 @@ mod tests {
         // det [[2,1,0],[1,3,1],[0,1,4]] = 2(12-1) - 1(4-0) = 18 by cofactor expansion.
         let q = |n: i64| BigRational::from_integer(n.into());
         let a = [[q(2), q(1), q(0)], [q(1), q(3), q(1)], [q(0), q(1), q(4)]];
-        assert_eq!(det(a), q(18));
+        assert_eq!(det(a.clone()), q(18));
+        assert_eq!(det_expanded(&a), q(18));
+        // A 4 x 4 with a zero leading entry: 38 by the Leibniz sum over the 24 permutations.
+        let b = [
+            [q(0), q(1), q(2), q(3)],
+            [q(1), q(1), q(0), q(2)],
+            [q(4), q(0), q(3), q(1)],
+            [q(2), q(2), q(1), q(1)],
+        ];
+        assert_eq!(det_expanded(&b), q(38));
+        assert_eq!(det(b), q(38));
     }
 
     #[test]

@@ -1,10 +1,12 @@
-//! Taylor models: a polynomial in the offset h from a box centre plus an interval remainder,
-//! valid for every h in the box [-rad, rad]^2.
+//! Taylor models: a polynomial in normalised offsets s in [-1, 1]^NV from a box centre (the
+//! box is c + r s, with per-variable half-widths r) plus an interval remainder, valid for every
+//! s. Normalising lets one bound |s^k| <= 1 serve boxes of any aspect, such as a small box of
+//! shapes times a wide slab of drag ratios.
 //!
 //! Plain interval evaluation of the bracket family over a box loses the correlation between
 //! its many uses of alpha: measured, a box of width 1e-8 already gave det L a relative width of
 //! 1e-2, and boxes wider than 1e-5 gave the whole line. A Taylor model carries the dependence
-//! on h exactly up to degree N, so that only the remainder and the rounding are intervals. It is
+//! on s exactly up to degree N, so that only the remainder and the rounding are intervals. It is
 //! a [`Scalar`], so the same generic jets, fields and brackets run on it.
 //!
 //! Two kinds of coefficient ([`Coefficient`]):
@@ -41,7 +43,9 @@ pub trait Coefficient: Scalar + Copy {
     /// An upper bound of |c|.
     fn mag(self) -> f64;
     /// Upper bounds, for d = 0..=N, of the sum of |coefficients| of degree d.
-    fn degree_sums<const N: usize, const L: usize>(p: &Jet<Self, 2, N, L>) -> [f64; 32];
+    fn degree_sums<const NV: usize, const N: usize, const L: usize>(
+        p: &Jet<Self, NV, N, L>,
+    ) -> [f64; 32];
 }
 
 impl Coefficient for Iv {
@@ -55,9 +59,11 @@ impl Coefficient for Iv {
     fn mag(self) -> f64 {
         Iv::mag(&self)
     }
-    fn degree_sums<const N: usize, const L: usize>(p: &Jet<Iv, 2, N, L>) -> [f64; 32] {
+    fn degree_sums<const NV: usize, const N: usize, const L: usize>(
+        p: &Jet<Iv, NV, N, L>,
+    ) -> [f64; 32] {
         let mut sums = [Iv::zero(); 32];
-        for (m, &d) in Jet::<Iv, 2, N, L>::DEGREE.iter().enumerate() {
+        for (m, &d) in Jet::<Iv, NV, N, L>::DEGREE.iter().enumerate() {
             let c = p.c[m];
             if !c.is_zero() {
                 sums[d as usize] = sums[d as usize] + Iv::point(c.mag());
@@ -70,8 +76,8 @@ impl Coefficient for Iv {
 /// Fact 3: 1 + 2^-40 bounds the relative error of a computed sum of at most 2^12 nonnegative
 /// floats, since (1 - u)^-(n - 1) <= 1 + 2 n u.
 const SUM_UP: f64 = 1.0 + 1.0 / 1_099_511_627_776.0;
-/// u (1 + 2^-40), exact in f64: the unit roundoff applied to a computed sum of magnitudes.
-const U_UP: f64 = (1.0 / 9_007_199_254_740_992.0) * SUM_UP;
+/// The unit roundoff u = 2^-53.
+const U: f64 = 1.0 / 9_007_199_254_740_992.0;
 /// eta = 2^-1074, the smallest subnormal: the absolute error of a product that underflows.
 const ETA: f64 = f64::from_bits(1);
 
@@ -90,9 +96,11 @@ impl Coefficient for f64 {
     fn mag(self) -> f64 {
         self.abs()
     }
-    fn degree_sums<const N: usize, const L: usize>(p: &Jet<f64, 2, N, L>) -> [f64; 32] {
+    fn degree_sums<const NV: usize, const N: usize, const L: usize>(
+        p: &Jet<f64, NV, N, L>,
+    ) -> [f64; 32] {
         let mut sums = [0.0f64; 32];
-        for (m, &d) in Jet::<f64, 2, N, L>::DEGREE.iter().enumerate() {
+        for (m, &d) in Jet::<f64, NV, N, L>::DEGREE.iter().enumerate() {
             sums[d as usize] += p.c[m].abs();
         }
         // A NaN coefficient makes its sum NaN, which inari turns into the whole line.
@@ -106,77 +114,57 @@ impl Coefficient for f64 {
     }
 }
 
-/// A Taylor model of degree N in the two offsets; L = (N + 1)(N + 2) / 2.
+/// A Taylor model of degree N in NV normalised offsets; L = binomial(NV + N, N).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Tm<C, const N: usize, const L: usize> {
-    pub poly: Jet<C, 2, N, L>,
+pub struct Tm<C, const NV: usize, const N: usize, const L: usize> {
+    pub poly: Jet<C, NV, N, L>,
     pub rem: Iv,
-    /// The half-widths of the box (0 for a model that does not depend on h).
-    pub rad: [f64; 2],
 }
 
 fn symmetric(b: f64) -> Iv {
     Iv::new(-b, b)
 }
 
-impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
+impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Tm<C, NV, N, L> {
     pub fn constant(value: Iv) -> Self {
         let (c, rem) = C::split(value);
         Tm {
             poly: Jet::constant(c),
             rem,
-            rad: [0.0; 2],
         }
     }
 
-    /// centre + h_v over the box [-rad, rad]^2.
-    pub fn variable(v: usize, centre: f64, rad: [f64; 2]) -> Self {
+    /// centre + radius s_v, s_v in [-1, 1]: the box [centre - radius, centre + radius].
+    pub fn variable(v: usize, centre: f64, radius: f64) -> Self {
+        let mut poly = Jet::constant(C::lift(centre));
+        if N >= 1 && v < NV {
+            poly.c[1 + v] = C::lift(radius);
+        }
         Tm {
-            poly: Jet::variable(v, C::lift(centre)),
+            poly,
             rem: Iv::zero(),
-            rad,
         }
     }
 
-    fn radius_with(&self, o: &Self) -> [f64; 2] {
-        [self.rad[0].max(o.rad[0]), self.rad[1].max(o.rad[1])]
+    /// Upper bounds of |degree-d part| over the box, d = 0..=N: since |s^k| <= 1, the sums
+    /// of |coefficients| by degree.
+    fn graded_bounds(&self) -> [f64; 32] {
+        C::degree_sums(&self.poly)
     }
 
-    /// Upper bounds of |degree-d part| over the box, d = 0..=N: (sum of |coefficients| of
-    /// degree d) rho^d, with rho the larger half-width.
-    fn graded_bounds(&self, rad: &[f64; 2]) -> [f64; 32] {
-        let sums = C::degree_sums(&self.poly);
-        let rho = Iv::point(rad[0].max(rad[1]));
-        let mut out = [0.0; 32];
-        let mut power = Iv::one();
-        for d in 0..=N {
-            if sums[d] != 0.0 {
-                out[d] = (Iv::point(sums[d]) * power).sup();
-            }
-            power = power * rho;
-        }
-        out
+    /// An enclosure of the polynomial part over the box.
+    fn poly_bound(&self) -> Iv {
+        self.poly_bound_from(&self.graded_bounds())
     }
 
-    /// An enclosure of the polynomial part over the box: the constant plus the exact range of
-    /// the linear part plus [-B, B] for the rest.
-    fn poly_bound(&self, rad: &[f64; 2]) -> Iv {
-        self.poly_bound_from(rad, &self.graded_bounds(rad))
+    fn poly_bound_from(&self, g: &[f64; 32]) -> Iv {
+        let spread = (1..=N).fold(Iv::zero(), |a, d| a + Iv::point(g[d]));
+        self.poly.c[0].to_iv() + symmetric(spread.sup())
     }
 
-    fn poly_bound_from(&self, rad: &[f64; 2], g: &[f64; 32]) -> Iv {
-        if N == 0 {
-            return self.poly.c[0].to_iv();
-        }
-        let linear = Iv::point(self.poly.c[1].mag()) * Iv::point(rad[0])
-            + Iv::point(self.poly.c[2].mag()) * Iv::point(rad[1]);
-        let higher = (2..=N).fold(Iv::zero(), |a, d| a + Iv::point(g[d]));
-        self.poly.c[0].to_iv() + symmetric((linear + higher).sup())
-    }
-
-    /// A model built from constants only: its polynomial is its constant term.
+    /// A model that does not depend on s: its polynomial is its constant term.
     fn is_constant(&self) -> bool {
-        self.rad == [0.0; 2]
+        self.poly.c[1..].iter().all(|c| c.is_zero())
     }
 
     fn poly_is_zero(&self) -> bool {
@@ -185,22 +173,13 @@ impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
 
     /// An enclosure of the model over its box.
     pub fn bound(&self) -> Iv {
-        self.poly_bound(&self.rad) + self.rem
+        self.poly_bound() + self.rem
     }
 
-    /// max(1, rho)^N: bounds |h^k| over the box for every monomial of the polynomial.
-    fn monomial_bound(rad: &[f64; 2]) -> Iv {
-        let rho = rad[0].max(rad[1]);
-        if rho <= 1.0 {
-            return Iv::one();
-        }
-        (0..N).fold(Iv::one(), |a, _| a * Iv::point(rho))
-    }
-
-    /// Fact 1: the rounding of a computed sum, u sum |c_k| |h^k| over the box.
-    fn sum_rounding(&self) -> Iv {
+    /// sum |c_k|, computed in f64 and rounded up (fact 3): bounds the polynomial's |values|.
+    fn coefficient_sum(&self) -> Iv {
         let s: f64 = self.poly.c.iter().map(|c| c.mag()).sum();
-        symmetric((Iv::point(s) * Iv::point(U_UP) * Self::monomial_bound(&self.rad)).sup())
+        Iv::point(s) * Iv::point(SUM_UP)
     }
 
     /// The model minus its constant term (a model that vanishes at the centre, up to rem).
@@ -210,11 +189,10 @@ impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
         t
     }
 
-    fn whole_line(rad: [f64; 2]) -> Self {
+    fn whole_line() -> Self {
         Tm {
             poly: Jet::zero(),
             rem: Iv::ENTIRE,
-            rad,
         }
     }
 
@@ -222,7 +200,6 @@ impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
     /// [-tail, tail]: the caller's bound of the series beyond degree N.
     fn series(t: &Self, coeffs: &[Iv], tail: f64) -> Self {
         let mut out = Self::constant(coeffs[0]);
-        out.rad = t.rad;
         let mut power = Self::constant(Iv::one());
         for c in coeffs.iter().skip(1) {
             power = power * t.clone();
@@ -236,45 +213,25 @@ impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
     /// s - mid(s) and the rounding (fact 2, coefficient by coefficient) go to the remainder.
     fn scale(&self, s: Iv) -> Self {
         if !s.is_bounded() {
-            return Self::whole_line(self.rad);
+            return Self::whole_line();
         }
         let (m, off) = C::split(s);
         let poly = self.poly.scale(&m);
         let mut rem = self.rem * s;
         if !off.is_zero() {
-            rem = rem + self.poly_bound(&self.rad) * off;
+            rem = rem + self.poly_bound() * off;
         }
         if C::SWEEPS_ROUNDING && !m.is_zero() && !self.poly_is_zero() {
-            let s: f64 = self.poly.c.iter().map(|c| c.mag()).sum();
-            let e = (Iv::point(s) * Iv::point(U_UP) * Iv::point(m.mag())
-                + Iv::point(L as f64) * Iv::point(ETA))
-                * Self::monomial_bound(&self.rad);
+            let e = self.coefficient_sum() * Iv::point(U) * Iv::point(m.mag())
+                + Iv::point(L as f64) * Iv::point(ETA);
             rem = rem + symmetric(e.sup());
         }
-        Tm {
-            poly,
-            rem,
-            rad: self.rad,
-        }
+        Tm { poly, rem }
     }
 
     /// The value of a constant model, as one interval.
     fn constant_value(&self) -> Iv {
         self.poly.c[0].to_iv() + self.rem
-    }
-
-    fn sum(self, o: Self, poly: Jet<C, 2, N, L>) -> Self {
-        let rad = self.radius_with(&o);
-        let mut out = Tm {
-            poly,
-            rem: self.rem + o.rem,
-            rad,
-        };
-        // x + 0 is exact; otherwise every coefficient may have rounded (fact 1).
-        if C::SWEEPS_ROUNDING && !self.poly_is_zero() && !o.poly_is_zero() {
-            out.rem = out.rem + out.sum_rounding();
-        }
-        out
     }
 }
 
@@ -287,33 +244,40 @@ fn lagrange_tail(bound: f64, n: usize) -> f64 {
     t.sup()
 }
 
-impl<C: Coefficient, const N: usize, const L: usize> Add for Tm<C, N, L> {
+impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Add for Tm<C, NV, N, L> {
     type Output = Self;
     fn add(self, o: Self) -> Self {
-        let poly = self.poly.clone() + o.poly.clone();
-        self.sum(o, poly)
+        let exact = self.poly_is_zero() || o.poly_is_zero();
+        let mut out = Tm {
+            poly: self.poly + o.poly,
+            rem: self.rem + o.rem,
+        };
+        // x + 0 is exact; otherwise every coefficient may have rounded (fact 1).
+        if C::SWEEPS_ROUNDING && !exact {
+            out.rem = out.rem + symmetric((out.coefficient_sum() * Iv::point(U)).sup());
+        }
+        out
     }
 }
 
-impl<C: Coefficient, const N: usize, const L: usize> Sub for Tm<C, N, L> {
+impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Sub for Tm<C, NV, N, L> {
     type Output = Self;
     fn sub(self, o: Self) -> Self {
         self + (-o)
     }
 }
 
-impl<C: Coefficient, const N: usize, const L: usize> Neg for Tm<C, N, L> {
+impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Neg for Tm<C, NV, N, L> {
     type Output = Self;
     fn neg(self) -> Self {
         Tm {
             poly: -self.poly,
             rem: -self.rem,
-            rad: self.rad,
         }
     }
 }
 
-impl<C: Coefficient, const N: usize, const L: usize> Mul for Tm<C, N, L> {
+impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Mul for Tm<C, NV, N, L> {
     type Output = Self;
     /// (P + Rp)(Q + Rq) = [PQ]_N + (the terms of PQ above degree N) + P Rq + Q Rp + Rp Rq.
     fn mul(self, o: Self) -> Self {
@@ -324,9 +288,8 @@ impl<C: Coefficient, const N: usize, const L: usize> Mul for Tm<C, N, L> {
         if o.is_constant() {
             return self.scale(o.constant_value());
         }
-        let rad = self.radius_with(&o);
         let poly = self.poly.mul_jet(&o.poly);
-        let (gp, gq) = (self.graded_bounds(&rad), o.graded_bounds(&rad));
+        let (gp, gq) = (self.graded_bounds(), o.graded_bounds());
         // sum over d + e > N of gp[d] gq[e], by suffix sums of gq.
         let mut dropped = Iv::zero();
         let mut suffix = Iv::zero();
@@ -334,10 +297,7 @@ impl<C: Coefficient, const N: usize, const L: usize> Mul for Tm<C, N, L> {
             suffix = suffix + Iv::point(gq[N + 1 - d]);
             dropped = dropped + Iv::point(gp[d]) * suffix;
         }
-        let (bp, bq) = (
-            self.poly_bound_from(&rad, &gp),
-            o.poly_bound_from(&rad, &gq),
-        );
+        let (bp, bq) = (self.poly_bound_from(&gp), o.poly_bound_from(&gq));
         let mut rem = symmetric(dropped.sup());
         if !o.rem.is_zero() {
             rem = rem + bp * o.rem;
@@ -347,18 +307,18 @@ impl<C: Coefficient, const N: usize, const L: usize> Mul for Tm<C, N, L> {
         }
         if C::SWEEPS_ROUNDING {
             // Fact 2 with n <= L terms per coefficient: gamma_L <= 2 L u, and
-            // sum_k |h^k| sum |a_i b_j| <= (sum_d gp[d]) (sum_d gq[d]).
+            // sum_k sum |a_i b_j| <= (sum_d gp[d]) (sum_d gq[d]).
             let norm = |g: &[f64; 32]| (0..=N).fold(Iv::zero(), |a, d| a + Iv::point(g[d]));
             let two_l = Iv::point(2.0 * L as f64);
-            let e = two_l * Iv::point(U_UP) * norm(&gp) * norm(&gq)
-                + two_l * Iv::point(L as f64) * Iv::point(ETA) * Self::monomial_bound(&rad);
+            let e = two_l * Iv::point(U) * norm(&gp) * norm(&gq)
+                + two_l * Iv::point(L as f64) * Iv::point(ETA);
             rem = rem + symmetric(e.sup());
         }
-        Tm { poly, rem, rad }
+        Tm { poly, rem }
     }
 }
 
-impl<C: Coefficient, const N: usize, const L: usize> Div for Tm<C, N, L> {
+impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Div for Tm<C, NV, N, L> {
     type Output = Self;
     #[allow(clippy::suspicious_arithmetic_impl)] // a / b = a * (1 / b)
     fn div(self, o: Self) -> Self {
@@ -366,7 +326,7 @@ impl<C: Coefficient, const N: usize, const L: usize> Div for Tm<C, N, L> {
     }
 }
 
-impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
+impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Tm<C, NV, N, L> {
     /// 1/(a + t) = (1/a) sum_k (-t/a)^k, whose tail beyond degree N is bounded by
     /// B^(N+1) / (1 - B) for B = max |t/a| < 1.
     // `!(b < 0.5)` is meant: it also rejects NaN.
@@ -374,12 +334,12 @@ impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
     pub fn recip(&self) -> Self {
         let inv_a = Iv::one() / self.poly.c[0].to_iv();
         if !inv_a.is_bounded() {
-            return Self::whole_line(self.rad);
+            return Self::whole_line();
         }
         let u = self.without_constant().scale(inv_a);
         let b = u.bound().mag();
         if !(b < 0.5) {
-            return Self::whole_line(self.rad);
+            return Self::whole_line();
         }
         let mut tail = Iv::one();
         for _ in 0..=N {
@@ -396,12 +356,12 @@ impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
     pub fn sin_cos_model(&self) -> (Self, Self) {
         let (sa, ca) = match self.poly.c[0].to_iv().sin_cos() {
             Ok(v) => v,
-            Err(_) => return (Self::whole_line(self.rad), Self::whole_line(self.rad)),
+            Err(_) => return (Self::whole_line(), Self::whole_line()),
         };
         let t = self.without_constant();
         let b = t.bound().mag();
         if !b.is_finite() {
-            return (Self::whole_line(self.rad), Self::whole_line(self.rad));
+            return (Self::whole_line(), Self::whole_line());
         }
         let mut fact = Iv::one();
         let mut sin_c = vec![Iv::zero()];
@@ -428,7 +388,7 @@ impl<C: Coefficient, const N: usize, const L: usize> Tm<C, N, L> {
     }
 }
 
-impl<C: Coefficient, const N: usize, const L: usize> Scalar for Tm<C, N, L> {
+impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Scalar for Tm<C, NV, N, L> {
     fn zero() -> Self {
         Self::constant(Iv::zero())
     }
@@ -456,7 +416,7 @@ impl<C: Coefficient, const N: usize, const L: usize> Scalar for Tm<C, N, L> {
         Self::constant(Iv::point(x))
     }
     fn indeterminate() -> Self {
-        Self::whole_line([0.0; 2])
+        Self::whole_line()
     }
 }
 
@@ -466,9 +426,10 @@ mod tests {
     use num_rational::BigRational;
     use num_traits::{FromPrimitive, Signed};
 
-    type Fast = Tm<f64, 4, 15>;
+    type Fast = Tm<f64, 2, 4, 15>;
 
-    /// The model at one offset h: the polynomial evaluated in inari, plus the remainder.
+    /// The model at one normalised offset: the polynomial evaluated in inari, plus the
+    /// remainder.
     fn at(t: &Fast, h: [f64; 2]) -> Iv {
         let mut v = t.rem;
         for (m, e) in Jet::<f64, 2, 4, 15>::EXPONENTS.iter().enumerate() {
@@ -512,14 +473,18 @@ mod tests {
             .enumerate()
         {
             let (cx, cy) = (0.7 + 0.01 * n as f64, -0.45);
-            let x = Fast::variable(0, cx, rad);
-            let y = Fast::variable(1, cy, rad);
+            let x = Fast::variable(0, cx, rad[0]);
+            let y = Fast::variable(1, cy, rad[1]);
             let z = recurrence(x, y, Fast::constant(third), Fast::constant(Iv::point(0.1)));
             assert!(z.rem.sup() > 0.0, "rounding must reach the remainder");
-            for (s, t) in [(0.0, 0.0), (1.0, -1.0), (-0.3, 0.8), (0.9, 0.9)] {
-                let h = [s * rad[0], t * rad[1]];
-                // Exact: the f64 inputs as rationals.
-                let exact = recurrence(q(cx) + q(h[0]), q(cy) + q(h[1]), q(0.375), q(0.1));
+            for h in [[0.0, 0.0], [1.0, -1.0], [-0.3, 0.8], [0.9, 0.9]] {
+                // Exact: the f64 inputs as rationals, at centre + rad s.
+                let exact = recurrence(
+                    q(cx) + q(rad[0]) * q(h[0]),
+                    q(cy) + q(rad[1]) * q(h[1]),
+                    q(0.375),
+                    q(0.1),
+                );
                 let e = at(&z, h);
                 let (lo, hi) = (q(e.inf()), q(e.sup()));
                 assert!(lo <= exact && exact <= hi, "{exact} outside {e:?} at {h:?}");

@@ -390,11 +390,11 @@ impl Coefficient for Unswept {
     fn mag(self) -> f64 {
         self.0.abs()
     }
-    fn degree_sums<const N: usize, const L: usize>(
-        p: &oddswim_core::jet::Jet<Self, 2, N, L>,
+    fn degree_sums<const NV: usize, const N: usize, const L: usize>(
+        p: &oddswim_core::jet::Jet<Self, NV, N, L>,
     ) -> [f64; 32] {
         let mut sums = [0.0; 32];
-        for (m, &d) in oddswim_core::jet::Jet::<Self, 2, N, L>::DEGREE
+        for (m, &d) in oddswim_core::jet::Jet::<Self, NV, N, L>::DEGREE
             .iter()
             .enumerate()
         {
@@ -413,11 +413,15 @@ fn a_fast_enclosure_without_its_rounding_bound_is_caught() {
         let alpha = [-3.0 + 0.0301 * n as f64, 2.9 - 0.0287 * n as f64];
         let v = minor_dd(2.0, alpha, &DET_L);
         let x = [Iv::point(alpha[0]), Iv::point(alpha[1])];
+        // Caught: the value is missed, or the elimination and the expansion of the
+        // determinant disagree (their intersection is empty, and the certifier then claims
+        // nothing: the whole line).
         let unswept = Family::<Unswept>::over(&pr, &x, 3).map_or(Iv::ENTIRE, |f| f.minor(&DET_L));
-        if !contains(&unswept, v) {
+        if !unswept.is_bounded() || !contains(&unswept, v) {
             caught += 1;
         }
-        if contains(&minor_enclosure(&pr, &x, &DET_L, Arithmetic::Fast), v) {
+        let fast = minor_enclosure(&pr, &x, &DET_L, Arithmetic::Fast);
+        if fast.is_bounded() && contains(&fast, v) {
             fast_ok += 1;
         }
     }
@@ -426,4 +430,133 @@ fn a_fast_enclosure_without_its_rounding_bound_is_caught() {
         caught > total / 2,
         "only {caught} of {total} enclosures without the rounding bound were caught"
     );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(40))]
+
+    /// Over a slab of nu (a third variable of the Taylor models) the enclosures of det L and of
+    /// a degree-4 minor contain the double-double values at random (alpha, nu) of the box.
+    #[test]
+    fn slab_enclosures_contain_double_double_values(
+        a in -3.2f64..3.2, b in -3.2f64..3.2, log_half in -4.0f64..-1.5,
+        nu_lo in 1.05f64..9.0, rel in 0.001f64..0.08, pick in 0usize..125,
+        u in proptest::collection::vec((0.0f64..=1.0, 0.0f64..=1.0, 0.0f64..=1.0), 6),
+    ) {
+        let nu_hi = nu_lo * (1.0 + rel);
+        let q = |x: f64| BigRational::from_float(x).expect("finite");
+        let p = oddswim_core::certify::enclose_slab(&q(nu_lo), &q(nu_hi), &q(1.0), &q(0.0));
+        prop_assert!(oddswim_core::certify::is_slab(&p));
+        let x = boxed([a, b], 10f64.powf(log_half));
+        let columns = five_subsets()[pick];
+        for cols in [DET_L, columns] {
+            for e in both(&p, &x, &cols) {
+                for &(s, t, w) in &u {
+                    let pt = [
+                        x[0].inf() + s * (x[0].sup() - x[0].inf()),
+                        x[1].inf() + t * (x[1].sup() - x[1].inf()),
+                    ];
+                    let pt = [pt[0].clamp(x[0].inf(), x[0].sup()), pt[1].clamp(x[1].inf(), x[1].sup())];
+                    let nu = (nu_lo + w * (nu_hi - nu_lo)).clamp(nu_lo, nu_hi);
+                    let v = minor_dd(nu, pt, &cols);
+                    prop_assert!(contains(&e, v), "{cols:?} at {pt:?}, nu {nu} = {v:?} outside {e:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_range_through_nu_one_is_not_certified() {
+    // det L and every minor vanish at nu = 1, which [1, 9/8] contains: no slab holding it may
+    // certify, however often it is halved.
+    let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+    let options = oddswim_core::certify::RangeOptions {
+        boxes: Options {
+            start_level: 2,
+            max_level: 3,
+            minors: 2,
+        },
+        halvings: 2,
+    };
+    let range = oddswim_core::certify::certify_range(
+        &q(1, 1),
+        &q(9, 8),
+        &q(1, 1),
+        &q(0, 1),
+        &options,
+        &|_| {},
+    )
+    .expect("runs");
+    assert!(!range.certified);
+    let first = &range.slabs[0];
+    assert_eq!(first.lo, q(1, 1));
+    assert!(!first.certificate.certified);
+    assert!(first.certificate.undecided().count() > 0);
+    assert!(oddswim_core::certify::tiles(
+        &range.slabs,
+        &q(1, 1),
+        &q(9, 8)
+    ));
+    // Bad ranges are errors, not verdicts.
+    assert!(oddswim_core::certify::certify_range(
+        &q(2, 1),
+        &q(2, 1),
+        &q(1, 1),
+        &q(0, 1),
+        &options,
+        &|_| {}
+    )
+    .is_err());
+    assert!(oddswim_core::certify::certify_range(
+        &q(0, 1),
+        &q(2, 1),
+        &q(1, 1),
+        &q(0, 1),
+        &options,
+        &|_| {}
+    )
+    .is_err());
+}
+
+#[test]
+fn a_thin_slab_certifies_and_its_claims_fail_on_a_wider_one() {
+    // nu in [2, 2 + 1/256]: the whole torus, checked again box by box (a sample, in the
+    // reference arithmetic); the same claims over [2, 3] must not all hold (det L changes
+    // sign across the slab near Sigma, which moves with nu).
+    let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+    let (lo, hi) = (q(2, 1), q(513, 256));
+    let options = oddswim_core::certify::RangeOptions::default();
+    let range =
+        oddswim_core::certify::certify_range(&lo, &hi, &q(1, 1), &q(0, 1), &options, &|_| {})
+            .expect("runs");
+    assert!(range.certified, "[2, 2 + 1/256] not certified");
+    assert_eq!(range.slabs.len(), 1);
+    let claims: Vec<Claim> = range.slabs[0]
+        .certificate
+        .boxes
+        .iter()
+        .step_by(40)
+        .map(|b| Claim {
+            cell: b.cell,
+            columns: b.columns,
+            sign: b.sign(),
+        })
+        .collect();
+    let p = oddswim_core::certify::enclose_slab(&lo, &hi, &q(1, 1), &q(0, 1));
+    let again = verify(&p, &claims, Arithmetic::Reference).expect("runs");
+    assert_eq!(again.undecided().count(), 0);
+    let wide = oddswim_core::certify::enclose_slab(&lo, &q(3, 1), &q(1, 1), &q(0, 1));
+    let all: Vec<Claim> = range.slabs[0]
+        .certificate
+        .boxes
+        .iter()
+        .map(|b| Claim {
+            cell: b.cell,
+            columns: b.columns,
+            sign: b.sign(),
+        })
+        .collect();
+    let widened = verify(&wide, &all, Arithmetic::Fast).expect("runs");
+    assert!(widened.undecided().count() > 0);
 }

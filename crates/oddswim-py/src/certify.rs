@@ -112,6 +112,98 @@ fn check_certificate<'py>(py: Python<'py>, path: PathBuf) -> CoreResult<Bound<'p
     with_params().map_err(CoreError::Python)
 }
 
+/// Certify every nu in [nu, nu_max] in slabs of nu; writes the range certificate to `out` if
+/// given. Returns the slabs' (lo, hi) as strings, their verdicts and box counts.
+#[pyfunction]
+#[pyo3(signature = (nu, nu_max, k, ko, start_level, max_level, minors, halvings, out=None))]
+#[allow(clippy::too_many_arguments)]
+fn certify_range<'py>(
+    py: Python<'py>,
+    nu: String,
+    nu_max: String,
+    k: String,
+    ko: String,
+    start_level: u8,
+    max_level: u8,
+    minors: usize,
+    halvings: u8,
+    out: Option<PathBuf>,
+) -> CoreResult<Bound<'py, PyDict>> {
+    let exact = Exact { nu, k, ko };
+    let p = exact.params().map_err(value_error)?;
+    let hi = certificate::parse_rational(&nu_max)
+        .ok_or_else(|| value_error(format!("nu_max must be a rational number, got {nu_max:?}")))?;
+    let options = certify::RangeOptions {
+        boxes: Options {
+            start_level,
+            max_level,
+            minors,
+        },
+        halvings,
+    };
+    let start = Instant::now();
+    let range = interruptible(py, || {
+        certify::certify_range(&p.nu, &hi, &p.k, &p.ko, &options, &|_| {})
+    })?;
+    let seconds = start.elapsed().as_secs_f64();
+    if let Some(path) = &out {
+        let text = certificate::range_to_json(&range, &exact, &nu_max, seconds).to_string();
+        std::fs::write(path, text)
+            .map_err(|e| value_error(format!("cannot write {}: {e}", path.display())))?;
+    }
+    range_dict(py, &range, seconds).map_err(CoreError::Python)
+}
+
+/// Re-verify a range certificate file: every slab's boxes, and the slabs' tiling, in the
+/// reference arithmetic or (`reference=False`) the fast one.
+#[pyfunction]
+#[pyo3(signature = (path, reference=true))]
+fn check_certificate_range<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    reference: bool,
+) -> CoreResult<Bound<'py, PyDict>> {
+    let arithmetic = if reference {
+        certify::Arithmetic::Reference
+    } else {
+        certify::Arithmetic::Fast
+    };
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| value_error(format!("cannot read {}: {e}", path.display())))?;
+    let start = Instant::now();
+    let (lo, hi, range) = interruptible(py, || Ok(certificate::check_range(&text, arithmetic)))?
+        .map_err(value_error)?;
+    let d = range_dict(py, &range, start.elapsed().as_secs_f64()).map_err(CoreError::Python)?;
+    d.set_item("nu", lo).map_err(CoreError::Python)?;
+    d.set_item("nu_max", hi).map_err(CoreError::Python)?;
+    Ok(d)
+}
+
+fn range_dict<'py>(
+    py: Python<'py>,
+    range: &certify::RangeCertificate,
+    seconds: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let slabs: Vec<(String, String, bool, usize, usize)> = range
+        .slabs
+        .iter()
+        .map(|s| {
+            (
+                s.lo.to_string(),
+                s.hi.to_string(),
+                s.certificate.certified,
+                s.certificate.boxes.len(),
+                s.certificate.undecided().count(),
+            )
+        })
+        .collect();
+    d.set_item("slabs", slabs)?;
+    d.set_item("certified", range.certified)?;
+    d.set_item("seconds", seconds)?;
+    Ok(d)
+}
+
 fn certificate_dict<'py>(
     py: Python<'py>,
     cert: &Certificate,
@@ -153,5 +245,7 @@ fn certificate_dict<'py>(
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySearch>()?;
     m.add_function(wrap_pyfunction!(check_certificate, m)?)?;
+    m.add_function(wrap_pyfunction!(certify_range, m)?)?;
+    m.add_function(wrap_pyfunction!(check_certificate_range, m)?)?;
     Ok(())
 }

@@ -1,0 +1,61 @@
+"""Certificates over a range of nu (slabs, nu a variable of the Taylor models): what must fail
+fails, the file round-trips through the checker, and bad input is rejected. The certified case
+(a thin slab at nu = 2, covered box by box) is a Rust test, where it runs once; here only cheap
+searches at coarse levels run."""
+
+import json
+import subprocess
+import sys
+from fractions import Fraction
+
+import pytest
+
+from oddswim import certify
+
+CLI = [sys.executable, "-m", "oddswim._cli"]
+COARSE = dict(start_level=2, max_level=3, minors=2, halvings=1)
+
+
+def test_a_range_holding_nu_one_is_not_certified_and_the_file_checks(tmp_path):
+    # det L and every minor vanish at nu = 1: the slab that holds it can never certify.
+    out = tmp_path / "range.json"
+    r = certify.certify_range(1, "9/8", **COARSE, out=out)
+    assert not r.certified
+    assert r.slabs[0][0] == Fraction(1) and r.slabs[-1][1] == Fraction(9, 8)
+    # The slabs tile [1, 9/8]: each starts where the last ended.
+    assert all(a[1] == b[0] for a, b in zip(r.slabs, r.slabs[1:]))
+    assert (Fraction(1), r.slabs[0][1]) in r.failed()
+    again = certify.check_range(out)
+    assert not again.certified
+    assert [s[:2] for s in again.slabs] == [s[:2] for s in r.slabs]
+    # A gap between slabs is caught by the tiling check, whatever the boxes say.
+    d = json.loads(out.read_text())
+    d["slabs"] = d["slabs"][1:]
+    bad = tmp_path / "gap.json"
+    bad.write_text(json.dumps(d))
+    assert not certify.check_range(bad).certified
+    cli = subprocess.run([*CLI, "certify", "--check", str(out)], capture_output=True, text=True)
+    assert cli.returncode == 1 and "not certified" in cli.stdout
+
+
+@pytest.mark.parametrize("args, match", [
+    (dict(nu=2, nu_max=2), "nu_max must be above"),
+    (dict(nu=2, nu_max=1.5), "nu_max"),
+    (dict(nu=0, nu_max=1), "nu"),
+    (dict(nu=2, nu_max=3, halvings=-1), "halvings"),
+])
+def test_bad_ranges_are_value_errors(args, match):
+    with pytest.raises(ValueError, match=match):
+        certify.certify_range(**{**COARSE, **args})
+
+
+def test_cli_range_exit_codes(tmp_path):
+    r = subprocess.run([*CLI, "certify", "--nu", "1", "--nu-max", "9/8", "--start-level", "2",
+                        "--max-level", "3", "--halvings", "1"], capture_output=True, text=True)
+    assert r.returncode == 1 and "slabs not certified" in r.stdout
+    r = subprocess.run([*CLI, "certify", "--nu", "2", "--nu-max", "1"], capture_output=True, text=True)
+    assert r.returncode == 2 and "nu_max" in r.stderr
+    p = tmp_path / "x.json"
+    p.write_text('{"format": "oddswim-certificate-range/1", "nu": "2"}')
+    r = subprocess.run([*CLI, "certify", "--check", str(p)], capture_output=True, text=True)
+    assert r.returncode == 2
