@@ -326,6 +326,14 @@ fn run(cli: Cli) -> Result<(), String> {
 /// The outcome "not certified": reported, with exit status 1, but not an error of the input.
 pub const NOT_CERTIFIED: &str = "not certified";
 
+fn outcome(certified: bool) -> Result<(), String> {
+    if certified {
+        Ok(())
+    } else {
+        Err(NOT_CERTIFIED.into())
+    }
+}
+
 fn search_certificate(
     exact: &certificate::Exact,
     options: &oddswim_core::certify::Options,
@@ -376,11 +384,7 @@ fn search_certificate(
             format!("first undecided boxes: {}\n", undecided.join("; "))
         }
     ))?;
-    if cert.certified {
-        Ok(())
-    } else {
-        Err(NOT_CERTIFIED.into())
-    }
+    outcome(cert.certified)
 }
 
 fn search_range(
@@ -465,11 +469,7 @@ fn report_range(
             format!("slabs not certified: {}\n", failed.join("; "))
         }
     ))?;
-    if range.certified {
-        Ok(())
-    } else {
-        Err(NOT_CERTIFIED.into())
-    }
+    outcome(range.certified)
 }
 
 fn check_certificate(path: &std::path::Path) -> Result<(), String> {
@@ -504,11 +504,7 @@ fn check_certificate(path: &std::path::Path) -> Result<(), String> {
             b.cell.level, b.cell.i, b.cell.j, b.columns, b.enclosure.inf(), b.enclosure.sup()
         );
     }
-    if cert.certified {
-        Ok(())
-    } else {
-        Err(NOT_CERTIFIED.into())
-    }
+    outcome(cert.certified)
 }
 
 /// The process-wide Ctrl-C flag, installed once: SIGINT sets it, and the long loops poll it.

@@ -479,15 +479,10 @@ fn a_range_through_nu_one_is_not_certified() {
         },
         halvings: 2,
     };
-    let range = oddswim_core::certify::certify_range(
-        &q(1, 1),
-        &q(9, 8),
-        &q(1, 1),
-        &q(0, 1),
-        &options,
-        &|_| {},
-    )
-    .expect("runs");
+    let run = |lo: BigRational, hi: BigRational| {
+        oddswim_core::certify::certify_range(&lo, &hi, &q(1, 1), &q(0, 1), &options, &|_| {})
+    };
+    let range = run(q(1, 1), q(9, 8)).expect("runs");
     assert!(!range.certified);
     let first = &range.slabs[0];
     assert_eq!(first.lo, q(1, 1));
@@ -499,24 +494,21 @@ fn a_range_through_nu_one_is_not_certified() {
         &q(9, 8)
     ));
     // Bad ranges are errors, not verdicts.
-    assert!(oddswim_core::certify::certify_range(
-        &q(2, 1),
-        &q(2, 1),
-        &q(1, 1),
-        &q(0, 1),
-        &options,
-        &|_| {}
-    )
-    .is_err());
-    assert!(oddswim_core::certify::certify_range(
-        &q(0, 1),
-        &q(2, 1),
-        &q(1, 1),
-        &q(0, 1),
-        &options,
-        &|_| {}
-    )
-    .is_err());
+    assert!(run(q(2, 1), q(2, 1)).is_err());
+    assert!(run(q(0, 1), q(2, 1)).is_err());
+}
+
+/// The claims a certificate's boxes make, every `step`-th one.
+fn claims_of(cert: &oddswim_core::certify::Certificate, step: usize) -> Vec<Claim> {
+    cert.boxes
+        .iter()
+        .step_by(step)
+        .map(|b| Claim {
+            cell: b.cell,
+            columns: b.columns,
+            sign: b.sign(),
+        })
+        .collect()
 }
 
 #[test]
@@ -532,31 +524,12 @@ fn a_thin_slab_certifies_and_its_claims_fail_on_a_wider_one() {
             .expect("runs");
     assert!(range.certified, "[2, 2 + 1/256] not certified");
     assert_eq!(range.slabs.len(), 1);
-    let claims: Vec<Claim> = range.slabs[0]
-        .certificate
-        .boxes
-        .iter()
-        .step_by(40)
-        .map(|b| Claim {
-            cell: b.cell,
-            columns: b.columns,
-            sign: b.sign(),
-        })
-        .collect();
+    let claims = claims_of(&range.slabs[0].certificate, 40);
     let p = oddswim_core::certify::enclose_slab(&lo, &hi, &q(1, 1), &q(0, 1));
     let again = verify(&p, &claims, Arithmetic::Reference).expect("runs");
     assert_eq!(again.undecided().count(), 0);
     let wide = oddswim_core::certify::enclose_slab(&lo, &q(3, 1), &q(1, 1), &q(0, 1));
-    let all: Vec<Claim> = range.slabs[0]
-        .certificate
-        .boxes
-        .iter()
-        .map(|b| Claim {
-            cell: b.cell,
-            columns: b.columns,
-            sign: b.sign(),
-        })
-        .collect();
+    let all = claims_of(&range.slabs[0].certificate, 1);
     let widened = verify(&wide, &all, Arithmetic::Fast).expect("runs");
     assert!(widened.undecided().count() > 0);
 }
