@@ -163,7 +163,7 @@ pub fn det<S: Scalar, const N: usize>(a: [[S; N]; N]) -> S {
 /// every k-subset of columns, built up row by row (N 2^(N-1) products). For Taylor models,
 /// where elimination must divide by pivots whose models may not be invertible over a box.
 pub fn det_expanded<S: Scalar, const N: usize>(a: &[[S; N]; N]) -> S {
-    assert!(N <= 12, "det_expanded: at most 12 x 12");
+    const { assert!(N <= 12, "det_expanded: at most 12 x 12") };
     let full = (1usize << N) - 1;
     // minors[mask]: the minor on rows 0..popcount(mask) and the columns in mask.
     let mut minors: Vec<S> = vec![S::zero(); 1 << N];
