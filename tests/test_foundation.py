@@ -174,11 +174,14 @@ def test_det_l_reflection_and_swap_symmetry():
 def test_det_l_grid_matches_pointwise():
     s = Swimmer(2.0, 1.0, 0.6)
     am, ap = np.linspace(-3, 3, 7), np.linspace(-2, 2.5, 5)
-    g = s.det_l_grid(am, ap)
-    assert g.shape == (5, 7)
+    g = s.det_l_grid(am, ap, reference=True)
+    fast = s.det_l_grid(am, ap)
+    assert g.shape == fast.shape == (5, 7)
     for i, b in enumerate(ap):
         for j, a in enumerate(am):
             assert g[i, j] == s.det_l([a, b])
+    # The vectorised kernel rounds in another order: it agrees to round-off of det L's scale.
+    np.testing.assert_allclose(fast, g, rtol=1e-10, atol=1e-15 * np.abs(g).max())
 
 
 def test_det_l_grid_independent_of_thread_count():

@@ -167,22 +167,30 @@ class Swimmer:
         """det L in double-double arithmetic, as its two words (hi, lo)."""
         return self._core.det_l_dd(_vector("alpha", alpha, 2))
 
-    def det_l_grid(self, alpha_m1, alpha_p1, progress: Optional[bool] = None) -> np.ndarray:
+    def det_l_grid(self, alpha_m1, alpha_p1, progress: Optional[bool] = None,
+                   reference: bool = False) -> np.ndarray:
         """det L on a grid, shape (len(alpha_p1), len(alpha_m1)): entry [i, j] is at
         (alpha_m1[j], alpha_p1[i]). Runs in parallel with the GIL released. Grids of more than
         4 million points show a progress bar (``progress=False`` turns it off); the values are
-        the same either way, point by point."""
+        the same either way, point by point, and for any number of threads.
+
+        By default a vectorised kernel computes 8 shapes at once (AVX-512 or AVX2, chosen at run
+        time). ``reference=True`` runs the generic code that :meth:`det_l` uses instead: it gives
+        the same values as :meth:`det_l` bit for bit, about 10x slower. The two agree to about
+        1e-13 of max|det L| (the kernel rounds in a different order)."""
         am, ap = _axis("alpha_m1", alpha_m1), _axis("alpha_p1", alpha_p1)
+        if not isinstance(reference, (bool, np.bool_)):
+            raise ValueError(f"reference must be True or False, got {reference!r}")
         if progress is None:
             progress = am.size * ap.size > 4_000_000
         if not progress:
-            return self._core.det_l_grid(am, ap)
+            return self._core.det_l_grid(am, ap, bool(reference))
         from tqdm import tqdm
 
         out = np.empty((ap.size, am.size))
         rows = max(1, _GRID_BLOCK // am.size)
         for i in tqdm(range(0, ap.size, rows), desc="det L", unit="block"):
-            out[i:i + rows] = self._core.det_l_grid(am, ap[i:i + rows])
+            out[i:i + rows] = self._core.det_l_grid(am, ap[i:i + rows], bool(reference))
         return out
 
     def sigma_point(self, a, b, tol: float = 0.0) -> np.ndarray:

@@ -2,6 +2,7 @@
 //! depend on theta: every column carries the same T(theta), and det T = 1.
 
 use crate::brackets::family_from_jets;
+use crate::detl_kernel::{angle_trig, det_l_row, KernelParams};
 use crate::error::{Error, Result};
 use crate::fields::field_jets;
 use crate::linalg::det;
@@ -33,12 +34,19 @@ pub fn det_l_with_gradient<S: Scalar>(p: &ParamsS<S>, alpha: &[S; 2]) -> Result<
     Ok((d.c[0].clone(), d.gradient()))
 }
 
-/// det L in f64.
+/// det L in f64, by the generic code (as [`det_l_grid_reference`]).
 pub fn det_l(p: &Params, alpha: [f64; 2]) -> Result<f64> {
     for (name, a) in [("alpha_m1", alpha[0]), ("alpha_p1", alpha[1])] {
         crate::error::check_finite(name, a)?;
     }
     in_range(det_l_generic(&p.to_scalar::<f64>(), &alpha), p, alpha)
+}
+
+fn kernel_params(p: &Params) -> KernelParams {
+    KernelParams {
+        nu: p.nu(),
+        stiffness: [[p.k(), p.ko()], [-p.ko(), p.k()]],
+    }
 }
 
 /// det L scales like (k^2 + ko^2)^5 and, for large nu, like nu^-7: parameters far from order one
@@ -98,8 +106,30 @@ pub fn det_l_straight_exact(p: &ParamsS<BigRational>) -> Result<BigRational> {
 
 /// det L on the grid alpha_m1 x alpha_p1, row-major with shape (len(alpha_p1), len(alpha_m1)):
 /// entry [i][j] is at (alpha_m1[j], alpha_p1[i]). Points are independent, so the result does
-/// not depend on the number of threads.
+/// not depend on the number of threads. This is the fast kernel (`detl_kernel`);
+/// [`det_l_grid_reference`] is the generic code it is tested against.
 pub fn det_l_grid(p: &Params, alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<Vec<f64>> {
+    check_grid(alpha_m1, alpha_p1)?;
+    let kp = kernel_params(p);
+    // The kernel takes the sines and cosines of each grid line, computed once.
+    let ta: Vec<[f64; 4]> = alpha_m1.iter().map(|&a| angle_trig(a)).collect();
+    let n = alpha_m1.len();
+    let mut out = vec![0.0; n * alpha_p1.len()];
+    let flag = crate::cancel::current();
+    out.par_chunks_mut(n)
+        .zip(alpha_p1.par_iter())
+        .try_for_each(|(row, &b)| -> Result<()> {
+            flag.check()?;
+            det_l_row(&kp, &ta, &angle_trig(b), row);
+            for (v, &a) in row.iter().zip(alpha_m1) {
+                in_range(Ok(*v), p, [a, b])?;
+            }
+            Ok(())
+        })?;
+    Ok(out)
+}
+
+fn check_grid(alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<()> {
     if alpha_m1.is_empty() {
         return Err(Error::Empty("alpha_m1"));
     }
@@ -112,6 +142,12 @@ pub fn det_l_grid(p: &Params, alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<Vec<
     for &a in alpha_p1 {
         crate::error::check_finite("alpha_p1", a)?;
     }
+    Ok(())
+}
+
+/// [`det_l_grid`] by the generic f64 code, point by point: the reference for the kernel.
+pub fn det_l_grid_reference(p: &Params, alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<Vec<f64>> {
+    check_grid(alpha_m1, alpha_p1)?;
     let ps = p.to_scalar::<f64>();
     let n = alpha_m1.len();
     let mut out = vec![0.0; n * alpha_p1.len()];

@@ -12,6 +12,7 @@ pub mod certify;
 pub mod cost;
 pub mod dd;
 pub mod detl;
+pub mod detl_kernel;
 pub mod error;
 pub mod fd;
 pub mod fields;

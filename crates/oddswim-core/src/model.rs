@@ -128,6 +128,11 @@ impl Swimmer {
         crate::detl::det_l_grid(&self.params, alpha_m1, alpha_p1)
     }
 
+    /// [`Swimmer::det_l_grid`] by the generic code, point by point (the kernel's reference).
+    pub fn det_l_grid_reference(&self, alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<Vec<f64>> {
+        crate::detl::det_l_grid_reference(&self.params, alpha_m1, alpha_p1)
+    }
+
     /// Singular values, largest first, of the degree-3 (5 columns) or degree-4 (9 columns) family.
     pub fn singular_values(&self, alpha: [f64; 2], degree: usize) -> Result<Vec<f64>> {
         if degree != 3 && degree != 4 {

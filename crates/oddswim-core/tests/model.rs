@@ -4,7 +4,9 @@ mod common;
 use common::*;
 use num_rational::BigRational;
 use oddswim_core::brackets::family;
-use oddswim_core::detl::{det_l, det_l_dd, det_l_generic, det_l_grid, det_l_straight_exact};
+use oddswim_core::detl::{
+    det_l, det_l_dd, det_l_generic, det_l_grid, det_l_grid_reference, det_l_straight_exact,
+};
 use oddswim_core::fields::local_fields;
 use oddswim_core::resistance::{
     resistance_full, resistance_local, resistance_quadrature, rotation_t,
@@ -378,24 +380,38 @@ fn jets_of_order_three_reproduce_degree_three_family() {
     }
 }
 
+type GridFn = fn(&Params, &[f64], &[f64]) -> oddswim_core::Result<Vec<f64>>;
+
 #[test]
 fn grid_equals_pointwise_and_is_thread_count_independent() {
     let p = Params::new(2.0, 1.0, 0.6).unwrap();
     let am: Vec<f64> = (0..17).map(|i| -3.0 + 0.37 * i as f64).collect();
     let ap: Vec<f64> = (0..11).map(|i| -2.5 + 0.41 * i as f64).collect();
-    let run = |threads| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(|| det_l_grid(&p, &am, &ap).unwrap())
-    };
-    let one = run(1);
-    let two = run(2);
-    assert_eq!(one, two);
-    for (i, &b) in ap.iter().enumerate() {
-        for (j, &a) in am.iter().enumerate() {
-            assert_eq!(one[i * am.len() + j], det_l(&p, [a, b]).unwrap());
+    for (reference, grid) in [(false, det_l_grid as GridFn), (true, det_l_grid_reference)] {
+        let run = |threads| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| grid(&p, &am, &ap).unwrap())
+        };
+        let one = run(1);
+        let two = run(2);
+        assert_eq!(one, two);
+        let top = one.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (i, &b) in ap.iter().enumerate() {
+            for (j, &a) in am.iter().enumerate() {
+                let (got, point) = (one[i * am.len() + j], det_l(&p, [a, b]).unwrap());
+                // The reference grid is the pointwise code itself; the fast kernel rounds
+                // differently, by about 1e-13 of det L's scale near Sigma, where det L cancels
+                // (tests/detl_kernel.rs bounds both against double-double).
+                if reference {
+                    assert_eq!(got, point);
+                } else {
+                    let tol = 1e-10 * point.abs() + 1e-15 * top;
+                    assert!((got - point).abs() <= tol, "{got} {point}");
+                }
+            }
         }
     }
 }

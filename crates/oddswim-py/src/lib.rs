@@ -246,16 +246,24 @@ impl PySwimmer {
         Ok((d.hi, d.lo))
     }
 
+    #[pyo3(signature = (alpha_m1, alpha_p1, reference=false))]
     fn det_l_grid<'py>(
         &self,
         py: Python<'py>,
         alpha_m1: PyReadonlyArray1<'py, f64>,
         alpha_p1: PyReadonlyArray1<'py, f64>,
+        reference: bool,
     ) -> CoreResult<Bound<'py, PyArray2<f64>>> {
         let am = alpha_m1.as_array().to_vec();
         let ap = alpha_p1.as_array().to_vec();
         let swimmer = self.inner;
-        let values = interruptible(py, move || swimmer.det_l_grid(&am, &ap))?;
+        let values = interruptible(py, move || {
+            if reference {
+                swimmer.det_l_grid_reference(&am, &ap)
+            } else {
+                swimmer.det_l_grid(&am, &ap)
+            }
+        })?;
         let shape = (alpha_p1.as_array().len(), alpha_m1.as_array().len());
         let arr = Array2::from_shape_vec(shape, values)
             .map_err(|e| oddswim_core::Error::Numerical(e.to_string()))?;

@@ -1,0 +1,469 @@
+//! The det L kernel for grids: W shapes at once, laid out structure-of-arrays, in f64.
+//!
+//! `detl::det_l_generic` is the reference; this computes the same quantity, using structure
+//! the generic code cannot see:
+//! - R_loc is a part in alpha_-1 plus a part in alpha_+1, so its jets have no mixed term, and on
+//!   a grid its sines and cosines are one per grid line, not one per point;
+//! - A0 = -R_loc(alpha) is symmetric positive definite, so LDL^T needs no pivoting;
+//! - the 5 x 5 determinant pivots lane by lane, by blends.
+//!
+//! So there are no branches, and each operation runs on W lanes, which the compiler
+//! turns into AVX2 or AVX-512 instructions. `multiversion` picks the widest at run time.
+//! Every lane does the same IEEE operations in the same order, so a point's value does not
+//! depend on its lane, the instruction set or the number of threads.
+
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// Shapes per call of the kernel: one AVX-512 register, or two AVX2 ones.
+pub const W: usize = 8;
+
+#[derive(Clone, Copy, Debug)]
+struct L([f64; W]);
+
+impl L {
+    #[inline(always)]
+    fn splat(x: f64) -> L {
+        L([x; W])
+    }
+    #[inline(always)]
+    fn map2(self, o: L, f: impl Fn(f64, f64) -> f64) -> L {
+        L(std::array::from_fn(|i| f(self.0[i], o.0[i])))
+    }
+}
+
+impl Add for L {
+    type Output = L;
+    #[inline(always)]
+    fn add(self, o: L) -> L {
+        self.map2(o, |a, b| a + b)
+    }
+}
+impl Sub for L {
+    type Output = L;
+    #[inline(always)]
+    fn sub(self, o: L) -> L {
+        self.map2(o, |a, b| a - b)
+    }
+}
+impl Mul for L {
+    type Output = L;
+    #[inline(always)]
+    fn mul(self, o: L) -> L {
+        self.map2(o, |a, b| a * b)
+    }
+}
+impl Mul<f64> for L {
+    type Output = L;
+    #[inline(always)]
+    fn mul(self, o: f64) -> L {
+        self * L::splat(o)
+    }
+}
+impl Neg for L {
+    type Output = L;
+    #[inline(always)]
+    fn neg(self) -> L {
+        L(self.0.map(|a| -a))
+    }
+}
+
+const Z: L = L([0.0; W]);
+
+/// A function of one angle as a jet of order 2: coefficients of 1, d, d^2.
+type Tri = [L; 3];
+
+/// sin, cos, sin 2x, cos 2x of the angles x + d, as order-2 jets in d.
+#[inline(always)]
+fn trig(s: L, c: L, s2: L, c2: L) -> [Tri; 4] {
+    [
+        [s, c, s * -0.5],
+        [c, -s, c * -0.5],
+        [s2, c2 * 2.0, s2 * -2.0],
+        [c2, s2 * -2.0, c2 * -2.0],
+    ]
+}
+
+#[inline(always)]
+fn lin(terms: &[(f64, &Tri)]) -> Tri {
+    let mut t = [Z; 3];
+    for (w, f) in terms {
+        for m in 0..3 {
+            t[m] = t[m] + f[m] * *w;
+        }
+    }
+    t
+}
+
+type M5 = [[L; 5]; 5];
+type V5 = [L; 5];
+
+/// A = -R_loc as A0 + Ax x + Axx x^2 + Ay y + Ayy y^2, with x, y the offsets of alpha_-1 and
+/// alpha_+1 (the closed form of `resistance::r_loc_of`, collected the same way), with rows and
+/// columns permuted into the elimination order.
+#[inline(always)]
+fn minus_r(nu: f64, ta: &[Tri; 4], tb: &[Tri; 4], out: &mut [M5; 5]) {
+    let (hm, hn, qm, em) = (
+        (nu - 1.0) / 2.0,
+        nu / 2.0,
+        (nu - 1.0) / 4.0,
+        (nu - 1.0) / 8.0,
+    );
+    let [sa, ca, s2a, c2a] = ta;
+    let [sb, cb, s2b, c2b] = tb;
+    // Each entry of R: a constant, its alpha_-1 part, its alpha_+1 part.
+    let e = |c: f64, a: Tri, b: Tri| (c, a, b);
+    let none = [Z; 3];
+    let r = [
+        [
+            e(-(nu + 2.0), lin(&[(hm, c2a)]), lin(&[(hm, c2b)])),
+            e(0.0, lin(&[(hm, s2a)]), lin(&[(hm, s2b)])),
+            e(
+                0.0,
+                lin(&[(-hn, sa), (-qm, s2a)]),
+                lin(&[(hn, sb), (qm, s2b)]),
+            ),
+            e(0.0, lin(&[(-hn, sa)]), none),
+            e(0.0, none, lin(&[(hn, sb)])),
+        ],
+        [
+            e(0.0, none, none), // symmetric: filled below
+            e(-(2.0 * nu + 1.0), lin(&[(-hm, c2a)]), lin(&[(-hm, c2b)])),
+            e(
+                0.0,
+                lin(&[(hn, ca), (qm, c2a)]),
+                lin(&[(-hn, cb), (-qm, c2b)]),
+            ),
+            e(0.0, lin(&[(hn, ca)]), none),
+            e(0.0, none, lin(&[(-hn, cb)])),
+        ],
+        [
+            e(0.0, none, none),
+            e(0.0, none, none),
+            e(
+                -(nu + 0.25),
+                lin(&[(-hn, ca), (-em, c2a)]),
+                lin(&[(-hn, cb), (-em, c2b)]),
+            ),
+            e(-nu / 3.0, lin(&[(-nu / 4.0, ca)]), none),
+            e(-nu / 3.0, none, lin(&[(-nu / 4.0, cb)])),
+        ],
+        [
+            e(0.0, none, none),
+            e(0.0, none, none),
+            e(0.0, none, none),
+            e(-nu / 3.0, none, none),
+            e(0.0, none, none),
+        ],
+        [
+            e(0.0, none, none),
+            e(0.0, none, none),
+            e(0.0, none, none),
+            e(0.0, none, none),
+            e(-nu / 3.0, none, none),
+        ],
+    ];
+    // Rows and columns go straight to their place in the elimination order.
+    for i in 0..5 {
+        for j in i..5 {
+            let (c, a, b) = &r[i][j];
+            // A = -R: value, x, x^2, y, y^2.
+            let parts = [-(L::splat(*c) + a[0] + b[0]), -a[1], -a[2], -b[1], -b[2]];
+            let (pi, pj) = (POSITION[i], POSITION[j]);
+            for (o, v) in out.iter_mut().zip(parts) {
+                o[pi][pj] = v;
+                o[pj][pi] = v;
+            }
+        }
+    }
+}
+
+/// LDL^T of a symmetric positive definite A0: unit lower L and 1/D.
+#[inline(always)]
+fn ldl(a: &M5) -> (M5, V5) {
+    let mut l = [[Z; 5]; 5];
+    let mut d = [Z; 5];
+    let mut inv = [Z; 5];
+    for j in 0..5 {
+        let mut dj = a[j][j];
+        for k in 0..j {
+            dj = dj - l[j][k] * l[j][k] * d[k];
+        }
+        d[j] = dj;
+        inv[j] = L::splat(1.0).map2(dj, |o, v| o / v);
+        for i in j + 1..5 {
+            let mut v = a[i][j];
+            for k in 0..j {
+                v = v - l[i][k] * l[j][k] * d[k];
+            }
+            l[i][j] = v * inv[j];
+        }
+    }
+    (l, inv)
+}
+
+/// r <- A0^{-1} r, in place.
+#[inline(always)]
+fn solve(l: &M5, inv: &V5, y: &mut V5) {
+    for i in 0..5 {
+        for k in 0..i {
+            y[i] = y[i] - l[i][k] * y[k];
+        }
+    }
+    for i in 0..5 {
+        y[i] = y[i] * inv[i];
+    }
+    for i in (0..5).rev() {
+        for k in i + 1..5 {
+            y[i] = y[i] - l[k][i] * y[k];
+        }
+    }
+}
+
+/// Where the alpha_-1 (or alpha_+1) part of A can be non-zero, in the elimination order: the
+/// rows and columns of the rigid body and of that joint, except its own diagonal entry nu/3.
+const fn pattern(joint: usize) -> [[bool; 5]; 5] {
+    let mut m = [[false; 5]; 5];
+    let mut i = 0;
+    while i < 5 {
+        let mut j = 0;
+        while j < 5 {
+            let (oi, oj) = (ORDER[i], ORDER[j]);
+            let (on_i, on_j) = (oi < 3 || oi == joint, oj < 3 || oj == joint);
+            m[i][j] = on_i && on_j && !(oi == joint && oj == joint);
+            j += 1;
+        }
+        i += 1;
+    }
+    m
+}
+const PATTERN_X: [[bool; 5]; 5] = pattern(3);
+const PATTERN_Y: [[bool; 5]; 5] = pattern(4);
+
+/// r <- r - m v, over the entries `on` allows (a constant, so the rest compile away).
+#[inline(always)]
+fn matvec_sub(m: &M5, v: &V5, r: &mut V5, on: &[[bool; 5]; 5]) {
+    for i in 0..5 {
+        for j in 0..5 {
+            if on[i][j] {
+                r[i] = r[i] - m[i][j] * v[j];
+            }
+        }
+    }
+}
+
+/// A field as an order-2 jet: coefficients of 1, x, y, x^2, xy, y^2, each a 5-vector.
+type F6 = [V5; 6];
+/// An order-1 jet: 1, x, y.
+type F3 = [V5; 3];
+
+/// The order of elimination: the shape rows first, whose pivots nu/3 are exact.
+const ORDER: [usize; 5] = [3, 4, 0, 1, 2];
+/// POSITION[ORDER[p]] = p.
+const POSITION: [usize; 5] = [2, 3, 4, 0, 1];
+
+/// One degree of the series solve: the coefficient computed, the terms A_hi g that feed it (a
+/// part of A, its pattern, the coefficient of g it multiplies), and how many of them are used.
+type Step<'a> = (usize, [(&'a M5, &'a [[bool; 5]; 5], usize); 2], usize);
+
+/// g = A^{-1} rhs degree by degree: A0 g_d = -(A_hi g)_d, with A's jet free of xy. A and rhs
+/// are in the elimination order; g comes out in the model's.
+#[inline(always)]
+fn field(a: &[M5; 5], l: &M5, inv: &V5, rhs: &V5, g: &mut F6) {
+    let [_, ax, axx, ay, ayy] = a;
+    let mut p: [V5; 6] = [[Z; 5]; 6];
+    p[0] = *rhs;
+    solve(l, inv, &mut p[0]);
+    let (px, py) = (&PATTERN_X, &PATTERN_Y);
+    // (coefficient, [(matrix, its pattern, coefficient it multiplies)], number of terms)
+    let steps: [Step<'_>; 5] = [
+        (1, [(ax, px, 0), (ax, px, 0)], 1),
+        (2, [(ay, py, 0), (ay, py, 0)], 1),
+        (3, [(ax, px, 1), (axx, px, 0)], 2),
+        (4, [(ax, px, 2), (ay, py, 1)], 2),
+        (5, [(ay, py, 2), (ayy, py, 0)], 2),
+    ];
+    for (m, terms, n) in steps {
+        let mut r = [Z; 5];
+        for &(mat, on, c) in &terms[..n] {
+            matvec_sub(mat, &p[c], &mut r, on);
+        }
+        solve(l, inv, &mut r);
+        p[m] = r;
+    }
+    for m in 0..6 {
+        for i in 0..5 {
+            g[m][ORDER[i]] = p[m][i];
+        }
+    }
+}
+
+/// Component c of a field and its two shape derivatives, as order-1 jets.
+#[inline(always)]
+fn comp(f: &F6, c: usize) -> [[L; 3]; 3] {
+    [
+        [f[0][c], f[1][c], f[2][c]],
+        [f[1][c], f[3][c] * 2.0, f[4][c]],
+        [f[2][c], f[4][c], f[5][c] * 2.0],
+    ]
+}
+
+#[inline(always)]
+fn mul1(p: [L; 3], q: [L; 3]) -> [L; 3] {
+    [
+        p[0] * q[0],
+        p[0] * q[1] + p[1] * q[0],
+        p[0] * q[2] + p[2] * q[0],
+    ]
+}
+
+/// [X, Y] at theta = 0 to order 1 (`brackets::bracket` on these jets):
+/// X_theta J Y - Y_theta J X + sum_a (X_a d_a Y - Y_a d_a X), J v = (-v_y, v_x, 0, 0, 0).
+#[inline(always)]
+fn bracket1(x: &F6, y: &F6) -> F3 {
+    let mut xs = [[[Z; 3]; 3]; 5];
+    let mut ys = [[[Z; 3]; 3]; 5];
+    for c in 0..5 {
+        xs[c] = comp(x, c);
+        ys[c] = comp(y, c);
+    }
+    let mut z: F3 = [[Z; 5]; 3];
+    for c in 0..5 {
+        let mut t = [Z; 3];
+        let mut acc = |s: f64, p: [L; 3], q: [L; 3]| {
+            let m = mul1(p, q);
+            for i in 0..3 {
+                t[i] = t[i] + m[i] * s;
+            }
+        };
+        match c {
+            0 => {
+                acc(-1.0, xs[2][0], ys[1][0]);
+                acc(1.0, ys[2][0], xs[1][0]);
+            }
+            1 => {
+                acc(1.0, xs[2][0], ys[0][0]);
+                acc(-1.0, ys[2][0], xs[0][0]);
+            }
+            _ => {}
+        }
+        for a in 0..2 {
+            acc(1.0, xs[3 + a][0], ys[c][1 + a]);
+            acc(-1.0, ys[3 + a][0], xs[c][1 + a]);
+        }
+        for i in 0..3 {
+            z[i][c] = t[i];
+        }
+    }
+    z
+}
+
+/// [X, Y] at theta = 0 as a value, from order-1 jets.
+#[inline(always)]
+fn bracket0(x: &F3, y: &F3) -> V5 {
+    let mut z = [Z; 5];
+    for c in 0..5 {
+        let mut t = match c {
+            0 => y[0][2] * x[0][1] - x[0][2] * y[0][1],
+            1 => x[0][2] * y[0][0] - y[0][2] * x[0][0],
+            _ => Z,
+        };
+        for a in 0..2 {
+            t = t + x[0][3 + a] * y[1 + a][c] - y[0][3 + a] * x[1 + a][c];
+        }
+        z[c] = t;
+    }
+    z
+}
+
+/// det of a 5 x 5 by Gaussian elimination with partial pivoting, lane by lane: the pivot
+/// search is a run of compare-and-swap, which compiles to blends rather than branches.
+/// (The Laplace expansion, division-free, lost up to 3x more digits at the straight shape.)
+#[inline(always)]
+fn det5(m: &[V5; 5]) -> L {
+    let mut a = *m;
+    let mut sign = L::splat(1.0);
+    let mut det = L::splat(1.0);
+    for j in 0..5 {
+        for i in j + 1..5 {
+            // Lanes where row i has the larger entry in column j swap rows i and j.
+            let swap: [bool; W] = std::array::from_fn(|l| a[i][j].0[l].abs() > a[j][j].0[l].abs());
+            for c in j..5 {
+                let (x, y) = (a[j][c], a[i][c]);
+                a[j][c] = L(std::array::from_fn(
+                    |l| if swap[l] { y.0[l] } else { x.0[l] },
+                ));
+                a[i][c] = L(std::array::from_fn(
+                    |l| if swap[l] { x.0[l] } else { y.0[l] },
+                ));
+            }
+            sign = L(std::array::from_fn(|l| {
+                if swap[l] {
+                    -sign.0[l]
+                } else {
+                    sign.0[l]
+                }
+            }));
+        }
+        let piv = a[j][j];
+        det = det * piv;
+        // A zero pivot means a zero column below the diagonal: det is 0, and no NaN is made.
+        let inv = L(piv.0.map(|v| if v == 0.0 { 0.0 } else { 1.0 / v }));
+        for i in j + 1..5 {
+            let f = a[i][j] * inv;
+            for c in j + 1..5 {
+                a[i][c] = a[i][c] - f * a[j][c];
+            }
+        }
+    }
+    det * sign
+}
+
+/// sin, cos, sin 2a, cos 2a of one angle.
+pub fn angle_trig(a: f64) -> [f64; 4] {
+    let (s, c) = a.sin_cos();
+    let (s2, c2) = (2.0 * a).sin_cos();
+    [s, c, s2, c2]
+}
+
+/// The model's constants for the kernel.
+#[derive(Clone, Copy, Debug)]
+pub struct KernelParams {
+    pub nu: f64,
+    /// The stiffness matrix K = [[k, ko], [-ko, k]].
+    pub stiffness: [[f64; 2]; 2],
+}
+
+/// The columns of L at W shapes (alpha_m1 = a[i], alpha_p1 = b), given their `angle_trig`.
+#[inline(always)]
+fn columns(p: &KernelParams, a: &[[f64; 4]; W], b: &[f64; 4]) -> [V5; 5] {
+    let col = |t: usize| L(std::array::from_fn(|i| a[i][t]));
+    let ta = trig(col(0), col(1), col(2), col(3));
+    let s = |t: usize| L::splat(b[t]);
+    let tb = trig(s(0), s(1), s(2), s(3));
+    let mut am = [[[Z; 5]; 5]; 5];
+    minus_r(p.nu, &ta, &tb, &mut am);
+    let (l, inv) = ldl(&am[0]);
+    let k = p.stiffness;
+    // B K's column c, (0, 0, 0, k_0c, k_1c), in the elimination order.
+    let rhs = |c: usize| ORDER.map(|i| if i >= 3 { L::splat(k[i - 3][c]) } else { Z });
+    let mut g1 = [[Z; 5]; 6];
+    let mut g2 = [[Z; 5]; 6];
+    field(&am, &l, &inv, &rhs(0), &mut g1);
+    field(&am, &l, &inv, &rhs(1), &mut g2);
+    let b12 = bracket1(&g1, &g2);
+    let first = |f: &F6| -> F3 { [f[0], f[1], f[2]] };
+    let b112 = bracket0(&first(&g1), &b12);
+    let b212 = bracket0(&first(&g2), &b12);
+    [g1[0], g2[0], b12[0], b112, b212]
+}
+
+/// det L along one grid row: the shapes (a_j, b) for the `angle_trig` values `a` of the
+/// columns, into `out` (same length). The last partial block repeats its last shape.
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512dq+avx512vl", "x86_64+avx2+fma"))]
+pub fn det_l_row(p: &KernelParams, a: &[[f64; 4]], b: &[f64; 4], out: &mut [f64]) {
+    for (ac, oc) in a.chunks(W).zip(out.chunks_mut(W)) {
+        let block: [[f64; 4]; W] = std::array::from_fn(|i| ac[i.min(ac.len() - 1)]);
+        let v = det5(&columns(p, &block, b)).0;
+        oc.copy_from_slice(&v[..oc.len()]);
+    }
+}
