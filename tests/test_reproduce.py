@@ -39,7 +39,7 @@ def test_reproduce_writes_report_and_figures(report):
     assert verdicts.count("misprint") == 7
     # the optimal stroke, the finite-amplitude cost, point-to-point steering, the certificate at
     # nu = 2 and the one over a slab of nu
-    assert verdicts.count("beyond the paper") == 5
+    assert verdicts.count("beyond the paper") == 6
 
 
 def test_reproduce_rejects_bad_arguments():

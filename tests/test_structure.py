@@ -167,3 +167,48 @@ def test_bad_input():
         structure.growth_vector(Swimmer(), [0, 0], rel_tol=2)
     with pytest.raises(TypeError, match="Swimmer"):
         structure.growth_vector("swimmer", [0, 0])
+
+
+# ------------------------------------------------------- Sigma through the reflection-fixed shapes
+
+def test_sigma_meets_the_fixed_shapes_only_near_nu_1_1984_with_step_5():
+    # nu* = 1.19844697342195: scipy's brentq on Swimmer.det_l at (0, pi) in f64, an independent
+    # root finder on the generic code (the engine's own bisection runs in double-double).
+    from scipy.optimize import brentq
+
+    want = brentq(lambda nu: Swimmer(nu, 1.0, 0.0).det_l([0.0, np.pi]), 1.19, 1.21, xtol=1e-14)
+    found = structure.sigma_through_fixed_shapes(nu_min=1.01, nu_max=50.0, samples=1500)
+    assert sorted(c.shape for c in found) == [(0, 1), (1, 0)]
+    for c in found:
+        assert c.nu == pytest.approx(want, abs=1e-11)
+        lo, hi = c.nu_interval
+        assert lo < F(want) < hi and hi - lo < F(1, 10**8)
+        (a_lo, a_hi), (b_lo, b_hi) = c.enclosures
+        assert a_hi < 0 < b_lo  # det L goes from negative to positive as nu crosses nu*
+        assert c.degree4_ratio < 1e-12 and c.degree5_ratio > 1e-6 and c.step == 5
+
+
+def test_the_crossing_does_not_depend_on_k_and_ko():
+    # The K-scaling lemma: det L scales by a power of k^2 + ko^2, so its zeros do not move.
+    a = structure.sigma_through_fixed_shapes(nu_min=1.1, nu_max=1.3, samples=50)
+    b = structure.sigma_through_fixed_shapes(k="1/2", ko="3/5", nu_min=1.1, nu_max=1.3, samples=50)
+    assert [c.shape for c in a] == [c.shape for c in b] == [(0, 1), (1, 0)]
+    for x, y in zip(a, b):
+        assert x.nu == pytest.approx(y.nu, abs=1e-11)
+
+
+def test_away_from_the_crossing_the_degree_4_family_has_rank_5_at_0_pi():
+    s4, s5 = structure.degree_five_singular_values(Swimmer(2.0, 1.0, 0.0), [0.0, np.pi])
+    assert s4.shape == (5,) and s5.shape == (5,)
+    assert s4[4] / s4[0] > 1e-4 and s5[0] >= s4[0]
+
+
+def test_fixed_shape_bad_input():
+    with pytest.raises(ValueError, match="nu_min"):
+        structure.sigma_through_fixed_shapes(nu_min=2.0, nu_max=1.0)
+    with pytest.raises(ValueError, match="samples"):
+        structure.sigma_through_fixed_shapes(samples=1)
+    with pytest.raises(ValueError, match="width"):
+        structure.sigma_through_fixed_shapes(width=0.0)
+    with pytest.raises(ValueError, match="ko"):
+        structure.sigma_through_fixed_shapes(ko=0.5)

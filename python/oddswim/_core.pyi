@@ -31,6 +31,9 @@ __all__ = [
     "check_certificate",
     "certify_range",
     "check_certificate_range",
+    "fixed_shape_sign_change",
+    "fixed_shape_locate",
+    "degree_five_singular_values",
     "__version__",
 ]
 
@@ -169,3 +172,10 @@ def extremal_flows(
     method: _MethodSpec,
     jacobian: bool = True,
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64] | None]: ...
+def fixed_shape_sign_change(
+    nu_lo: str, nu_hi: str, k: str, ko: str, shape: tuple[int, int]
+) -> Optional[tuple[tuple[float, float], tuple[float, float]]]: ...
+def fixed_shape_locate(k: float, ko: float, shape: tuple[int, int], lo: float, hi: float) -> float: ...
+def degree_five_singular_values(
+    sw: Swimmer, alpha: npt.NDArray[np.float64]
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...

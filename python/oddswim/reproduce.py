@@ -601,6 +601,29 @@ def bracket_generation_over_a_range_of_nu() -> Claim:
                  "cover the torus; docs/certificate.md")
 
 
+@claim
+def step_at_the_reflection_fixed_shapes() -> Claim:
+    found = structure.sigma_through_fixed_shapes(nu_min=1.01, nu_max=50.0)
+    shapes = {(0, 0): "(0, 0)", (0, 1): "(0, pi)", (1, 0): "(pi, 0)", (1, 1): "(pi, pi)"}
+    if not found:
+        engine = "no crossing of Sigma with the four reflection-fixed shapes for nu in [1.01, 50]"
+    else:
+        c = found[0]
+        where = ", ".join(shapes[x.shape] for x in found)
+        engine = (f"not for every nu: at nu* = {c.nu:.12f} (a zero proved between "
+                  f"{float(c.nu_interval[0]):.10f} and {float(c.nu_interval[1]):.10f} by enclosures) Sigma "
+                  f"passes through {where}; there the degree-4 family has rank 4 (s5/s1 = {c.degree4_ratio:.1e}) "
+                  f"and the degree-5 brackets give rank 5 (s5/s1 = {c.degree5_ratio:.1e}): step 5. No other "
+                  f"crossing of the fixed shapes for nu in [1.01, 50]")
+    ok = bool(found) and all(x.step == 5 for x in found)
+    return Claim("Remark rem:detL, open question 2", "step <= 4 at every shape (beyond nu = 2)",
+                 "not addressed (the paper fixes nu = 2)", engine,
+                 "beyond the paper" if ok else "differs",
+                 "the reflection alpha -> -alpha fixes (0, pi) and (pi, 0); there odd brackets lie in x = 0 and even "
+                 "ones on the x axis, so det L = 0 leaves degree 4 one rank short; hence a degree-4 certificate of "
+                 "[1.1, 10] must leave out a neighbourhood of nu*; docs/structure.md")
+
+
 def certificate_figure():
     """The nu = 2 certificate's boxes over the det L map (computed by the report's row)."""
     from .certify import certify

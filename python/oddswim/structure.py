@@ -9,6 +9,9 @@
   exact rational coefficients taken from the rational jets, and its brackets.
 * :func:`metric_scaling`: how the sub-Riemannian metric and co-metric scale with chi.
 * :func:`weak_drift`: the weak-drift domain U = {alpha^T W alpha < 1}.
+* :func:`sigma_through_fixed_shapes`: the values of nu where Sigma passes through a shape fixed by
+  the reflection alpha -> -alpha ((0, pi) and (pi, 0) near nu = 1.1984), proved by enclosures;
+  the step there is 5, not 4 (docs/structure.md).
 
 Fields are in the physical sign (see the package docstring); none of the results here depends on
 that choice, except the signs of f1, f2 and the odd-degree brackets.
@@ -27,7 +30,8 @@ from . import Swimmer, _core, _floats, _vector
 from ._args import RationalLike, as_fraction, fraction_pair
 
 __all__ = ["Growth", "growth_vector", "AbnormalBasis", "abnormal_basis", "annihilator", "drift_brackets",
-           "leibniz_residual", "Nilpotent", "nilpotent", "WEIGHTS", "metric_scaling", "weak_drift"]
+           "leibniz_residual", "Nilpotent", "nilpotent", "WEIGHTS", "metric_scaling", "weak_drift",
+           "FIXED_SHAPES", "FixedShapeCrossing", "sigma_through_fixed_shapes", "degree_five_singular_values"]
 
 #: Bracket weights of the linearly adapted coordinates y = L^{-1}(q - q_e).
 WEIGHTS: Tuple[int, ...] = (1, 1, 2, 3, 3)
@@ -312,3 +316,73 @@ def _weight_matrix(W) -> np.ndarray:
     if np.linalg.eigvalsh(w).min() <= 0:
         raise ValueError(f"W must be positive definite, got eigenvalues {np.linalg.eigvalsh(w).tolist()}")
     return w
+
+
+#: The shapes fixed by alpha -> -alpha (mod 2 pi), as multiples of pi.
+FIXED_SHAPES: Tuple[Tuple[int, int], ...] = ((0, 0), (0, 1), (1, 0), (1, 1))
+
+
+def degree_five_singular_values(swimmer: Swimmer, alpha) -> Tuple[np.ndarray, np.ndarray]:
+    """Singular values, largest first, of the bracket family up to degree 4 (9 columns) and of
+    the same with the eight right-nested degree-5 brackets [f_i,[f_j,[f_k,[f1,f2]]]] (17
+    columns), from double-double jets of order 4. The step at ``alpha`` is 5 where the first has
+    rank 4 and the second rank 5."""
+    return _core.degree_five_singular_values(_swimmer(swimmer)._core, _vector("alpha", alpha, 2))
+
+
+@dataclasses.dataclass(frozen=True)
+class FixedShapeCrossing:
+    """Sigma through a reflection-fixed shape: det L there changes sign as nu crosses ``nu``."""
+
+    #: The shape, as multiples of pi: (0, 1) is (alpha_-1, alpha_+1) = (0, pi).
+    shape: Tuple[int, int]
+    #: The crossing, by bisection in double-double.
+    nu: float
+    #: Exact ends between which a zero is proved: enclosures of det L there have opposite signs.
+    nu_interval: Tuple[Fraction, Fraction]
+    #: The two enclosures (lo, hi) of det L at the shape, at the ends of ``nu_interval``.
+    enclosures: Tuple[Tuple[float, float], Tuple[float, float]]
+    #: s5 / s1 of the degree-4 family at ``nu``: round-off, as the parity argument says.
+    degree4_ratio: float
+    #: s5 / s1 with the degree-5 brackets: well away from 0 means the step there is 5.
+    degree5_ratio: float
+
+    @property
+    def step(self) -> Optional[int]:
+        """5 if the degree-5 brackets restore rank 5 where degree 4 does not, else None."""
+        return 5 if self.degree4_ratio < 1e-10 and self.degree5_ratio > 1e-8 else None
+
+
+def sigma_through_fixed_shapes(k: RationalLike = 1, ko: RationalLike = 0, nu_min: float = 1.01,
+                               nu_max: float = 50.0, samples: int = 2000,
+                               width: float = 1e-9) -> List[FixedShapeCrossing]:
+    """Every nu in [nu_min, nu_max] where det L at one of the four reflection-fixed shapes
+    changes sign, found on ``samples`` geometrically spaced values of nu, located by bisection in
+    double-double, and proved by enclosures of det L at nu -/+ ``width`` (as exact fractions).
+
+    At those shapes the reflection splits the brackets by the parity of their degree, so det L = 0
+    there means the degree-4 family has rank 4: the step is at least 5 (docs/structure.md). By
+    the K-scaling lemma the crossings do not depend on k and ko. A crossing is only reported if
+    its sign change is proved; a sign change closer than the sampling step is not seen."""
+    kf, kof = as_fraction("k", k), as_fraction("ko", ko)
+    if not (0 < nu_min < nu_max) or not np.isfinite(nu_max):
+        raise ValueError(f"need 0 < nu_min < nu_max (finite), got nu_min={nu_min!r}, nu_max={nu_max!r}")
+    if int(samples) != samples or samples < 2:
+        raise ValueError(f"samples must be an integer >= 2, got {samples!r}")
+    if not (0 < width < 1e-3):
+        raise ValueError(f"width must be in (0, 1e-3), got {width!r}")
+    nus = np.geomspace(nu_min, nu_max, int(samples))
+    out = []
+    for shape in FIXED_SHAPES:
+        alpha = np.pi * np.array(shape, dtype=float)
+        vals = np.array([Swimmer(nu, float(kf), float(kof)).det_l(alpha) for nu in nus])
+        for i in np.nonzero(np.sign(vals[1:]) != np.sign(vals[:-1]))[0]:
+            nu = _core.fixed_shape_locate(float(kf), float(kof), shape, float(nus[i]), float(nus[i + 1]))
+            lo, hi = Fraction(nu - width), Fraction(nu + width)
+            proved = _core.fixed_shape_sign_change(str(lo), str(hi), str(kf), str(kof), shape)
+            if proved is None:
+                continue
+            s4, s5 = degree_five_singular_values(Swimmer(nu, float(kf), float(kof)), alpha)
+            out.append(FixedShapeCrossing(shape, nu, (lo, hi), proved, float(s4[4] / s4[0]),
+                                          float(s5[4] / s5[0])))
+    return out

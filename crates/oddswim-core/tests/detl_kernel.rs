@@ -57,7 +57,9 @@ fn kernel_agrees_with_the_generic_code_and_has_the_symmetries() {
     // The swap alpha_-1 <-> alpha_+1 and the mirror alpha -> -alpha leave det L unchanged
     // (docs/conventions.md); the kernel does not use either, so both are independent checks.
     let n = 41; // symmetric about 0, and not a multiple of the lane count
-    let ax: Vec<f64> = (0..n).map(|i| -3.0 + 6.0 * i as f64 / (n - 1) as f64).collect();
+    let ax: Vec<f64> = (0..n)
+        .map(|i| -3.0 + 6.0 * i as f64 / (n - 1) as f64)
+        .collect();
     for (nu, k, ko) in CASES {
         let p = Params::new(nu, k, ko).unwrap();
         let fast = det_l_grid(&p, &ax, &ax).unwrap();
@@ -65,7 +67,9 @@ fn kernel_agrees_with_the_generic_code_and_has_the_symmetries() {
         assert!(rel_err(&fast, &reference) <= 1e-10, "nu {nu}");
         let at = |i: usize, j: usize| fast[i * n + j];
         let swapped: Vec<f64> = (0..n * n).map(|m| at(m % n, m / n)).collect();
-        let mirrored: Vec<f64> = (0..n * n).map(|m| at(n - 1 - m / n, n - 1 - m % n)).collect();
+        let mirrored: Vec<f64> = (0..n * n)
+            .map(|m| at(n - 1 - m / n, n - 1 - m % n))
+            .collect();
         assert!(rel_err(&swapped, &fast) <= 1e-10, "swap, nu {nu}");
         assert!(rel_err(&mirrored, &fast) <= 1e-10, "mirror, nu {nu}");
     }

@@ -132,6 +132,52 @@ fn phi_exact(nu: &str, k: &str, ko: &str) -> CoreResult<Frac> {
     )?))
 }
 
+/// A proved sign change of det L at a reflection-fixed shape (multiples of pi) between nu_lo and
+/// nu_hi: None, or the enclosures ((lo, hi) at nu_lo, (lo, hi) at nu_hi).
+#[pyfunction]
+fn fixed_shape_sign_change(
+    nu_lo: &str,
+    nu_hi: &str,
+    k: &str,
+    ko: &str,
+    shape: [u8; 2],
+) -> CoreResult<Option<((f64, f64), (f64, f64))>> {
+    let r = |name, s| crate::parse_rational(name, s);
+    let found = oddswim_core::reflection::sign_change(
+        &r("nu_lo", nu_lo)?,
+        &r("nu_hi", nu_hi)?,
+        &r("k", k)?,
+        &r("ko", ko)?,
+        shape,
+    )?;
+    Ok(found.map(|c| {
+        (
+            (c.at_lo.inf(), c.at_lo.sup()),
+            (c.at_hi.inf(), c.at_hi.sup()),
+        )
+    }))
+}
+
+/// nu in [lo, hi] where det L at a fixed shape changes sign, by bisection in double-double.
+#[pyfunction]
+fn fixed_shape_locate(k: f64, ko: f64, shape: [u8; 2], lo: f64, hi: f64) -> CoreResult<f64> {
+    Ok(oddswim_core::reflection::locate(k, ko, shape, lo, hi)?)
+}
+
+/// Singular values of the degree-4 family and of the family with the degree-5 brackets.
+#[pyfunction]
+fn degree_five_singular_values<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    alpha: PyReadonlyArray1<'_, f64>,
+) -> CoreResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    let [s4, s5] = oddswim_core::reflection::degree_five_singular_values(
+        &sw.inner.params,
+        fixed::<2>("alpha", &alpha)?,
+    )?;
+    Ok((s4.into_pyarray(py), s5.into_pyarray(py)))
+}
+
 /// The reconstruction curvature at a shape: dict of d_a, bracket, total, each (x, y, theta).
 #[pyfunction]
 fn reconstruction_curvature<'py>(
@@ -453,5 +499,8 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(curvature_exact, m)?)?;
     m.add_function(wrap_pyfunction!(period_forms, m)?)?;
     m.add_function(wrap_pyfunction!(one_period, m)?)?;
+    m.add_function(wrap_pyfunction!(fixed_shape_sign_change, m)?)?;
+    m.add_function(wrap_pyfunction!(fixed_shape_locate, m)?)?;
+    m.add_function(wrap_pyfunction!(degree_five_singular_values, m)?)?;
     Ok(())
 }
