@@ -14,67 +14,67 @@
 
 use std::ops::{Add, Mul, Neg, Sub};
 
-/// Shapes per call of the kernel: one AVX-512 register, or two AVX2 ones.
-pub const W: usize = 8;
+/// Shapes per call of the grid kernel: one AVX-512 register, or two AVX2 ones. The code is
+/// generic in the lane count W; the ODE right-hand sides use W = 1.
+pub const LANES: usize = 8;
 
 #[derive(Clone, Copy, Debug)]
-struct L([f64; W]);
+struct L<const W: usize>([f64; W]);
 
-impl L {
+impl<const W: usize> L<W> {
+    const Z: Self = L([0.0; W]);
     #[inline(always)]
-    fn splat(x: f64) -> L {
+    fn splat(x: f64) -> Self {
         L([x; W])
     }
     #[inline(always)]
-    fn map2(self, o: L, f: impl Fn(f64, f64) -> f64) -> L {
+    fn map2(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
         L(std::array::from_fn(|i| f(self.0[i], o.0[i])))
     }
 }
 
-impl Add for L {
-    type Output = L;
+impl<const W: usize> Add for L<W> {
+    type Output = Self;
     #[inline(always)]
-    fn add(self, o: L) -> L {
+    fn add(self, o: Self) -> Self {
         self.map2(o, |a, b| a + b)
     }
 }
-impl Sub for L {
-    type Output = L;
+impl<const W: usize> Sub for L<W> {
+    type Output = Self;
     #[inline(always)]
-    fn sub(self, o: L) -> L {
+    fn sub(self, o: Self) -> Self {
         self.map2(o, |a, b| a - b)
     }
 }
-impl Mul for L {
-    type Output = L;
+impl<const W: usize> Mul for L<W> {
+    type Output = Self;
     #[inline(always)]
-    fn mul(self, o: L) -> L {
+    fn mul(self, o: Self) -> Self {
         self.map2(o, |a, b| a * b)
     }
 }
-impl Mul<f64> for L {
-    type Output = L;
+impl<const W: usize> Mul<f64> for L<W> {
+    type Output = Self;
     #[inline(always)]
-    fn mul(self, o: f64) -> L {
+    fn mul(self, o: f64) -> Self {
         self * L::splat(o)
     }
 }
-impl Neg for L {
-    type Output = L;
+impl<const W: usize> Neg for L<W> {
+    type Output = Self;
     #[inline(always)]
-    fn neg(self) -> L {
+    fn neg(self) -> Self {
         L(self.0.map(|a| -a))
     }
 }
 
-const Z: L = L([0.0; W]);
-
 /// A function of one angle as a jet of order 2: coefficients of 1, d, d^2.
-type Tri = [L; 3];
+type Tri<const W: usize> = [L<W>; 3];
 
 /// sin, cos, sin 2x, cos 2x of the angles x + d, as order-2 jets in d.
 #[inline(always)]
-fn trig(s: L, c: L, s2: L, c2: L) -> [Tri; 4] {
+fn trig<const W: usize>(s: L<W>, c: L<W>, s2: L<W>, c2: L<W>) -> [Tri<W>; 4] {
     [
         [s, c, s * -0.5],
         [c, -s, c * -0.5],
@@ -84,8 +84,8 @@ fn trig(s: L, c: L, s2: L, c2: L) -> [Tri; 4] {
 }
 
 #[inline(always)]
-fn lin(terms: &[(f64, &Tri)]) -> Tri {
-    let mut t = [Z; 3];
+fn lin<const W: usize>(terms: &[(f64, &Tri<W>)]) -> Tri<W> {
+    let mut t = [L::Z; 3];
     for (w, f) in terms {
         for m in 0..3 {
             t[m] = t[m] + f[m] * *w;
@@ -94,14 +94,14 @@ fn lin(terms: &[(f64, &Tri)]) -> Tri {
     t
 }
 
-type M5 = [[L; 5]; 5];
-type V5 = [L; 5];
+type M5<const W: usize> = [[L<W>; 5]; 5];
+type V5<const W: usize> = [L<W>; 5];
 
 /// A = -R_loc as A0 + Ax x + Axx x^2 + Ay y + Ayy y^2, with x, y the offsets of alpha_-1 and
 /// alpha_+1 (the closed form of `resistance::r_loc_of`, collected the same way), with rows and
 /// columns permuted into the elimination order.
 #[inline(always)]
-fn minus_r(nu: f64, ta: &[Tri; 4], tb: &[Tri; 4], out: &mut [M5; 5]) {
+fn minus_r<const W: usize>(nu: f64, ta: &[Tri<W>; 4], tb: &[Tri<W>; 4], out: &mut [M5<W>; 5]) {
     let (hm, hn, qm, em) = (
         (nu - 1.0) / 2.0,
         nu / 2.0,
@@ -111,8 +111,8 @@ fn minus_r(nu: f64, ta: &[Tri; 4], tb: &[Tri; 4], out: &mut [M5; 5]) {
     let [sa, ca, s2a, c2a] = ta;
     let [sb, cb, s2b, c2b] = tb;
     // Each entry of R: a constant, its alpha_-1 part, its alpha_+1 part.
-    let e = |c: f64, a: Tri, b: Tri| (c, a, b);
-    let none = [Z; 3];
+    let e = |c: f64, a: Tri<W>, b: Tri<W>| (c, a, b);
+    let none = [L::Z; 3];
     let r = [
         [
             e(-(nu + 2.0), lin(&[(hm, c2a)]), lin(&[(hm, c2b)])),
@@ -179,10 +179,10 @@ fn minus_r(nu: f64, ta: &[Tri; 4], tb: &[Tri; 4], out: &mut [M5; 5]) {
 
 /// LDL^T of a symmetric positive definite A0: unit lower L and 1/D.
 #[inline(always)]
-fn ldl(a: &M5) -> (M5, V5) {
-    let mut l = [[Z; 5]; 5];
-    let mut d = [Z; 5];
-    let mut inv = [Z; 5];
+fn ldl<const W: usize>(a: &M5<W>) -> (M5<W>, V5<W>) {
+    let mut l = [[L::Z; 5]; 5];
+    let mut d = [L::Z; 5];
+    let mut inv = [L::Z; 5];
     for j in 0..5 {
         let mut dj = a[j][j];
         for k in 0..j {
@@ -203,7 +203,7 @@ fn ldl(a: &M5) -> (M5, V5) {
 
 /// r <- A0^{-1} r, in place.
 #[inline(always)]
-fn solve(l: &M5, inv: &V5, y: &mut V5) {
+fn solve<const W: usize>(l: &M5<W>, inv: &V5<W>, y: &mut V5<W>) {
     for i in 0..5 {
         for k in 0..i {
             y[i] = y[i] - l[i][k] * y[k];
@@ -241,7 +241,7 @@ const PATTERN_Y: [[bool; 5]; 5] = pattern(4);
 
 /// r <- r - m v, over the entries `on` allows (a constant, so the rest compile away).
 #[inline(always)]
-fn matvec_sub(m: &M5, v: &V5, r: &mut V5, on: &[[bool; 5]; 5]) {
+fn matvec_sub<const W: usize>(m: &M5<W>, v: &V5<W>, r: &mut V5<W>, on: &[[bool; 5]; 5]) {
     for i in 0..5 {
         for j in 0..5 {
             if on[i][j] {
@@ -252,9 +252,9 @@ fn matvec_sub(m: &M5, v: &V5, r: &mut V5, on: &[[bool; 5]; 5]) {
 }
 
 /// A field as an order-2 jet: coefficients of 1, x, y, x^2, xy, y^2, each a 5-vector.
-type F6 = [V5; 6];
+type F6<const W: usize> = [V5<W>; 6];
 /// An order-1 jet: 1, x, y.
-type F3 = [V5; 3];
+type F3<const W: usize> = [V5<W>; 3];
 
 /// The order of elimination: the shape rows first, whose pivots nu/3 are exact.
 const ORDER: [usize; 5] = [3, 4, 0, 1, 2];
@@ -263,34 +263,42 @@ const POSITION: [usize; 5] = [2, 3, 4, 0, 1];
 
 /// One degree of the series solve: the coefficient computed, the terms A_hi g that feed it (a
 /// part of A, its pattern, the coefficient of g it multiplies), and how many of them are used.
-type Step<'a> = (usize, [(&'a M5, &'a [[bool; 5]; 5], usize); 2], usize);
+type Step<'a, const W: usize> = (usize, [(&'a M5<W>, &'a [[bool; 5]; 5], usize); 2], usize);
 
 /// g = A^{-1} rhs degree by degree: A0 g_d = -(A_hi g)_d, with A's jet free of xy. A and rhs
 /// are in the elimination order; g comes out in the model's.
 #[inline(always)]
-fn field(a: &[M5; 5], l: &M5, inv: &V5, rhs: &V5, g: &mut F6) {
+fn field<const W: usize>(
+    a: &[M5<W>; 5],
+    l: &M5<W>,
+    inv: &V5<W>,
+    rhs: &V5<W>,
+    coefficients: usize,
+    g: &mut F6<W>,
+) {
     let [_, ax, axx, ay, ayy] = a;
-    let mut p: [V5; 6] = [[Z; 5]; 6];
+    let mut p: [V5<W>; 6] = [[L::Z; 5]; 6];
     p[0] = *rhs;
     solve(l, inv, &mut p[0]);
     let (px, py) = (&PATTERN_X, &PATTERN_Y);
     // (coefficient, [(matrix, its pattern, coefficient it multiplies)], number of terms)
-    let steps: [Step<'_>; 5] = [
+    let steps: [Step<'_, W>; 5] = [
         (1, [(ax, px, 0), (ax, px, 0)], 1),
         (2, [(ay, py, 0), (ay, py, 0)], 1),
         (3, [(ax, px, 1), (axx, px, 0)], 2),
         (4, [(ax, px, 2), (ay, py, 1)], 2),
         (5, [(ay, py, 2), (ayy, py, 0)], 2),
     ];
-    for (m, terms, n) in steps {
-        let mut r = [Z; 5];
+    // Only the first `coefficients` (1: the value, 3: order 1, 6: order 2) are computed.
+    for &(m, terms, n) in &steps[..coefficients - 1] {
+        let mut r = [L::Z; 5];
         for &(mat, on, c) in &terms[..n] {
             matvec_sub(mat, &p[c], &mut r, on);
         }
         solve(l, inv, &mut r);
         p[m] = r;
     }
-    for m in 0..6 {
+    for m in 0..coefficients {
         for i in 0..5 {
             g[m][ORDER[i]] = p[m][i];
         }
@@ -299,7 +307,7 @@ fn field(a: &[M5; 5], l: &M5, inv: &V5, rhs: &V5, g: &mut F6) {
 
 /// Component c of a field and its two shape derivatives, as order-1 jets.
 #[inline(always)]
-fn comp(f: &F6, c: usize) -> [[L; 3]; 3] {
+fn comp<const W: usize>(f: &F6<W>, c: usize) -> [[L<W>; 3]; 3] {
     [
         [f[0][c], f[1][c], f[2][c]],
         [f[1][c], f[3][c] * 2.0, f[4][c]],
@@ -308,7 +316,7 @@ fn comp(f: &F6, c: usize) -> [[L; 3]; 3] {
 }
 
 #[inline(always)]
-fn mul1(p: [L; 3], q: [L; 3]) -> [L; 3] {
+fn mul1<const W: usize>(p: [L<W>; 3], q: [L<W>; 3]) -> [L<W>; 3] {
     [
         p[0] * q[0],
         p[0] * q[1] + p[1] * q[0],
@@ -319,17 +327,17 @@ fn mul1(p: [L; 3], q: [L; 3]) -> [L; 3] {
 /// [X, Y] at theta = 0 to order 1 (`brackets::bracket` on these jets):
 /// X_theta J Y - Y_theta J X + sum_a (X_a d_a Y - Y_a d_a X), J v = (-v_y, v_x, 0, 0, 0).
 #[inline(always)]
-fn bracket1(x: &F6, y: &F6) -> F3 {
-    let mut xs = [[[Z; 3]; 3]; 5];
-    let mut ys = [[[Z; 3]; 3]; 5];
+fn bracket1<const W: usize>(x: &F6<W>, y: &F6<W>) -> F3<W> {
+    let mut xs = [[[L::Z; 3]; 3]; 5];
+    let mut ys = [[[L::Z; 3]; 3]; 5];
     for c in 0..5 {
         xs[c] = comp(x, c);
         ys[c] = comp(y, c);
     }
-    let mut z: F3 = [[Z; 5]; 3];
+    let mut z: F3<W> = [[L::Z; 5]; 3];
     for c in 0..5 {
-        let mut t = [Z; 3];
-        let mut acc = |s: f64, p: [L; 3], q: [L; 3]| {
+        let mut t = [L::Z; 3];
+        let mut acc = |s: f64, p: [L<W>; 3], q: [L<W>; 3]| {
             let m = mul1(p, q);
             for i in 0..3 {
                 t[i] = t[i] + m[i] * s;
@@ -359,13 +367,13 @@ fn bracket1(x: &F6, y: &F6) -> F3 {
 
 /// [X, Y] at theta = 0 as a value, from order-1 jets.
 #[inline(always)]
-fn bracket0(x: &F3, y: &F3) -> V5 {
-    let mut z = [Z; 5];
+fn bracket0<const W: usize>(x: &F3<W>, y: &F3<W>) -> V5<W> {
+    let mut z = [L::Z; 5];
     for c in 0..5 {
         let mut t = match c {
             0 => y[0][2] * x[0][1] - x[0][2] * y[0][1],
             1 => x[0][2] * y[0][0] - y[0][2] * x[0][0],
-            _ => Z,
+            _ => L::Z,
         };
         for a in 0..2 {
             t = t + x[0][3 + a] * y[1 + a][c] - y[0][3 + a] * x[1 + a][c];
@@ -379,7 +387,7 @@ fn bracket0(x: &F3, y: &F3) -> V5 {
 /// search is a run of compare-and-swap, which compiles to blends rather than branches.
 /// (The Laplace expansion, division-free, lost up to 3x more digits at the straight shape.)
 #[inline(always)]
-fn det5(m: &[V5; 5]) -> L {
+fn det5<const W: usize>(m: &[V5<W>; 5]) -> L<W> {
     let mut a = *m;
     let mut sign = L::splat(1.0);
     let mut det = L::splat(1.0);
@@ -435,34 +443,62 @@ pub struct KernelParams {
 
 /// The columns of L at W shapes (alpha_m1 = a[i], alpha_p1 = b), given their `angle_trig`.
 #[inline(always)]
-fn columns(p: &KernelParams, a: &[[f64; 4]; W], b: &[f64; 4]) -> [V5; 5] {
+fn columns<const W: usize>(p: &KernelParams, a: &[[f64; 4]; W], b: &[f64; 4]) -> [V5<W>; 5] {
     let col = |t: usize| L(std::array::from_fn(|i| a[i][t]));
     let ta = trig(col(0), col(1), col(2), col(3));
     let s = |t: usize| L::splat(b[t]);
     let tb = trig(s(0), s(1), s(2), s(3));
-    let mut am = [[[Z; 5]; 5]; 5];
+    let mut am = [[[L::Z; 5]; 5]; 5];
     minus_r(p.nu, &ta, &tb, &mut am);
     let (l, inv) = ldl(&am[0]);
     let k = p.stiffness;
     // B K's column c, (0, 0, 0, k_0c, k_1c), in the elimination order.
-    let rhs = |c: usize| ORDER.map(|i| if i >= 3 { L::splat(k[i - 3][c]) } else { Z });
-    let mut g1 = [[Z; 5]; 6];
-    let mut g2 = [[Z; 5]; 6];
-    field(&am, &l, &inv, &rhs(0), &mut g1);
-    field(&am, &l, &inv, &rhs(1), &mut g2);
+    let rhs = |c: usize| ORDER.map(|i| if i >= 3 { L::splat(k[i - 3][c]) } else { L::Z });
+    let mut g1 = [[L::Z; 5]; 6];
+    let mut g2 = [[L::Z; 5]; 6];
+    field(&am, &l, &inv, &rhs(0), 6, &mut g1);
+    field(&am, &l, &inv, &rhs(1), 6, &mut g2);
     let b12 = bracket1(&g1, &g2);
-    let first = |f: &F6| -> F3 { [f[0], f[1], f[2]] };
+    let first = |f: &F6<W>| -> F3<W> { [f[0], f[1], f[2]] };
     let b112 = bracket0(&first(&g1), &b12);
     let b212 = bracket0(&first(&g2), &b12);
     [g1[0], g2[0], b12[0], b112, b212]
+}
+
+/// The fields g1, g2 at one shape (theta = 0), with their first derivatives in alpha_-1 and
+/// alpha_+1 when `derivatives`: out[i] = [g_i, d g_i / d alpha_-1, d g_i / d alpha_+1]. The same
+/// as `fields::field_jets` of order 1 (tested to 1e-13), for the ODE right-hand sides.
+pub fn fields_f64(p: &KernelParams, alpha: [f64; 2], derivatives: bool) -> [[[f64; 5]; 3]; 2] {
+    let [ta, tb] = alpha.map(|a| {
+        // One sincos per angle, and the double angle from it (to a few ulps): on a grid the
+        // trig is per line and costs nothing, but here it would be a third of the time.
+        let (s, c) = a.sin_cos();
+        let t = [s, c, 2.0 * s * c, (c - s) * (c + s)].map(L::<1>::splat);
+        trig(t[0], t[1], t[2], t[3])
+    });
+    let mut am = [[[L::Z; 5]; 5]; 5];
+    minus_r(p.nu, &ta, &tb, &mut am);
+    let (l, inv) = ldl(&am[0]);
+    let k = p.stiffness;
+    let coefficients = if derivatives { 3 } else { 1 };
+    let mut out = [[[0.0; 5]; 3]; 2];
+    for (c, o) in out.iter_mut().enumerate() {
+        let rhs = ORDER.map(|i| if i >= 3 { L::splat(k[i - 3][c]) } else { L::Z });
+        let mut g = [[L::Z; 5]; 6];
+        field(&am, &l, &inv, &rhs, coefficients, &mut g);
+        for m in 0..3 {
+            o[m] = g[m].map(|v| v.0[0]);
+        }
+    }
+    out
 }
 
 /// det L along one grid row: the shapes (a_j, b) for the `angle_trig` values `a` of the
 /// columns, into `out` (same length). The last partial block repeats its last shape.
 #[multiversion::multiversion(targets("x86_64+avx512f+avx512dq+avx512vl", "x86_64+avx2+fma"))]
 pub fn det_l_row(p: &KernelParams, a: &[[f64; 4]], b: &[f64; 4], out: &mut [f64]) {
-    for (ac, oc) in a.chunks(W).zip(out.chunks_mut(W)) {
-        let block: [[f64; 4]; W] = std::array::from_fn(|i| ac[i.min(ac.len() - 1)]);
+    for (ac, oc) in a.chunks(LANES).zip(out.chunks_mut(LANES)) {
+        let block: [[f64; 4]; LANES] = std::array::from_fn(|i| ac[i.min(ac.len() - 1)]);
         let v = det5(&columns(p, &block, b)).0;
         oc.copy_from_slice(&v[..oc.len()]);
     }

@@ -5,16 +5,36 @@
 //! the placement, so the steady periodic orbit is a fixed point of a 2-D map, found by Newton
 //! with the Jacobian from the variational equations (D S from order-1 jets).
 
+use crate::detl_kernel::{fields_f64, KernelParams};
 use crate::error::{check_finite, check_positive, Error, Result};
-use crate::fields::{field_jets, local_fields};
+use crate::fields::local_fields;
 use crate::gait::{Control, Gait};
 use crate::ode::{dopri, rk4, DenseStep, Integrator};
 use crate::params::{Params, ParamsS};
 
+/// g1, g2 at a shape (and their alpha-derivatives if asked) by the f64 kernel of
+/// `detl_kernel`. A non-finite result (a shape or nu outside the model's range) is an error,
+/// with the generic code's message.
+fn fields(p: &ParamsS<f64>, alpha: [f64; 2], derivatives: bool) -> Result<[[[f64; 5]; 3]; 2]> {
+    let kp = KernelParams {
+        nu: p.nu,
+        stiffness: p.stiffness(),
+    };
+    let g = fields_f64(&kp, alpha, derivatives);
+    if g.iter().flatten().flatten().all(|v| v.is_finite()) {
+        return Ok(g);
+    }
+    local_fields(p, &alpha)?;
+    Err(Error::Numerical(format!(
+        "the fields at the shape alpha = ({:?}, {:?}) are not finite",
+        alpha[0], alpha[1]
+    )))
+}
+
 /// qdot at (t, q) for the gait.
 #[inline]
 fn qdot<C: Control + ?Sized>(p: &ParamsS<f64>, gait: &C, t: f64, q: &[f64; 5]) -> Result<[f64; 5]> {
-    let g = local_fields(p, &[q[3], q[4]])?;
+    let g = fields(p, [q[3], q[4]], false)?.map(|gi| gi[0]);
     let u = gait.u(t);
     let v = [u[0] - q[3], u[1] - q[4]];
     let loc: [f64; 5] = std::array::from_fn(|c| g[0][c] * v[0] + g[1][c] * v[1]);
@@ -239,19 +259,20 @@ fn shape_map(
     method: Integrator,
 ) -> Result<([f64; 2], [[f64; 2]; 2])> {
     let mut rhs = Rhs::new(|t, y: &[f64; 6]| {
-        let g = field_jets::<f64, 1, 3>(p, &[y[0], y[1]])?;
+        let g = fields(p, [y[0], y[1]], true)?;
         let u = gait.u(t);
         let v = [u[0] - y[0], u[1] - y[1]];
         let mut f = [0.0; 2];
         let mut jac = [[0.0; 2]; 2]; // d f_c / d alpha_j
         for c in 0..2 {
             for i in 0..2 {
-                let s = &g[i][3 + c];
-                f[c] += s.c[0] * v[i];
+                // g[i][m][3 + c]: shape component c of g_i, its value (m = 0) and derivatives.
+                let s = |m: usize| g[i][m][3 + c];
+                f[c] += s(0) * v[i];
                 for j in 0..2 {
-                    jac[c][j] += s.c[1 + j] * v[i];
+                    jac[c][j] += s(1 + j) * v[i];
                 }
-                jac[c][i] -= s.c[0];
+                jac[c][i] -= s(0);
             }
         }
         let phi = [[y[2], y[3]], [y[4], y[5]]];

@@ -86,3 +86,40 @@ fn the_last_partial_block_and_a_single_point_are_right() {
         assert!(rel_err(&fast, &reference) <= 1e-10, "n {n}");
     }
 }
+
+#[test]
+fn f64_fields_match_the_generic_jets() {
+    use oddswim_core::detl_kernel::{fields_f64, KernelParams};
+    use oddswim_core::fields::field_jets;
+    for (nu, k, ko) in CASES {
+        let p = Params::new(nu, k, ko).unwrap().to_scalar::<f64>();
+        let kp = KernelParams {
+            nu,
+            stiffness: p.stiffness(),
+        };
+        for i in 0..200 {
+            let alpha = [
+                -PI + 2.0 * PI * ((i as f64 * 0.618_034) % 1.0),
+                -PI + 2.0 * PI * ((i as f64 * 0.414_214 + 0.3) % 1.0),
+            ];
+            let want = field_jets::<f64, 1, 3>(&p, &alpha).unwrap();
+            let got = fields_f64(&kp, alpha, true);
+            let values = fields_f64(&kp, alpha, false);
+            for g in 0..2 {
+                let scale = (0..3)
+                    .flat_map(|m| want[g].iter().map(move |j| j.c[m].abs()))
+                    .fold(0.0f64, f64::max);
+                for c in 0..5 {
+                    for m in 0..3 {
+                        let e = (got[g][m][c] - want[g][c].c[m]).abs();
+                        assert!(
+                            e <= 1e-13 * scale,
+                            "nu {nu} {alpha:?} g{g} comp {c} coef {m}"
+                        );
+                    }
+                    assert_eq!(values[g][0][c], got[g][0][c]);
+                }
+            }
+        }
+    }
+}
