@@ -71,6 +71,12 @@ def bench_det_l_grid(rows, quick):
                  f"({per_np * 1e6:.1f} us/point)", f"{per_np / per_eng:.0f}x",
                  f"max rel. vs double-double where |det L| >= 1e-6 max: engine {rel(eng, 1e-6):.1e}, NumPy "
                  f"{rel(ref, 1e-6):.1e}; where >= 1e-2 max: NumPy {rel(ref, 1e-2):.1e}"))
+    # The engine's own generic path (the kernel's reference), on the same grid.
+    t_gen, _ = best_of(lambda: s.det_l_grid(a, a, reference=True), repeat=2)
+    rows.append((f"det_l_grid {n}x{n}, generic code (reference=True)", f"{t_gen:.3f} s "
+                 f"({t_gen / n**2 * 1e9:.0f} ns/point)", "-", f"kernel {t_gen / t_eng:.1f}x faster",
+                 f"max rel. vs double-double where |det L| >= 1e-6 max: "
+                 f"{rel(s.det_l_grid(b, b, reference=True), 1e-6):.1e}"))
     # The slow reference (nested differences in all three variables, order 6), labelled as such.
     k = 16 if quick else 32
     c = -np.pi + 2 * np.pi * np.arange(k) / k
