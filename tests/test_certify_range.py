@@ -50,9 +50,15 @@ def test_bad_ranges_are_value_errors(args, match):
 
 
 def test_cli_range_exit_codes(tmp_path):
+    out = tmp_path / "range.json"
     r = subprocess.run([*CLI, "certify", "--nu", "1", "--nu-max", "9/8", "--start-level", "2",
-                        "--max-level", "3", "--halvings", "1"], capture_output=True, text=True)
+                        "--max-level", "3", "--halvings", "1", "--out", str(out)], capture_output=True, text=True)
     assert r.returncode == 1 and "slabs not certified" in r.stdout
+    # The file is rewritten after every initial slab; at the end it reaches the requested end.
+    d = json.loads(out.read_text())
+    assert d["complete"] is True and d["nu_max"] == d["requested_nu_max"] == "9/8"
+    assert d["slabs"][0]["nu_lo"] == "1" and d["slabs"][-1]["nu_hi"] == "9/8"
+    assert all(a["nu_hi"] == b["nu_lo"] for a, b in zip(d["slabs"], d["slabs"][1:]))
     r = subprocess.run([*CLI, "certify", "--nu", "2", "--nu-max", "1"], capture_output=True, text=True)
     assert r.returncode == 2 and "nu_max" in r.stderr
     p = tmp_path / "x.json"

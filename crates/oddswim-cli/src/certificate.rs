@@ -124,11 +124,14 @@ pub fn is_range(text: &str) -> bool {
     serde_json::from_str::<Value>(text).is_ok_and(|v| v["format"] == RANGE_FORMAT)
 }
 
-/// A certificate over a range of nu: its slabs, each with the boxes of the torus.
+/// A certificate over a range of nu: its slabs, each with the boxes of the torus. `nu_max` is
+/// the end the slabs reach, `requested` the end asked for: they differ in the file a run
+/// rewrites after each slab, which certifies (and checks as) [nu, nu_max] while it runs.
 pub fn range_to_json(
     range: &certify::RangeCertificate,
     exact: &Exact,
     nu_max: &str,
+    requested: &str,
     seconds: f64,
 ) -> Value {
     let slabs: Vec<Value> = range
@@ -152,6 +155,8 @@ pub fn range_to_json(
                   named minor keeps the given sign",
         "nu": exact.nu,
         "nu_max": nu_max,
+        "requested_nu_max": requested,
+        "complete": nu_max == requested,
         "k": exact.k,
         "ko": exact.ko,
         "certified": range.certified,

@@ -6,6 +6,7 @@ pub mod certificate;
 mod output;
 
 use clap::{Args, Parser, Subcommand};
+use num_rational::BigRational;
 use oddswim_core::gait::Gait;
 use oddswim_core::ode::Integrator;
 use oddswim_core::Swimmer;
@@ -401,33 +402,60 @@ fn search_range(
     let options = oddswim_core::certify::RangeOptions { boxes, halvings };
     let bar = output::Progress::new("certifying (per mille of the nu range settled)");
     let start = std::time::Instant::now();
-    let range = oddswim_core::certify::certify_range(&p.nu, &hi, &p.k, &p.ko, &options, &|g| {
-        if let Some(f) = g.finished {
-            // A log line per slab (the bar alone shows nothing when stderr is not a terminal).
-            eprintln!(
-                "slab [{:.6}, {:.6}]: {}, {} boxes evaluated, {:.1} s",
-                g.slab.0,
-                g.slab.1,
-                if f.certified {
-                    "certified"
-                } else if f.halved {
-                    "a box undecided: halved"
-                } else {
-                    "not certified"
-                },
-                f.boxes,
-                start.elapsed().as_secs_f64()
+    let width = |a: &BigRational, b: &BigRational| oddswim_core::Scalar::to_f64(&(b - a));
+    let total = width(&p.nu, &hi);
+    let mut range = oddswim_core::certify::RangeCertificate {
+        slabs: Vec::new(),
+        certified: true,
+    };
+    // One initial slab at a time, so that the file can be rewritten after each: a run that is
+    // stopped leaves a certificate of the part of the range it finished.
+    let cuts = oddswim_core::certify::range_cuts(&p.nu, &hi).map_err(|e| e.to_string())?;
+    for (a, b) in cuts {
+        let done = width(&p.nu, &a) / total;
+        let share = width(&a, &b) / total;
+        let part = oddswim_core::certify::certify_range(&a, &b, &p.k, &p.ko, &options, &|g| {
+            if let Some(f) = g.finished {
+                // A log line per slab (the bar alone shows nothing when stderr is not a terminal).
+                eprintln!(
+                    "slab [{:.6}, {:.6}]: {}, {} boxes evaluated, {:.1} s",
+                    g.slab.0,
+                    g.slab.1,
+                    if f.certified {
+                        "certified"
+                    } else if f.halved {
+                        "a box undecided: halved"
+                    } else {
+                        "not certified"
+                    },
+                    f.boxes,
+                    start.elapsed().as_secs_f64()
+                );
+            }
+            bar.update(((done + g.settled * share) * 1000.0).round() as usize, 1000)
+        })
+        .map_err(|e| e.to_string())?;
+        range.certified &= part.certified;
+        range.slabs.extend(part.slabs);
+        if let Some(path) = out {
+            let end = if b == hi {
+                nu_max.to_string()
+            } else {
+                b.to_string()
+            };
+            let text = certificate::range_to_json(
+                &range,
+                exact,
+                &end,
+                nu_max,
+                start.elapsed().as_secs_f64(),
             );
+            std::fs::write(path, text.to_string())
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         }
-        bar.update((g.settled * 1000.0).round() as usize, 1000)
-    })
-    .map_err(|e| e.to_string())?;
+    }
     bar.finish();
     let seconds = start.elapsed().as_secs_f64();
-    if let Some(path) = out {
-        let text = certificate::range_to_json(&range, exact, nu_max, seconds).to_string();
-        std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    }
     report_range(
         &format!("nu in [{}, {nu_max}]", exact.nu),
         &range,

@@ -694,6 +694,38 @@ pub fn enclose_slab(
     }
 }
 
+/// The initial slabs of [lo, hi] for [`certify_range`], in order (an error unless lo < hi).
+pub fn range_cuts(lo: &BigRational, hi: &BigRational) -> Result<Vec<(BigRational, BigRational)>> {
+    if hi <= lo {
+        return Err(Error::InvalidParameter {
+            name: "nu_max",
+            requirement: "above nu",
+            value: format!("{hi} (nu {lo})"),
+        });
+    }
+    // Initial cuts: width min(nu / 32, |nu - 1| / 16), at least 1/64, ends on a grid of 1/64
+    // (short exact numbers). Near nu = 1 every minor scales like a power of nu - 1, so the
+    // width that matters there is relative to nu - 1. Measured at max_level 10: [2, 2.125]
+    // and [2.125, 2.265625] fail (a box undecided at level 10, after 120-270 s each), while
+    // their halves certify in about 40 s each.
+    let mut cuts = Vec::new();
+    let mut a = lo.clone();
+    let grid = BigRational::new(BigInt::one(), BigInt::from(64));
+    let one = BigRational::one();
+    while &a < hi {
+        let near_one = num_traits::Signed::abs(&(&a - &one)) / BigRational::from_integer(16.into());
+        let wide = (&a / BigRational::from_integer(32.into()))
+            .min(near_one)
+            .max(grid.clone());
+        let step = (wide / &grid).ceil() * &grid;
+        let b = (((&a + step) / &grid).floor() * &grid).min(hi.clone());
+        let b = if b <= a { hi.clone() } else { b };
+        cuts.push((a.clone(), b.clone()));
+        a = b;
+    }
+    Ok(cuts)
+}
+
 /// Certify bracket generation at every nu in [lo, hi]: slabs of nu, each searched like one
 /// nu but with nu a variable of the Taylor models. A slab's search stops at its first box
 /// undecided at the depth limit, and the slab is halved; one that fails `halvings` times is
@@ -708,36 +740,13 @@ pub fn certify_range(
 ) -> Result<RangeCertificate> {
     ParamsS::rational(lo.clone(), k.clone(), ko.clone())?;
     options.boxes.validate()?;
-    if hi <= lo {
-        return Err(Error::InvalidParameter {
-            name: "nu_max",
-            requirement: "above nu",
-            value: format!("{hi} (nu {lo})"),
-        });
-    }
     let width =
         |a: &BigRational, b: &BigRational| ToPrimitive::to_f64(&(b - a)).unwrap_or(f64::NAN);
     let total = width(lo, hi);
-    // Initial cuts: width min(nu / 32, |nu - 1| / 16), at least 1/64, ends on a grid of 1/64
-    // (short exact numbers). Near nu = 1 every minor scales like a power of nu - 1, so the
-    // width that matters there is relative to nu - 1. Measured at max_level 10: [2, 2.125]
-    // and [2.125, 2.265625] fail (a box undecided at level 10, after 120-270 s each), while
-    // their halves certify in about 40 s each.
-    let mut todo: Vec<(BigRational, BigRational, u8)> = Vec::new();
-    let mut a = lo.clone();
-    let grid = BigRational::new(BigInt::one(), BigInt::from(64));
-    let one = BigRational::one();
-    while &a < hi {
-        let near_one = num_traits::Signed::abs(&(&a - &one)) / BigRational::from_integer(16.into());
-        let wide = (&a / BigRational::from_integer(32.into()))
-            .min(near_one)
-            .max(grid.clone());
-        let step = (wide / &grid).ceil() * &grid;
-        let b = (((&a + step) / &grid).floor() * &grid).min(hi.clone());
-        let b = if b <= a { hi.clone() } else { b };
-        todo.push((a.clone(), b.clone(), 0));
-        a = b;
-    }
+    let mut todo: Vec<(BigRational, BigRational, u8)> = range_cuts(lo, hi)?
+        .into_iter()
+        .map(|(a, b)| (a, b, 0))
+        .collect();
     todo.reverse();
     let mut slabs = Vec::new();
     let mut settled = 0.0;

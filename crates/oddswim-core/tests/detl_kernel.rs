@@ -110,8 +110,8 @@ fn f64_fields_match_the_generic_jets() {
                     .flat_map(|m| want[g].iter().map(move |j| j.c[m].abs()))
                     .fold(0.0f64, f64::max);
                 for c in 0..5 {
-                    for m in 0..3 {
-                        let e = (got[g][m][c] - want[g][c].c[m]).abs();
+                    for (m, coefficient) in got[g].iter().enumerate() {
+                        let e = (coefficient[c] - want[g][c].c[m]).abs();
                         assert!(
                             e <= 1e-13 * scale,
                             "nu {nu} {alpha:?} g{g} comp {c} coef {m}"

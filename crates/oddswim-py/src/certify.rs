@@ -147,7 +147,8 @@ fn certify_range<'py>(
     })?;
     let seconds = start.elapsed().as_secs_f64();
     if let Some(path) = &out {
-        let text = certificate::range_to_json(&range, &exact, &nu_max, seconds).to_string();
+        let text =
+            certificate::range_to_json(&range, &exact, &nu_max, &nu_max, seconds).to_string();
         std::fs::write(path, text)
             .map_err(|e| value_error(format!("cannot write {}: {e}", path.display())))?;
     }
