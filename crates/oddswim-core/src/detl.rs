@@ -109,22 +109,33 @@ pub fn det_l_straight_exact(p: &ParamsS<BigRational>) -> Result<BigRational> {
 /// not depend on the number of threads. This is the fast kernel (`detl_kernel`);
 /// [`det_l_grid_reference`] is the generic code it is tested against.
 pub fn det_l_grid(p: &Params, alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<Vec<f64>> {
-    check_grid(alpha_m1, alpha_p1)?;
     let kp = kernel_params(p);
     // The kernel takes the sines and cosines of each grid line, computed once.
     let ta: Vec<[f64; 4]> = alpha_m1.iter().map(|&a| angle_trig(a)).collect();
+    by_rows(alpha_m1, alpha_p1, |row, b| {
+        det_l_row(&kp, &ta, &angle_trig(b), row);
+        for (v, &a) in row.iter().zip(alpha_m1) {
+            in_range(Ok(*v), p, [a, b])?;
+        }
+        Ok(())
+    })
+}
+
+/// The grid filled row by row in parallel, `row(values, alpha_p1)` for each row.
+fn by_rows(
+    alpha_m1: &[f64],
+    alpha_p1: &[f64],
+    row: impl Fn(&mut [f64], f64) -> Result<()> + Sync,
+) -> Result<Vec<f64>> {
+    check_grid(alpha_m1, alpha_p1)?;
     let n = alpha_m1.len();
     let mut out = vec![0.0; n * alpha_p1.len()];
     let flag = crate::cancel::current();
     out.par_chunks_mut(n)
         .zip(alpha_p1.par_iter())
-        .try_for_each(|(row, &b)| -> Result<()> {
+        .try_for_each(|(values, &b)| -> Result<()> {
             flag.check()?;
-            det_l_row(&kp, &ta, &angle_trig(b), row);
-            for (v, &a) in row.iter().zip(alpha_m1) {
-                in_range(Ok(*v), p, [a, b])?;
-            }
-            Ok(())
+            row(values, b)
         })?;
     Ok(out)
 }
@@ -147,19 +158,11 @@ fn check_grid(alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<()> {
 
 /// [`det_l_grid`] by the generic f64 code, point by point: the reference for the kernel.
 pub fn det_l_grid_reference(p: &Params, alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<Vec<f64>> {
-    check_grid(alpha_m1, alpha_p1)?;
     let ps = p.to_scalar::<f64>();
-    let n = alpha_m1.len();
-    let mut out = vec![0.0; n * alpha_p1.len()];
-    let flag = crate::cancel::current();
-    out.par_chunks_mut(n)
-        .zip(alpha_p1.par_iter())
-        .try_for_each(|(row, &b)| -> Result<()> {
-            flag.check()?;
-            for (v, &a) in row.iter_mut().zip(alpha_m1) {
-                *v = in_range(det_l_generic(&ps, &[a, b]), p, [a, b])?;
-            }
-            Ok(())
-        })?;
-    Ok(out)
+    by_rows(alpha_m1, alpha_p1, |row, b| {
+        for (v, &a) in row.iter_mut().zip(alpha_m1) {
+            *v = in_range(det_l_generic(&ps, &[a, b]), p, [a, b])?;
+        }
+        Ok(())
+    })
 }
