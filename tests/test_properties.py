@@ -238,3 +238,21 @@ def test_optimal_inputs(omega, coeffs, objective, energy):
     if not (np.isfinite(energy) and energy > 0) or objective == "z":  # only inputs that must be refused
         with pytest.raises(ValueError, match="objective|energy"):
             optimal.stroke(s, 4.0, 1, objective, energy, starts=1)
+
+
+@FAST
+@given(st.floats(0.3, 20.0), st.floats(0.2, 3.0), st.floats(-2.0, 2.0),
+       hnp.arrays(np.float64, st.integers(1, 19), elements=st.floats(-3.2, 3.2)),
+       hnp.arrays(np.float64, st.integers(1, 3), elements=st.floats(-3.2, 3.2)))
+def test_det_l_grid_kernel_agrees_with_the_generic_code(nu, k, ko, am, ap):
+    # The vectorised kernel against the generic code it replaces, on any parameters and grid
+    # lengths (partial lane blocks included): round-off apart, the same numbers.
+    s = Swimmer(nu, k, ko)
+    try:
+        ref = s.det_l_grid(am, ap, reference=True)
+    except ValueError:  # outside f64's range for these parameters: the kernel must say so too
+        with pytest.raises(ValueError):
+            s.det_l_grid(am, ap)
+        return
+    fast = s.det_l_grid(am, ap)
+    np.testing.assert_allclose(fast, ref, rtol=1e-10, atol=1e-13 * np.abs(ref).max())
