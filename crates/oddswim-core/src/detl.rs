@@ -42,13 +42,6 @@ pub fn det_l(p: &Params, alpha: [f64; 2]) -> Result<f64> {
     in_range(det_l_generic(&p.to_scalar::<f64>(), &alpha), p, alpha)
 }
 
-fn kernel_params(p: &Params) -> KernelParams {
-    KernelParams {
-        nu: p.nu(),
-        stiffness: [[p.k(), p.ko()], [-p.ko(), p.k()]],
-    }
-}
-
 /// det L scales like (k^2 + ko^2)^5 and, for large nu, like nu^-7: parameters far from order one
 /// push it out of f64. A non-finite value, or a subnormal one (precision lost to underflow,
 /// including an exact 0 produced by it), is an error that says so rather than a wrong number.
@@ -109,7 +102,7 @@ pub fn det_l_straight_exact(p: &ParamsS<BigRational>) -> Result<BigRational> {
 /// not depend on the number of threads. This is the fast kernel (`detl_kernel`);
 /// [`det_l_grid_reference`] is the generic code it is tested against.
 pub fn det_l_grid(p: &Params, alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<Vec<f64>> {
-    let kp = kernel_params(p);
+    let kp = KernelParams::of(&p.to_scalar::<f64>());
     // The kernel takes the sines and cosines of each grid line, computed once.
     let ta: Vec<[f64; 4]> = alpha_m1.iter().map(|&a| angle_trig(a)).collect();
     by_rows(alpha_m1, alpha_p1, |row, b| {

@@ -441,6 +441,15 @@ pub struct KernelParams {
     pub stiffness: [[f64; 2]; 2],
 }
 
+impl KernelParams {
+    pub fn of(p: &crate::params::ParamsS<f64>) -> KernelParams {
+        KernelParams {
+            nu: p.nu,
+            stiffness: p.stiffness(),
+        }
+    }
+}
+
 /// The columns of L at W shapes (alpha_m1 = a[i], alpha_p1 = b), given their `angle_trig`.
 #[inline(always)]
 fn columns<const W: usize>(p: &KernelParams, a: &[[f64; 4]; W], b: &[f64; 4]) -> [V5<W>; 5] {
@@ -471,7 +480,8 @@ fn columns<const W: usize>(p: &KernelParams, a: &[[f64; 4]; W], b: &[f64; 4]) ->
 pub fn fields_f64(p: &KernelParams, alpha: [f64; 2], derivatives: bool) -> [[[f64; 5]; 3]; 2] {
     let [ta, tb] = alpha.map(|a| {
         // One sincos per angle, and the double angle from it (to a few ulps): on a grid the
-        // trig is per line and costs nothing, but here it would be a third of the time.
+        // trig is per line and costs nothing, but two sincos per angle were 12 % of a profile
+        // of steady_cycle.
         let (s, c) = a.sin_cos();
         let t = [s, c, 2.0 * s * c, (c - s) * (c + s)].map(L::<1>::splat);
         trig(t[0], t[1], t[2], t[3])

@@ -16,11 +16,7 @@ use crate::params::{Params, ParamsS};
 /// `detl_kernel`. A non-finite result (a shape or nu outside the model's range) is an error,
 /// with the generic code's message.
 fn fields(p: &ParamsS<f64>, alpha: [f64; 2], derivatives: bool) -> Result<[[[f64; 5]; 3]; 2]> {
-    let kp = KernelParams {
-        nu: p.nu,
-        stiffness: p.stiffness(),
-    };
-    let g = fields_f64(&kp, alpha, derivatives);
+    let g = fields_f64(&KernelParams::of(p), alpha, derivatives);
     if g.iter().flatten().flatten().all(|v| v.is_finite()) {
         return Ok(g);
     }

@@ -93,10 +93,7 @@ fn f64_fields_match_the_generic_jets() {
     use oddswim_core::fields::field_jets;
     for (nu, k, ko) in CASES {
         let p = Params::new(nu, k, ko).unwrap().to_scalar::<f64>();
-        let kp = KernelParams {
-            nu,
-            stiffness: p.stiffness(),
-        };
+        let kp = KernelParams::of(&p);
         for i in 0..200 {
             let alpha = [
                 -PI + 2.0 * PI * ((i as f64 * 0.618_034) % 1.0),
