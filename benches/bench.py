@@ -116,19 +116,27 @@ def bench_trace_sigma(rows, quick):
 def bench_steady_cycle(rows, quick):
     recip, phase = oddswim.Gait.reciprocal(0.3, 4.0), oddswim.Gait.phase_shifted(0.3, 4.0)
     s = oddswim.Swimmer(2.0, 1.0, 0.6)
-    t_dopri, c = best_of(lambda: s.steady_cycle(recip), repeat=5)
+    t_spec, c = best_of(lambda: s.steady_cycle(recip), repeat=20)
+    t_dopri, cd = best_of(lambda: s.steady_cycle(recip, method="dopri"), repeat=5)
     t_rk4, c4 = best_of(lambda: s.steady_cycle(recip, method="rk4", steps=2000), repeat=5)
+    ref = s.steady_cycle(recip, method="dopri", rtol=1e-13, atol=1e-15)
     h = recip.harmonics[0]
     u = lambda t: h[:, 0] * np.cos(4.0 * t) + h[:, 1] * np.sin(4.0 * t)  # noqa: E731
     t_sp, (dx, _, area) = best_of(lambda: baselines.steady_cycle_scipy(2.0, 1.0, 0.6, u, recip.period), repeat=1)
     rel = max(abs(c.displacement / dx - 1), abs(c.area / area - 1))
-    rows.append(("steady_cycle, Table 1 row chi = 0.6", f"DOPRI5 rtol 1e-12: {t_dopri * 1e3:.1f} ms; RK4 2000/period: "
-                 f"{t_rk4 * 1e3:.1f} ms", f"scipy solve_ivp DOP853 rtol 1e-12, NumPy RHS, 11 periods: {t_sp:.2f} s",
-                 f"{t_sp / t_dopri:.0f}x", f"|dx| and area agree to {rel:.1e} relative (RK4 vs DOPRI "
-                 f"{abs(c4.displacement / c.displacement - 1):.0e})"))
+    to_ref = max(abs(c.displacement / ref.displacement - 1), abs(c.area / ref.area - 1))
+    rows.append(("steady_cycle, Table 1 row chi = 0.6", f"Fourier collocation: {t_spec * 1e3:.2f} ms; DOPRI5 rtol 1e-12: "
+                 f"{t_dopri * 1e3:.1f} ms; RK4 2000/period: {t_rk4 * 1e3:.1f} ms",
+                 f"scipy solve_ivp DOP853 rtol 1e-12, NumPy RHS, 11 periods: {t_sp:.2f} s",
+                 f"{t_sp / t_spec:.0f}x (collocation), {t_sp / t_dopri:.0f}x (DOPRI5)",
+                 f"collocation vs DOPRI5 rtol 1e-13: {to_ref:.1e}; vs scipy: {rel:.1e} relative (|dx|, area); "
+                 f"RK4 vs DOPRI5 {abs(c4.displacement / cd.displacement - 1):.0e}"))
     table = [(0.0, phase), (0.0, recip), (0.3, recip), (0.6, recip), (1.0, recip)]
     t_all, _ = best_of(lambda: [oddswim.Swimmer(2.0, 1.0, chi).steady_cycle(g) for chi, g in table], repeat=3)
-    rows.append(("every row of Table 1 (5 steady cycles)", f"{t_all * 1e3:.0f} ms", "-", "-", "DOPRI5 rtol 1e-12"))
+    t_all_d, _ = best_of(lambda: [oddswim.Swimmer(2.0, 1.0, chi).steady_cycle(g, method="dopri") for chi, g in table],
+                         repeat=3)
+    rows.append(("every row of Table 1 (5 steady cycles)", f"collocation {t_all * 1e3:.1f} ms; DOPRI5 "
+                 f"{t_all_d * 1e3:.0f} ms", "-", "-", "collocation resolved to 1e-13; DOPRI5 rtol 1e-12"))
 
 
 def bench_cost(rows, quick):

@@ -35,6 +35,9 @@ fn bench(c: &mut Criterion) {
         b.iter(|| oddswim_core::simulate::steady_cycle(&s.params, black_box(&recip), dopri))
     });
     let rk4 = oddswim_core::ode::Integrator::Rk4 { steps: 2000 };
+    c.bench_function("steady_cycle chi=0.6 spectral", |b| {
+        b.iter(|| oddswim_core::periodic::steady_cycle(&s.params, black_box(&recip)))
+    });
     c.bench_function("steady_cycle chi=0.6 rk4 2000", |b| {
         b.iter(|| oddswim_core::simulate::steady_cycle(&s.params, black_box(&recip), rk4))
     });

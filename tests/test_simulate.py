@@ -3,6 +3,8 @@ independent scipy integration, the figures, and the error paths."""
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import baselines
 import oddswim
@@ -179,3 +181,52 @@ def test_every_simulation_method_rejects_a_non_gait():
                  lambda: s.simulate([1, 2], 1.0)):
         with pytest.raises(ValueError, match="gait must be an oddswim.Gait"):
             call()
+
+
+# Fourier collocation (method="spectral", the default of steady_cycle) against time stepping, an
+# independent method: Dormand-Prince at rtol 1e-13 with Newton on the one-period shape map.
+_CYCLE_FIELDS = ("dx", "dy", "dtheta", "area", "work", "work_u0", "energy")
+
+
+def _assert_cycles_agree(a, b, rel):
+    size = max(abs(getattr(b, f)) for f in _CYCLE_FIELDS)
+    for f in _CYCLE_FIELDS:
+        assert abs(getattr(a, f) - getattr(b, f)) <= rel * abs(getattr(b, f)) + 1e-3 * rel * size, f
+    np.testing.assert_allclose(a.alpha0, b.alpha0, rtol=0, atol=rel)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(chi=st.floats(-1.5, 1.5), omega=st.floats(0.5, 12.0),
+       coeffs=st.lists(st.floats(-0.4, 0.4), min_size=8, max_size=8),
+       mean=st.tuples(st.floats(-0.3, 0.3), st.floats(-0.3, 0.3)))
+def test_collocation_agrees_with_time_stepping(chi, omega, coeffs, mean):
+    s = Swimmer(2.0, 1.0, chi)
+    g = Gait.fourier(omega, np.reshape(coeffs, (2, 2, 2)), mean=mean)
+    a = s.steady_cycle(g)
+    b = s.steady_cycle(g, method="dopri", rtol=1e-13, atol=1e-15)
+    _assert_cycles_agree(a, b, 1e-9)
+    assert 0 <= a.fixed_point_residual < 1e-12  # the Fourier tail: below 1e-13 of the orbit's size
+
+
+def test_collocation_refines_large_amplitudes():
+    # A large, fast reciprocal stroke needs more than the first 33 nodes.
+    s = Swimmer(2.0, 1.0, 0.6)
+    g = Gait.reciprocal(1.2, 2.0, (1.0, 0.5))
+    _assert_cycles_agree(s.steady_cycle(g), s.steady_cycle(g, method="dopri", rtol=1e-13, atol=1e-15), 1e-10)
+
+
+def test_collocation_k_scaling_lemma():
+    # Scaling (k, ko) by lam is a change of time scale: the same orbit for the gait at omega / lam,
+    # with the same net motion and area, and work and energy (integrals in time) lam times larger.
+    lam = 2.5
+    a = Swimmer(2.0, lam * 1.0, lam * 0.6).steady_cycle(Gait.reciprocal(0.3, OMEGA))
+    b = Swimmer(2.0, 1.0, 0.6).steady_cycle(Gait.reciprocal(0.3, OMEGA / lam))
+    for f in ("dx", "dy", "dtheta", "area"):
+        assert getattr(a, f) == pytest.approx(getattr(b, f), rel=1e-11, abs=1e-16), f
+    assert a.work == pytest.approx(lam * b.work, rel=1e-11)
+    assert a.energy == pytest.approx(b.energy / lam, rel=1e-12)
+
+
+def test_steady_cycle_method_names():
+    with pytest.raises(ValueError, match='"spectral", "dopri" or "rk4"'):
+        Swimmer(2.0, 1.0, 0.6).steady_cycle(RECIP, method="collocation")

@@ -297,12 +297,26 @@ class Swimmer:
             q = qq[-1]
         return np.concatenate(ts), np.concatenate(qs)
 
-    def steady_cycle(self, gait: Gait, method: str = "dopri", steps: int = 2000, rtol: float = 1e-12,
+    def steady_cycle(self, gait: Gait, method: str = "spectral", steps: int = 2000, rtol: float = 1e-12,
                      atol: float = 1e-14) -> SteadyCycle:
-        """The steady periodic orbit (Newton on the one-period shape map, Jacobian from the
-        variational equations) and its per-cycle statistics."""
+        """The steady periodic orbit and its per-cycle statistics.
+
+        ``method="spectral"`` (the default) solves for the periodic orbit directly, by Fourier
+        collocation with Newton's method, and doubles the nodes until the orbit's Fourier series is
+        resolved to 1e-13 of its size (at most 513 nodes; beyond that it raises, naming the
+        alternative). Its ``fixed_point_residual`` is then that series' tail, a bound of the
+        truncation error. ``"dopri"`` and ``"rk4"`` integrate in time instead: Newton on the
+        one-period shape map, with the Jacobian from the variational equations, then one period
+        for the statistics; ``fixed_point_residual`` is |P(alpha0) - alpha0|. The methods agree to
+        about 1e-13 relative on smooth gaits; collocation is about ten times faster."""
         gait = self._gait(gait)
-        return SteadyCycle._from(self._core.steady_cycle(gait._args(), self._method(method, steps, rtol, atol)))
+        if method not in ("spectral", "dopri", "rk4"):
+            raise ValueError(f'method must be "spectral", "dopri" or "rk4", got {method!r}')
+        # steps, rtol and atol are checked whatever the method, though collocation uses none of them.
+        m = self._method("dopri" if method == "spectral" else method, steps, rtol, atol)
+        if method == "spectral":
+            m = (method,) + m[1:]
+        return SteadyCycle._from(self._core.steady_cycle(gait._args(), m))
 
     def steady_orbit(self, gait: Gait, n: int = 256, method: str = "dopri", steps: int = 2000,
                      rtol: float = 1e-12, atol: float = 1e-14) -> np.ndarray:

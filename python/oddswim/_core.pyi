@@ -41,6 +41,7 @@ __version__: str
 
 # (omega, mean (2,), harmonics (H, 2, 2) flattened) and (method, steps, rtol, atol)
 _GaitSpec: TypeAlias = tuple[float, npt.NDArray[np.float64], npt.NDArray[np.float64]]
+# (method, steps, rtol, atol); steady_cycle also takes method "spectral", which ignores the rest.
 _MethodSpec: TypeAlias = tuple[str, int, float, float]
 # an exact rational as (numerator, denominator) decimal strings
 _Frac: TypeAlias = tuple[str, str]

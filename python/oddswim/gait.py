@@ -88,6 +88,9 @@ class SteadyCycle:
     area: signed shape area (1/2) closed integral (alpha_-1 dalpha_+1 - alpha_+1 dalpha_-1);
     work: closed integral of tau . dalpha with tau = -K (alpha - u); work_u0: the same with u
     omitted (= 2 ko area); energy: (1/2) closed integral of |u|^2 dt; alpha0: the shape at t = 0.
+    newton_iterations and fixed_point_residual describe the solve: for time stepping, the Newton
+    steps on the one-period map and |P(alpha0) - alpha0|; for Fourier collocation, the Newton and
+    chord steps on the finest grid and the tail of the orbit's Fourier series.
     """
 
     alpha0: np.ndarray

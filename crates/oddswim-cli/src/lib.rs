@@ -177,8 +177,9 @@ enum Command {
         /// Fourier coefficients, 4 per harmonic: (cos, sin) for alpha_-1, then for alpha_+1.
         #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
         coeffs: Vec<f64>,
-        /// Integrator: Dormand-Prince 5(4) at rtol 1e-12, or RK4 with --steps per period.
-        #[arg(long, default_value = "dopri")]
+        /// spectral: Fourier collocation of the periodic orbit (the fastest); dopri:
+        /// Dormand-Prince 5(4) at rtol 1e-12; rk4: RK4 with --steps per period.
+        #[arg(long, default_value = "spectral")]
         method: String,
         #[arg(long, default_value_t = 2000)]
         steps: usize,
@@ -276,14 +277,23 @@ fn run(cli: Cli) -> Result<(), String> {
                 }
             };
             let m = match method.as_str() {
-                "dopri" => Integrator::Dopri {
+                "spectral" => None,
+                "dopri" => Some(Integrator::Dopri {
                     rtol: 1e-12,
                     atol: 1e-14,
-                },
-                "rk4" => Integrator::Rk4 { steps },
-                other => return Err(format!("--method must be dopri or rk4, got {other:?}")),
+                }),
+                "rk4" => Some(Integrator::Rk4 { steps }),
+                other => {
+                    return Err(format!(
+                        "--method must be spectral, dopri or rk4, got {other:?}"
+                    ))
+                }
             };
-            let c = oddswim_core::simulate::steady_cycle(&s.params, &g, m).map_err(err)?;
+            let c = match m {
+                None => oddswim_core::periodic::steady_cycle(&s.params, &g),
+                Some(m) => oddswim_core::simulate::steady_cycle(&s.params, &g, m),
+            }
+            .map_err(err)?;
             let text = output::cycle_json(&c, &model.nu, &model.k, &model.ko);
             match out {
                 Some(path) => std::fs::write(&path, text)

@@ -23,6 +23,7 @@ pub mod linalg;
 pub mod model;
 pub mod ode;
 pub mod params;
+pub mod periodic;
 pub mod reflection;
 pub mod resistance;
 pub mod scalar;

@@ -27,13 +27,43 @@ fn fields(p: &ParamsS<f64>, alpha: [f64; 2], derivatives: bool) -> Result<[[[f64
     )))
 }
 
+/// The velocity G(alpha) (u - alpha) in the body frame: (x, y, theta) rates, then alphadot.
+#[inline]
+pub(crate) fn body_velocity(p: &ParamsS<f64>, alpha: [f64; 2], u: [f64; 2]) -> Result<[f64; 5]> {
+    let g = fields(p, alpha, false)?.map(|gi| gi[0]);
+    let v = [u[0] - alpha[0], u[1] - alpha[1]];
+    Ok(std::array::from_fn(|c| g[0][c] * v[0] + g[1][c] * v[1]))
+}
+
+/// The shape equation's right-hand side S(alpha)(u - alpha) and its Jacobian in alpha
+/// (d f_c / d alpha_j), with D S from order-1 jets of the fields.
+pub(crate) fn shape_velocity(
+    p: &ParamsS<f64>,
+    alpha: [f64; 2],
+    u: [f64; 2],
+) -> Result<([f64; 2], [[f64; 2]; 2])> {
+    let g = fields(p, alpha, true)?;
+    let v = [u[0] - alpha[0], u[1] - alpha[1]];
+    let mut f = [0.0; 2];
+    let mut jac = [[0.0; 2]; 2];
+    for c in 0..2 {
+        for i in 0..2 {
+            // g[i][m][3 + c]: shape component c of g_i, its value (m = 0) and derivatives.
+            let s = |m: usize| g[i][m][3 + c];
+            f[c] += s(0) * v[i];
+            for j in 0..2 {
+                jac[c][j] += s(1 + j) * v[i];
+            }
+            jac[c][i] -= s(0);
+        }
+    }
+    Ok((f, jac))
+}
+
 /// qdot at (t, q) for the gait.
 #[inline]
 fn qdot<C: Control + ?Sized>(p: &ParamsS<f64>, gait: &C, t: f64, q: &[f64; 5]) -> Result<[f64; 5]> {
-    let g = fields(p, [q[3], q[4]], false)?.map(|gi| gi[0]);
-    let u = gait.u(t);
-    let v = [u[0] - q[3], u[1] - q[4]];
-    let loc: [f64; 5] = std::array::from_fn(|c| g[0][c] * v[0] + g[1][c] * v[1]);
+    let loc = body_velocity(p, [q[3], q[4]], gait.u(t))?;
     let (s, c) = q[2].sin_cos();
     Ok([
         c * loc[0] - s * loc[1],
@@ -255,22 +285,7 @@ fn shape_map(
     method: Integrator,
 ) -> Result<([f64; 2], [[f64; 2]; 2])> {
     let mut rhs = Rhs::new(|t, y: &[f64; 6]| {
-        let g = fields(p, [y[0], y[1]], true)?;
-        let u = gait.u(t);
-        let v = [u[0] - y[0], u[1] - y[1]];
-        let mut f = [0.0; 2];
-        let mut jac = [[0.0; 2]; 2]; // d f_c / d alpha_j
-        for c in 0..2 {
-            for i in 0..2 {
-                // g[i][m][3 + c]: shape component c of g_i, its value (m = 0) and derivatives.
-                let s = |m: usize| g[i][m][3 + c];
-                f[c] += s(0) * v[i];
-                for j in 0..2 {
-                    jac[c][j] += s(1 + j) * v[i];
-                }
-                jac[c][i] -= s(0);
-            }
-        }
+        let (f, jac) = shape_velocity(p, [y[0], y[1]], gait.u(t))?;
         let phi = [[y[2], y[3]], [y[4], y[5]]];
         let dphi: [[f64; 2]; 2] = std::array::from_fn(|r| {
             std::array::from_fn(|c| jac[r][0] * phi[0][c] + jac[r][1] * phi[1][c])

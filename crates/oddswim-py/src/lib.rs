@@ -353,9 +353,19 @@ impl PySwimmer {
         gait: GaitSpec<'py>,
         method: MethodSpec,
     ) -> CoreResult<Bound<'py, PyDict>> {
-        let (gait, m, params) = (gait.build()?, method.build()?, self.inner.params);
-        let c = interruptible(py, move || {
-            oddswim_core::simulate::steady_cycle(&params, &gait, m)
+        let (gait, params) = (gait.build()?, self.inner.params);
+        // Fourier collocation is the one method here that is not an integrator.
+        let m = match method.0.as_str() {
+            "spectral" => {
+                // The time-stepping arguments are checked too, though collocation uses none.
+                MethodSpec("dopri".into(), method.1, method.2, method.3).build()?;
+                None
+            }
+            _ => Some(method.build()?),
+        };
+        let c = interruptible(py, move || match m {
+            None => oddswim_core::periodic::steady_cycle(&params, &gait),
+            Some(m) => oddswim_core::simulate::steady_cycle(&params, &gait, m),
         })?;
         cycle_dict(py, &c).map_err(py_failure)
     }

@@ -1,0 +1,439 @@
+//! The steady periodic orbit by Fourier collocation, and its per-cycle statistics.
+//!
+//! The shape equation alphadot = S(alpha)(u(t) - alpha) does not involve the placement, and a
+//! gait's u(t) is a trigonometric polynomial, so the steady orbit is an analytic periodic
+//! function: its Fourier coefficients fall geometrically. Collocation at N equispaced times
+//! (N odd) asks D alpha = f(alpha, t) at every node at once, with D the exact derivative of
+//! the trigonometric interpolant, and solves it by Newton's method. Its error is that of the
+//! first neglected Fourier coefficients, so N is doubled until the top third of the band is
+//! below 1e-13 of the orbit's size.
+//!
+//! The statistics come from the same nodes. Shape area, work and energy have periodic
+//! integrands, for which the trapezoidal rule is spectrally accurate. The net displacement does
+//! not when the cycle turns the swimmer: with theta(t) = wbar t + p(t), p periodic, it is
+//! z(T) = int_0^T e^{i wbar t} W(t) dt with W = e^{i p} (vx + i vy) periodic, and that integral is
+//! done exactly on W's Fourier series.
+//!
+//! Time stepping (Dormand-Prince 5(4) at rtol 1e-12) needs about 25 000 field evaluations for
+//! the same result; this needs a few hundred, and dense LU factorisations of order 2N.
+
+use crate::error::{Error, Result};
+use crate::gait::Gait;
+use crate::params::{Params, ParamsS};
+use crate::simulate::{body_velocity, shape_velocity, SteadyCycle};
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+use nalgebra::Complex;
+use std::f64::consts::PI;
+
+type C64 = Complex<f64>;
+
+/// The first node count, and the largest (odd, so that the interpolant of degree (N - 1) / 2 is
+/// unique). 513 nodes mean a Newton matrix of order 1026, about 0.1 s per factorisation.
+const FIRST_NODES: usize = 33;
+const MAX_NODES: usize = 513;
+/// The top third of the band must lie below this fraction of the orbit's size.
+const RESOLVED: f64 = 1e-13;
+const MAX_ITERATIONS: usize = 40;
+
+/// N equispaced times over one period of a gait.
+struct Grid {
+    n: usize,
+    omega: f64,
+    /// twiddle[k] = exp(-2 pi i k / n).
+    twiddle: Vec<C64>,
+}
+
+impl Grid {
+    fn new(n: usize, omega: f64) -> Grid {
+        let twiddle = (0..n)
+            .map(|k| C64::from_polar(1.0, -2.0 * PI * k as f64 / n as f64))
+            .collect();
+        Grid { n, omega, twiddle }
+    }
+
+    fn half(&self) -> usize {
+        (self.n - 1) / 2
+    }
+
+    fn time(&self, j: usize) -> f64 {
+        2.0 * PI / self.omega * j as f64 / self.n as f64
+    }
+
+    /// Fourier coefficients c_m, m = -M..=M (index m + M), of samples at the nodes. A direct
+    /// sum: at most 513 nodes, and the Newton factorisation costs O(N^3) anyway.
+    fn dft(&self, x: &[C64]) -> Vec<C64> {
+        let (n, half) = (self.n, self.half() as i64);
+        (-half..=half)
+            .map(|m| {
+                let s: C64 = (0..n)
+                    .map(|j| x[j] * self.twiddle[(m * j as i64).rem_euclid(n as i64) as usize])
+                    .sum();
+                s / n as f64
+            })
+            .collect()
+    }
+
+    /// Entry (j, k) of the differentiation matrix of trigonometric interpolants at the nodes:
+    /// (w / 2) (-1)^(j - k) / sin(pi (j - k) / N) off the diagonal, 0 on it (N odd).
+    fn derivative(&self, j: usize, k: usize) -> f64 {
+        if j == k {
+            return 0.0;
+        }
+        let d = j as i64 - k as i64;
+        let sign = if d.rem_euclid(2) == 0 { 1.0 } else { -1.0 };
+        0.5 * self.omega * sign / (PI * d as f64 / self.n as f64).sin()
+    }
+}
+
+/// The value at t of the series with coefficients c (index m + M).
+fn series_at(c: &[C64], omega: f64, t: f64) -> C64 {
+    let half = (c.len() - 1) / 2;
+    c.iter()
+        .enumerate()
+        .map(|(i, cm)| cm * C64::from_polar(1.0, (i as f64 - half as f64) * omega * t))
+        .sum()
+}
+
+/// The linear response alpha' = S0 (u - alpha), S0 = S(0), sampled at the nodes: the exact
+/// steady orbit to first order in the gait's amplitude, and Newton's starting point.
+fn linear_response(p: &ParamsS<f64>, gait: &Gait, grid: &Grid) -> Result<Vec<[f64; 2]>> {
+    let (_, jac) = shape_velocity(p, [0.0, 0.0], [0.0, 0.0])?;
+    let s0 = [[-jac[0][0], -jac[0][1]], [-jac[1][0], -jac[1][1]]];
+    // Harmonic n of u is Re(U e^{i n w t}), U = cos coefficient - i sin coefficient.
+    let amplitudes: Vec<[C64; 2]> = gait
+        .harmonics()
+        .iter()
+        .enumerate()
+        .map(|(n, h)| {
+            let u = [C64::new(h[0][0], -h[0][1]), C64::new(h[1][0], -h[1][1])];
+            let iw = C64::new(0.0, (n + 1) as f64 * gait.omega());
+            // (i n w + S0) a = S0 U, by Cramer's rule on the 2 x 2 complex system.
+            let m = [
+                [iw + s0[0][0], C64::from(s0[0][1])],
+                [C64::from(s0[1][0]), iw + s0[1][1]],
+            ];
+            let r = [
+                s0[0][0] * u[0] + s0[0][1] * u[1],
+                s0[1][0] * u[0] + s0[1][1] * u[1],
+            ];
+            let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+            [
+                (r[0] * m[1][1] - m[0][1] * r[1]) / det,
+                (m[0][0] * r[1] - m[1][0] * r[0]) / det,
+            ]
+        })
+        .collect();
+    Ok((0..grid.n)
+        .map(|j| {
+            let t = grid.time(j);
+            let mut a = gait.mean();
+            for (n, amp) in amplitudes.iter().enumerate() {
+                let e = C64::from_polar(1.0, (n + 1) as f64 * gait.omega() * t);
+                a[0] += (amp[0] * e).re;
+                a[1] += (amp[1] * e).re;
+            }
+            a
+        })
+        .collect())
+}
+
+fn sup_norm(v: impl Iterator<Item = f64>) -> f64 {
+    v.fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
+/// Newton's method on the collocation equations D alpha - f(alpha, t) = 0, from `start`.
+/// The factorisation is reused while it still contracts the steps fast (a chord iteration),
+/// and refreshed when it does not. Returns the nodal shapes and the iteration count.
+fn collocate(
+    p: &ParamsS<f64>,
+    gait: &Gait,
+    grid: &Grid,
+    start: Vec<[f64; 2]>,
+) -> Result<(Vec<[f64; 2]>, usize)> {
+    let n = grid.n;
+    let u: Vec<[f64; 2]> = (0..n).map(|j| gait.u(grid.time(j))).collect();
+    let d = Mat::<f64>::from_fn(n, n, |j, k| grid.derivative(j, k));
+    let cancel = crate::cancel::current();
+    let mut z = start;
+    let mut lu = None;
+    let mut previous = f64::INFINITY;
+    let mut refresh = true;
+    for it in 1..=MAX_ITERATIONS {
+        cancel.check()?;
+        let local: Vec<([f64; 2], [[f64; 2]; 2])> = (0..n)
+            .map(|j| shape_velocity(p, z[j], u[j]))
+            .collect::<Result<_>>()?;
+        let residual = Mat::<f64>::from_fn(2 * n, 1, |r, _| {
+            let (j, c) = (r / 2, r % 2);
+            let dz: f64 = (0..n).map(|k| d[(j, k)] * z[k][c]).sum();
+            dz - local[j].0[c]
+        });
+        if refresh || lu.is_none() {
+            let jacobian = Mat::<f64>::from_fn(2 * n, 2 * n, |r, s| {
+                let (j, c, k, e) = (r / 2, r % 2, s / 2, s % 2);
+                let diagonal = if c == e { d[(j, k)] } else { 0.0 };
+                if j == k {
+                    diagonal - local[j].1[c][e]
+                } else {
+                    diagonal
+                }
+            });
+            lu = Some(jacobian.partial_piv_lu());
+        }
+        let step = match &lu {
+            Some(f) => f.solve(&residual),
+            None => unreachable!("factorised above"),
+        };
+        for j in 0..n {
+            for c in 0..2 {
+                z[j][c] -= step[(2 * j + c, 0)];
+            }
+        }
+        let size = sup_norm((0..2 * n).map(|r| step[(r, 0)]));
+        let scale = sup_norm(z.iter().flatten().copied());
+        if !size.is_finite() || !scale.is_finite() {
+            return Err(Error::Numerical(
+                "the Fourier collocation of the steady orbit met a singular or non-finite Newton \
+                 system; method=\"dopri\" integrates in time instead"
+                    .into(),
+            ));
+        }
+        // Converged: a step at rounding level, or one that no longer shrinks once tiny.
+        if size <= 1e-13 * scale || (size <= 1e-11 * scale && size > 0.5 * previous) {
+            return Ok((z, it));
+        }
+        if size > 10.0 * previous && size > 1e-3 * scale.max(1.0) {
+            break; // diverging
+        }
+        refresh = size > 0.2 * previous;
+        previous = size;
+    }
+    Err(Error::Numerical(format!(
+        "the Fourier collocation of the steady orbit did not converge ({n} nodes); \
+         method=\"dopri\" integrates in time instead"
+    )))
+}
+
+/// The orbit's Fourier coefficients, per shape component.
+fn coefficients(grid: &Grid, z: &[[f64; 2]]) -> [Vec<C64>; 2] {
+    std::array::from_fn(|c| grid.dft(&z.iter().map(|a| C64::from(a[c])).collect::<Vec<_>>()))
+}
+
+/// The largest coefficient of the top third of the band, over both components.
+fn tail(c: &[Vec<C64>; 2]) -> f64 {
+    let half = (c[0].len() - 1) / 2;
+    let from = 2 * half / 3 + 1;
+    sup_norm(
+        c.iter()
+            .flat_map(|cc| (from..=half).map(move |m| cc[half + m].norm())),
+    )
+}
+
+/// The steady orbit at nodes fine enough to resolve it: (grid, nodal shapes, Newton
+/// iterations at the finest grid, tail).
+fn resolve(p: &ParamsS<f64>, gait: &Gait) -> Result<(Grid, Vec<[f64; 2]>, usize, f64)> {
+    let harmonics = gait.harmonics().len();
+    let mut n = FIRST_NODES.max(8 * harmonics + 1) | 1;
+    let mut grid = Grid::new(n, gait.omega());
+    let mut start = linear_response(p, gait, &grid)?;
+    loop {
+        let (z, iterations) = collocate(p, gait, &grid, start)?;
+        let c = coefficients(&grid, &z);
+        let t = tail(&c);
+        let scale = sup_norm(z.iter().flatten().copied());
+        if t <= RESOLVED * scale {
+            return Ok((grid, z, iterations, t));
+        }
+        if 2 * n - 1 > MAX_NODES {
+            return Err(Error::Numerical(format!(
+                "the steady orbit is not resolved by {n} Fourier nodes (tail {t:.2e} of size \
+                 {scale:.2e}); method=\"dopri\" integrates in time instead"
+            )));
+        }
+        n = 2 * n - 1;
+        let finer = Grid::new(n, gait.omega());
+        start = (0..n)
+            .map(|j| {
+                let t = finer.time(j);
+                [
+                    series_at(&c[0], gait.omega(), t).re,
+                    series_at(&c[1], gait.omega(), t).re,
+                ]
+            })
+            .collect();
+        grid = finer;
+    }
+}
+
+/// int_0^T e^{i x t} dt = T e^{i x T / 2} sinc(x T / 2), without cancellation near x = 0.
+fn exp_integral(x: f64, period: f64) -> C64 {
+    let y = 0.5 * x * period;
+    let sinc = if y.abs() < 1e-8 {
+        1.0 - y * y / 6.0
+    } else {
+        y.sin() / y
+    };
+    C64::from_polar(period * sinc, y)
+}
+
+/// The steady periodic orbit of the gait and its per-cycle statistics, by Fourier collocation.
+/// `fixed_point_residual` is here the largest Fourier coefficient of the top third of the band,
+/// which bounds the truncation error; `newton_iterations` counts the Newton and chord steps at
+/// the finest grid.
+pub fn steady_cycle(p: &Params, gait: &Gait) -> Result<SteadyCycle> {
+    let ps = p.to_scalar::<f64>();
+    let (grid, z, iterations, tail) = resolve(&ps, gait)?;
+    let (n, period, omega) = (grid.n, gait.period(), gait.omega());
+    let h = period / n as f64;
+    let (k, ko) = (ps.k, ps.ko);
+    let mut velocity = Vec::with_capacity(n);
+    let (mut area, mut work, mut work_u0, mut energy, mut dtheta) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for j in 0..n {
+        let u = gait.u(grid.time(j));
+        let v = body_velocity(&ps, z[j], u)?;
+        let ([a, b], [da, db]) = (z[j], [v[3], v[4]]);
+        let (va, vb) = (a - u[0], b - u[1]);
+        area += 0.5 * (a * db - b * da);
+        work += -(k * va + ko * vb) * da - (-ko * va + k * vb) * db;
+        work_u0 += -(k * a + ko * b) * da - (-ko * a + k * b) * db;
+        energy += 0.5 * (u[0] * u[0] + u[1] * u[1]);
+        dtheta += v[2];
+        velocity.push(v);
+    }
+    let (area, work, work_u0, energy, dtheta) =
+        (h * area, h * work, h * work_u0, h * energy, h * dtheta);
+    // theta(t) = wbar t + p(t): p from the Fourier series of thetadot without its mean.
+    let rate = grid.dft(&velocity.iter().map(|v| C64::from(v[2])).collect::<Vec<_>>());
+    let half = grid.half();
+    let wbar = dtheta / period;
+    let w: Vec<C64> = (0..n)
+        .map(|j| {
+            let t = grid.time(j);
+            let phase: f64 = (1..=half)
+                .map(|m| {
+                    let c = rate[half + m] / C64::new(0.0, m as f64 * omega);
+                    // the m and -m terms together: 2 Re(c (e^{i m w t} - 1)).
+                    2.0 * (c * (C64::from_polar(1.0, m as f64 * omega * t) - 1.0)).re
+                })
+                .sum();
+            C64::from_polar(1.0, phase) * C64::new(velocity[j][0], velocity[j][1])
+        })
+        .collect();
+    let wm = grid.dft(&w);
+    let displacement: C64 = wm
+        .iter()
+        .enumerate()
+        .map(|(i, c)| c * exp_integral(wbar + (i as f64 - half as f64) * omega, period))
+        .sum();
+    Ok(SteadyCycle {
+        alpha0: z[0],
+        period,
+        dx: displacement.re,
+        dy: displacement.im,
+        dtheta,
+        displacement: displacement.norm(),
+        area,
+        work,
+        work_u0,
+        energy,
+        newton_iterations: iterations,
+        fixed_point_residual: tail,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn differentiation_matrix_is_exact_on_the_band() {
+        // d/dt of cos(m w t + 0.3) for every m the interpolant holds, against the derivative
+        // by hand: -m w sin(m w t + 0.3).
+        let grid = Grid::new(17, 1.7);
+        for m in 0..=grid.half() {
+            let x: Vec<f64> = (0..17)
+                .map(|j| (m as f64 * 1.7 * grid.time(j) + 0.3).cos())
+                .collect();
+            for j in 0..17 {
+                let dx: f64 = (0..17).map(|k| grid.derivative(j, k) * x[k]).sum();
+                let exact = -(m as f64) * 1.7 * (m as f64 * 1.7 * grid.time(j) + 0.3).sin();
+                assert!((dx - exact).abs() < 1e-12, "m {m} j {j}: {dx} vs {exact}");
+            }
+        }
+    }
+
+    #[test]
+    fn dft_inverts_series_at() {
+        let grid = Grid::new(9, 2.0);
+        let x: Vec<C64> = (0..9)
+            .map(|j| C64::new((j as f64 * 0.7).sin(), j as f64 * 0.1))
+            .collect();
+        let c = grid.dft(&x);
+        for j in 0..9 {
+            assert!((series_at(&c, 2.0, grid.time(j)) - x[j]).norm() < 1e-14);
+        }
+    }
+
+    /// Against time stepping, an independent method: Dormand-Prince at rtol 1e-13 with
+    /// Newton on the one-period map. Rows of Table 1 (nu = 2, eps = 0.3, omega = 4), a
+    /// two-harmonic gait with a mean that turns the swimmer, and a large amplitude.
+    #[test]
+    fn agrees_with_time_stepping() -> Result<()> {
+        use crate::ode::Integrator;
+        let gaits = [
+            (0.6, Gait::reciprocal(0.3, 4.0, [1.0, -1.0])?),
+            (1.0, Gait::reciprocal(0.3, 4.0, [1.0, -1.0])?),
+            (0.0, Gait::phase_shifted(0.3, 4.0)?),
+            (
+                0.6,
+                Gait::from_coefficients(
+                    1.3,
+                    [0.2, -0.1],
+                    &[0.3, 0.2, 0.0, 0.4, 0.05, 0.0, 0.1, -0.1],
+                )?,
+            ),
+            (0.6, Gait::reciprocal(1.2, 2.0, [1.0, 0.5])?),
+        ];
+        let dopri = Integrator::Dopri {
+            rtol: 1e-13,
+            atol: 1e-15,
+        };
+        for (chi, gait) in gaits {
+            let p = Params::new(2.0, 1.0, chi)?;
+            let a = steady_cycle(&p, &gait)?;
+            let b = crate::simulate::steady_cycle(&p, &gait, dopri)?;
+            let pairs = [
+                ("alpha0[0]", a.alpha0[0], b.alpha0[0]),
+                ("alpha0[1]", a.alpha0[1], b.alpha0[1]),
+                ("dx", a.dx, b.dx),
+                ("dy", a.dy, b.dy),
+                ("dtheta", a.dtheta, b.dtheta),
+                ("area", a.area, b.area),
+                ("work", a.work, b.work),
+                ("work_u0", a.work_u0, b.work_u0),
+                ("energy", a.energy, b.energy),
+            ];
+            let size = pairs.iter().fold(0.0f64, |m, x| m.max(x.2.abs()));
+            for (name, x, y) in pairs {
+                assert!(
+                    (x - y).abs() <= 1e-10 * y.abs() + 1e-12 * size,
+                    "chi {chi} {name}: collocation {x:e}, time stepping {y:e}"
+                );
+            }
+            // The identity W0 = 2 ko area (exact for any closed orbit).
+            assert!((a.work_u0 - 2.0 * p.ko() * a.area).abs() <= 1e-13 * a.area.abs().max(1e-300));
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn exp_integral_by_hand() {
+        // int_0^2 e^{0.7 i t} dt = (e^{1.4 i} - 1) / (0.7 i), and T at x = 0.
+        let v = exp_integral(0.7, 2.0);
+        let hand = (C64::from_polar(1.0, 1.4) - 1.0) / C64::new(0.0, 0.7);
+        assert!((v - hand).norm() < 1e-15);
+        assert!((exp_integral(0.0, 2.0) - C64::from(2.0)).norm() == 0.0);
+        assert!((exp_integral(1e-10, 2.0) - C64::new(2.0, 2e-10)).norm() < 1e-15);
+    }
+}
