@@ -15,23 +15,34 @@ pub fn bracket<S: Scalar, const ORD: usize, const LEN: usize>(
     x: &FieldJet<S, ORD, LEN>,
     y: &FieldJet<S, ORD, LEN>,
 ) -> FieldJet<S, ORD, LEN> {
+    bracket_upto(x, y, ORD)
+}
+
+/// The bracket's terms of degree <= `order` (the rest are left zero). A bracket of jets exact to
+/// order m is exact to order m - 1 only, so the family needs no more: its last brackets need
+/// their values alone. The kept terms are those of [`bracket`], bit for bit.
+pub fn bracket_upto<S: Scalar, const ORD: usize, const LEN: usize>(
+    x: &FieldJet<S, ORD, LEN>,
+    y: &FieldJet<S, ORD, LEN>,
+    order: usize,
+) -> FieldJet<S, ORD, LEN> {
     std::array::from_fn(|c| {
         let mut z = Jet::zero();
         // X_theta (J Y)_c - Y_theta (J X)_c, with J v = (-v_y, v_x, 0, 0, 0)
         match c {
             0 => {
-                x[2].mul_sub_into(&y[1], &mut z);
-                y[2].mul_add_into(&x[1], &mut z);
+                x[2].mul_sub_upto(&y[1], order, &mut z);
+                y[2].mul_add_upto(&x[1], order, &mut z);
             }
             1 => {
-                x[2].mul_add_into(&y[0], &mut z);
-                y[2].mul_sub_into(&x[0], &mut z);
+                x[2].mul_add_upto(&y[0], order, &mut z);
+                y[2].mul_sub_upto(&x[0], order, &mut z);
             }
             _ => {}
         }
         for a in 0..2 {
-            x[3 + a].mul_add_into(&y[c].deriv(a), &mut z);
-            y[3 + a].mul_sub_into(&x[c].deriv(a), &mut z);
+            x[3 + a].mul_add_upto(&y[c].deriv(a), order, &mut z);
+            y[3 + a].mul_sub_upto(&x[c].deriv(a), order, &mut z);
         }
         z
     })
@@ -65,7 +76,8 @@ pub fn family_size(degree: usize) -> Result<usize> {
 }
 
 /// The bracket family as jets: f1, f2, [f1,f2], [f1,[f1,f2]], [f2,[f1,f2]], then the four
-/// degree-4 brackets of COLUMN_NAMES. A degree-d column is exact to order ORD + 1 - d.
+/// degree-4 brackets of COLUMN_NAMES. A degree-d column is exact to order ORD + 1 - d, and its
+/// terms above that order are zero.
 pub fn family_jets<S: Scalar, const ORD: usize, const LEN: usize>(
     g: &[FieldJet<S, ORD, LEN>; 2],
     degree: usize,
@@ -77,20 +89,22 @@ pub fn family_jets<S: Scalar, const ORD: usize, const LEN: usize>(
             degree - 1
         )));
     }
+    // A degree-d bracket is exact to order ORD + 1 - d: its terms above are not computed.
+    let exact = |d: usize| (ORD + 1).saturating_sub(d);
     let mut cols = Vec::with_capacity(n);
     cols.extend([g[0].clone(), g[1].clone()]);
-    let b12 = bracket(&g[0], &g[1]);
+    let b12 = bracket_upto(&g[0], &g[1], exact(2));
     cols.push(b12.clone());
     if n >= 5 {
-        let b112 = bracket(&g[0], &b12);
-        let b212 = bracket(&g[1], &b12);
+        let b112 = bracket_upto(&g[0], &b12, exact(3));
+        let b212 = bracket_upto(&g[1], &b12, exact(3));
         if n == 9 {
             cols.push(b112.clone());
             cols.push(b212.clone());
-            cols.push(bracket(&g[0], &b112));
-            cols.push(bracket(&g[0], &b212));
-            cols.push(bracket(&g[1], &b112));
-            cols.push(bracket(&g[1], &b212));
+            cols.push(bracket_upto(&g[0], &b112, exact(4)));
+            cols.push(bracket_upto(&g[0], &b212, exact(4)));
+            cols.push(bracket_upto(&g[1], &b112, exact(4)));
+            cols.push(bracket_upto(&g[1], &b212, exact(4)));
         } else {
             cols.push(b112);
             cols.push(b212);

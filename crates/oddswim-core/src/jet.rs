@@ -159,7 +159,6 @@ const fn product_index<const NV: usize, const LEN: usize>(
 /// The product table in a form that loops fast: see [`product_triples`].
 pub struct Triples {
     list: [(u16, u16, u16); MAX_TRIPLES],
-    len: usize,
     starts: [usize; 16],
     skip_constant: [usize; 16],
 }
@@ -216,7 +215,6 @@ const fn product_triples<const NV: usize, const LEN: usize>(
     }
     Triples {
         list: out,
-        len: n,
         starts,
         skip_constant,
     }
@@ -308,18 +306,32 @@ impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, 
     /// Add self * other into acc (saves the temporary of `acc + self * other`).
     #[inline]
     pub fn mul_add_into(&self, other: &Self, acc: &mut Self) {
-        let t = Self::TRIPLES;
-        for &(i, j, k) in &t.list[..t.len] {
-            let (i, j, k) = (i as usize, j as usize, k as usize);
-            acc.c[k] = acc.c[k].clone() + self.c[i].clone() * other.c[j].clone();
-        }
+        self.mul_add_upto(other, ORD, acc);
     }
 
     /// Subtract self * other from acc.
     #[inline]
     pub fn mul_sub_into(&self, other: &Self, acc: &mut Self) {
+        self.mul_sub_upto(other, ORD, acc);
+    }
+
+    /// Add the terms of self * other of degree <= `order` into acc. The triples are sorted by
+    /// degree, so these are a prefix of the full product's, in the same order: each kept
+    /// coefficient is the full product's, bit for bit.
+    #[inline]
+    pub fn mul_add_upto(&self, other: &Self, order: usize, acc: &mut Self) {
         let t = Self::TRIPLES;
-        for &(i, j, k) in &t.list[..t.len] {
+        for &(i, j, k) in &t.list[..t.starts[order.min(ORD) + 1]] {
+            let (i, j, k) = (i as usize, j as usize, k as usize);
+            acc.c[k] = acc.c[k].clone() + self.c[i].clone() * other.c[j].clone();
+        }
+    }
+
+    /// Subtract the terms of self * other of degree <= `order` from acc.
+    #[inline]
+    pub fn mul_sub_upto(&self, other: &Self, order: usize, acc: &mut Self) {
+        let t = Self::TRIPLES;
+        for &(i, j, k) in &t.list[..t.starts[order.min(ORD) + 1]] {
             let (i, j, k) = (i as usize, j as usize, k as usize);
             acc.c[k] = acc.c[k].clone() - self.c[i].clone() * other.c[j].clone();
         }
