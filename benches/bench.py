@@ -95,10 +95,14 @@ def bench_singular_values(rows, quick):
     for _ in range(reps):
         sv = s.singular_values(alpha, 4)
     t_eng = (time.perf_counter() - t0) / reps
+    shapes = np.random.default_rng(0).uniform(-np.pi, np.pi, (10000, 2))
+    t_many, _ = best_of(lambda: s.singular_values(shapes, 4), repeat=3)
+    t_many /= len(shapes)
     dps = 25 if quick else 50
     t_mp, sv_mp = best_of(lambda: baselines.singular_values_mpmath(2.0, 1.0, 0.6, SIGMA_A, -SIGMA_A, dps=dps), repeat=1)
     rel = np.max(np.abs(sv - np.array(sv_mp)) / np.array(sv_mp))
-    rows.append(("degree-4 singular values at the Sigma point", f"{t_eng * 1e6:.1f} us (incl. Python call)",
+    rows.append(("degree-4 singular values at the Sigma point", f"{t_eng * 1e6:.1f} us (incl. Python call); "
+                 f"{t_many * 1e6:.1f} us per shape in one call on 10000 shapes",
                  f"mpmath {dps} digits, nested central differences: {t_mp:.1f} s", f"{t_mp / t_eng:.0f}x",
                  f"agree to {rel:.1e} relative"))
 

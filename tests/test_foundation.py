@@ -202,6 +202,29 @@ def test_singular_values_shapes():
     assert np.all(np.diff(sv) <= 0)
 
 
+def test_singular_values_of_many_shapes():
+    # The batch is the single-shape call row by row, bit for bit, and does not depend on the
+    # thread count.
+    s = Swimmer(2.0, 1.0, 0.6)
+    alphas = np.random.default_rng(3).uniform(-np.pi, np.pi, (40, 2))
+    for degree in (3, 4):
+        many = s.singular_values(alphas, degree)
+        assert many.shape == (40, 5)
+        for n in (0, 17, 39):
+            assert np.array_equal(many[n], s.singular_values(alphas[n], degree))
+    code = ("import numpy as np, sys; from oddswim import Swimmer; "
+            "a = np.random.default_rng(3).uniform(-3, 3, (300, 2)); "
+            "sys.stdout.buffer.write(Swimmer(2.0, 1.0, 0.6).singular_values(a, 4).tobytes())")
+    outs = []
+    for n in ("1", "2"):
+        env = dict(os.environ, RAYON_NUM_THREADS=n)
+        outs.append(subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, check=True).stdout)
+    assert outs[0] == outs[1] and len(outs[0]) == 300 * 5 * 8
+    for bad, match in (([[0.1, 0.2, 0.3]], "shape"), (np.zeros((0, 2)), "shape"), ([[0.1, np.nan]], "finite")):
+        with pytest.raises(ValueError, match=match):
+            s.singular_values(bad, 4)
+
+
 # ------------------------------------------------------------------ errors
 
 

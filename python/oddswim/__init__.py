@@ -18,6 +18,7 @@ from fractions import Fraction
 from typing import Optional
 
 import dataclasses
+import math
 
 import numpy as np
 
@@ -40,7 +41,8 @@ def _vector(name: str, value, n: int) -> np.ndarray:
     arr = _floats(name, value)
     if arr.shape != (n,):
         raise ValueError(f"{name} must have shape ({n},), got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
+    # A few entries: the Python test is several times faster than np.isfinite's ufunc call.
+    if not all(map(math.isfinite, arr.tolist())):
         raise ValueError(f"{name} must be finite, got {arr.tolist()}")
     return np.ascontiguousarray(arr)
 
@@ -345,8 +347,21 @@ class Swimmer:
         return search(Fraction(self.nu), Fraction(self.k), Fraction(self.ko), **options)
 
     def singular_values(self, alpha, degree: int = 3) -> np.ndarray:
-        """Singular values, largest first, of the degree-3 (5 columns) or degree-4 (9 columns) family."""
-        return self._core.singular_values(_vector("alpha", alpha, 2), _count("degree", degree, 0))
+        """Singular values, largest first, of the degree-3 (5 columns) or degree-4 (9 columns) family.
+
+        ``alpha`` is one shape (alpha_m1, alpha_p1), which gives 5 values, or an (m, 2) array of
+        shapes, which gives an (m, 5) array computed in parallel (row n is shape n's, whatever the
+        thread count)."""
+        degree = _count("degree", degree, 0)
+        arr = _floats("alpha", alpha)
+        if arr.ndim == 2:
+            if arr.shape[1] != 2 or arr.shape[0] == 0:
+                raise ValueError(f"alpha must have shape (2,) or (m, 2) with m >= 1, got shape {arr.shape}")
+            if not np.isfinite(arr).all():
+                bad = arr[~np.isfinite(arr)][0]
+                raise ValueError(f"alpha must be finite, got {bad}")
+            return self._core.singular_values_many(np.ascontiguousarray(arr), degree)
+        return self._core.singular_values(_vector("alpha", arr, 2), degree)
 
 
 def _phase_shift(gait: Gait, t0: float):

@@ -145,4 +145,14 @@ impl Swimmer {
         let cols = self.bracket_matrix(alpha, degree, Method::Jet)?;
         crate::svd::singular_values(&cols)
     }
+
+    /// [`Swimmer::singular_values`] at many shapes, in parallel; row n is shape n's, whatever the
+    /// thread count (each shape is computed on its own).
+    pub fn singular_values_many(
+        &self,
+        alphas: &[[f64; 2]],
+        degree: usize,
+    ) -> Result<Vec<Vec<f64>>> {
+        crate::cancel::par_map(alphas.len(), |n| self.singular_values(alphas[n], degree))
+    }
 }

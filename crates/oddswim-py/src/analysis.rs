@@ -322,7 +322,7 @@ fn simulate_piecewise<'py>(
 }
 
 /// The rows of an (N, C) array as fixed-size arrays, refusing any other column count.
-fn rows<const C: usize>(
+pub(crate) fn rows<const C: usize>(
     a: &PyReadonlyArray2<'_, f64>,
     what: &'static str,
 ) -> CoreResult<Vec<[f64; C]>> {

@@ -431,6 +431,21 @@ impl PySwimmer {
             .singular_values(fixed::<2>("alpha", &alpha)?, degree)?;
         Ok(s.into_pyarray(py))
     }
+
+    /// Singular values at each row (alpha_m1, alpha_p1) of an (m, 2) array: an (m, 5) array.
+    #[pyo3(signature = (alphas, degree=3))]
+    fn singular_values_many<'py>(
+        &self,
+        py: Python<'py>,
+        alphas: numpy::PyReadonlyArray2<'py, f64>,
+        degree: usize,
+    ) -> CoreResult<Bound<'py, PyArray2<f64>>> {
+        let a = crate::analysis::rows::<2>(&alphas, "shape coordinates (columns)")?;
+        let sw = &self.inner;
+        let s = interruptible(py, move || sw.singular_values_many(&a, degree))?;
+        let width = s.first().map_or(5, Vec::len);
+        Ok(Array2::from_shape_fn((s.len(), width), |(i, j)| s[i][j]).into_pyarray(py))
+    }
 }
 
 fn unknown_method(allowed: &'static str, got: &str) -> CoreError {
