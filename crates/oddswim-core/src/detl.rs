@@ -25,11 +25,17 @@ pub fn det_l_generic<S: Scalar>(p: &ParamsS<S>, alpha: &[S; 2]) -> Result<S> {
 }
 
 /// det L and its exact gradient in (alpha_-1, alpha_+1): the degree-3 columns from order-3
-/// jets are exact to order 1, and the determinant is taken on those jets.
+/// jets are exact to order 1, and the determinant is taken on their order-1 parts (the first
+/// three coefficients, value then the two first derivatives: nothing above order 1 reaches
+/// the value or the gradient, and order-1 jets cost a sixth of order-3 ones).
 pub fn det_l_with_gradient<S: Scalar>(p: &ParamsS<S>, alpha: &[S; 2]) -> Result<(S, [S; 2])> {
     let g = field_jets::<S, 3, 10>(p, alpha)?;
     let cols = crate::brackets::family_jets(&g, 3)?;
-    let rows: [[crate::jet::Jet<S, 2, 3, 10>; 5]; 5] = std::array::from_fn(|i| cols[i].clone());
+    let rows: [[crate::jet::Jet<S, 2, 1, 3>; 5]; 5] = std::array::from_fn(|i| {
+        std::array::from_fn(|c| crate::jet::Jet {
+            c: std::array::from_fn(|m| cols[i][c].c[m].clone()),
+        })
+    });
     let d = det(rows);
     Ok((d.c[0].clone(), d.gradient()))
 }
