@@ -146,7 +146,10 @@ fn newton(ev: &Evaluator, start: [f64; 2], radius: f64) -> Result<Option<[f64; 2
         if (a[0] - start[0]).hypot(a[1] - start[1]) > radius {
             return Ok(None);
         }
-        if step[0].hypot(step[1]) <= 4.0 * f64::EPSILON * (1.0 + a[0].abs().max(a[1].abs())) {
+        // Convergence is quadratic: after a step of size s the error is of order s^2 times
+        // det L's curvature over its gradient, so a step below 1e-9 leaves it at rounding
+        // level, and the evaluation that would only confirm that is saved.
+        if step[0].hypot(step[1]) <= 1e-9 * (1.0 + a[0].abs().max(a[1].abs())) {
             return Ok(Some(a));
         }
     }
