@@ -214,7 +214,7 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
                   out: Optional[str] = None) -> RangeCertificate:
     """Certify bracket generation at every nu in ``[nu, nu_max]`` (exact ends), for all shapes.
 
-    The range is cut into slabs of width min(nu/32, |nu - 1|/16); on each slab nu is a third
+    The range is cut into slabs of width min(nu/32, |nu - 1|/16, 1/8); on each slab nu is a third
     variable of the Taylor models, and the torus is searched as by :func:`certify`. A slab that
     fails is halved, at most ``halvings`` times; one that still fails stays in the result,
     uncertified. ``out`` writes the range certificate as JSON (the format of

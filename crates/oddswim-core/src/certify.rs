@@ -641,8 +641,8 @@ pub struct RangeCertificate {
     pub certified: bool,
 }
 
-/// How a range of nu is cut: slabs start at a width of min(nu / 32, |nu - 1| / 16), at least
-/// 1/64 (measured near nu = 2: slabs of width 1/16 certify, 1/8 do not), and a slab that
+/// How a range of nu is cut: slabs start at a width of min(nu / 32, |nu - 1| / 16, 1/8), at
+/// least 1/64 (measured near nu = 2: slabs of width 1/16 certify, 1/8 do not), and a slab that
 /// fails is halved, at most `halvings` times.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RangeOptions {
@@ -703,19 +703,23 @@ pub fn range_cuts(lo: &BigRational, hi: &BigRational) -> Result<Vec<(BigRational
             value: format!("{hi} (nu {lo})"),
         });
     }
-    // Initial cuts: width min(nu / 32, |nu - 1| / 16), at least 1/64, ends on a grid of 1/64
-    // (short exact numbers). Near nu = 1 every minor scales like a power of nu - 1, so the
+    // Initial cuts: width min(nu / 32, |nu - 1| / 16, 1/8), at least 1/64, ends on a grid of
+    // 1/64 (short exact numbers). Near nu = 1 every minor scales like a power of nu - 1, so the
     // width that matters there is relative to nu - 1. Measured at max_level 10: [2, 2.125]
     // and [2.125, 2.265625] fail (a box undecided at level 10, after 120-270 s each), while
-    // their halves certify in about 40 s each.
+    // their halves certify in about 40 s each. The cap: slabs of 1/8 certified on
+    // [109/32, 4.125], while the three of 9/64 tried on [4.125, 4.546875] all failed and were
+    // halved, a search lost each time.
     let mut cuts = Vec::new();
     let mut a = lo.clone();
     let grid = BigRational::new(BigInt::one(), BigInt::from(64));
     let one = BigRational::one();
     while &a < hi {
         let near_one = num_traits::Signed::abs(&(&a - &one)) / BigRational::from_integer(16.into());
+        let cap = BigRational::new(BigInt::one(), BigInt::from(8));
         let wide = (&a / BigRational::from_integer(32.into()))
             .min(near_one)
+            .min(cap)
             .max(grid.clone());
         let step = (wide / &grid).ceil() * &grid;
         let b = (((&a + step) / &grid).floor() * &grid).min(hi.clone());

@@ -533,3 +533,26 @@ fn a_thin_slab_certifies_and_its_claims_fail_on_a_wider_one() {
     let widened = verify(&wide, &all, Arithmetic::Fast).expect("runs");
     assert!(widened.undecided().count() > 0);
 }
+
+/// The initial slabs of a range tile it exactly, and follow the width rule
+/// min(nu / 32, |nu - 1| / 16, 1/8) on a grid of 1/64: counted by hand, [4, 10] is 48 slabs
+/// of 1/8, and [1.1, 1.2] starts with slabs of 1/64 (|nu - 1| / 16 < 1/64 there).
+#[test]
+fn range_cuts_tile_and_follow_the_width_rule() {
+    use oddswim_core::certify::range_cuts;
+    let r = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+    for (lo, hi, count, widest) in [
+        (r(4, 1), r(10, 1), 48, r(1, 8)),
+        (r(11, 10), r(6, 5), 7, r(1, 64)),
+    ] {
+        let cuts = range_cuts(&lo, &hi).expect("lo < hi");
+        assert_eq!(cuts.len(), count, "[{lo}, {hi}]");
+        assert_eq!(cuts[0].0, lo);
+        assert_eq!(cuts[cuts.len() - 1].1, hi);
+        for w in cuts.windows(2) {
+            assert_eq!(w[0].1, w[1].0);
+        }
+        assert!(cuts.iter().all(|(a, b)| a < b && b - a <= widest));
+    }
+    assert!(range_cuts(&r(2, 1), &r(2, 1)).is_err());
+}
