@@ -184,13 +184,19 @@ def test_det_l_grid_matches_pointwise():
     np.testing.assert_allclose(fast, g, rtol=1e-10, atol=1e-15 * np.abs(g).max())
 
 
-def test_det_l_grid_independent_of_thread_count():
-    code = ("import numpy as np, oddswim; a = np.linspace(-3, 3, 64);"
-            "import sys; sys.stdout.write(oddswim.Swimmer(2, 1, 0.6).det_l_grid(a, a).tobytes().hex())")
+def _output_on_1_and_2_threads(code: str) -> list:
+    """The standard output of ``code`` run in a fresh interpreter with 1, then 2, rayon threads."""
     outs = []
     for n in ("1", "2"):
         env = dict(os.environ, RAYON_NUM_THREADS=n)
         outs.append(subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, check=True).stdout)
+    return outs
+
+
+def test_det_l_grid_independent_of_thread_count():
+    code = ("import numpy as np, oddswim; a = np.linspace(-3, 3, 64);"
+            "import sys; sys.stdout.write(oddswim.Swimmer(2, 1, 0.6).det_l_grid(a, a).tobytes().hex())")
+    outs = _output_on_1_and_2_threads(code)
     assert outs[0] == outs[1] and len(outs[0]) == 64 * 64 * 16
 
 
@@ -215,10 +221,7 @@ def test_singular_values_of_many_shapes():
     code = ("import numpy as np, sys; from oddswim import Swimmer; "
             "a = np.random.default_rng(3).uniform(-3, 3, (300, 2)); "
             "sys.stdout.buffer.write(Swimmer(2.0, 1.0, 0.6).singular_values(a, 4).tobytes())")
-    outs = []
-    for n in ("1", "2"):
-        env = dict(os.environ, RAYON_NUM_THREADS=n)
-        outs.append(subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, check=True).stdout)
+    outs = _output_on_1_and_2_threads(code)
     assert outs[0] == outs[1] and len(outs[0]) == 300 * 5 * 8
     for bad, match in (([[0.1, 0.2, 0.3]], "shape"), (np.zeros((0, 2)), "shape"), ([[0.1, np.nan]], "finite")):
         with pytest.raises(ValueError, match=match):
