@@ -94,3 +94,7 @@ def test_bad_files_and_cli_input(tmp_path):
     assert r.returncode == 2 and "nu" in r.stderr
     r = run("certify", "--check", str(tmp_path / "missing.json"))
     assert r.returncode == 2 and "cannot read" in r.stderr
+    r = run("certify", "--check", str(p), "--arithmetic", "exact")
+    assert r.returncode == 2 and "--arithmetic must be reference or fast" in r.stderr
+    r = run("certify", "--nu", "2", "--arithmetic", "fast")  # only with --check
+    assert r.returncode == 2 and "--check" in r.stderr

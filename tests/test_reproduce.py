@@ -80,8 +80,9 @@ def test_nu2_certificate_covers_the_torus(report):
 def test_the_checker_reverifies_the_certificate(report, tmp_path):
     _, out = report
     path = out / "certificate_nu2.json"
-    r = run("certify", "--check", str(path))
-    assert r.returncode == 0 and "certificate holds" in r.stdout, r.stdout + r.stderr
+    for arithmetic in ("reference", "fast"):
+        r = run("certify", "--check", str(path), "--arithmetic", arithmetic)
+        assert r.returncode == 0 and "certificate holds" in r.stdout, r.stdout + r.stderr
     # Wrong claims on real boxes: the first 40 boxes with a flipped sign each fail, and the same
     # claims at nu = 1 fail too (the check recomputes every enclosure; the file's are ignored).
     doc = json.loads(path.read_text())
@@ -93,9 +94,10 @@ def test_the_checker_reverifies_the_certificate(report, tmp_path):
         c = certify.check(p)
         assert not c.certified, name  # 40 boxes never cover the torus
         assert c.failed == ([] if name == "kept" else list(range(40))), name
-        r = run("certify", "--check", str(p))
-        assert r.returncode == 1, name
-        assert ("index 0" in r.stderr) == (name != "kept"), name
+        for arithmetic in ("reference", "fast"):
+            r = run("certify", "--check", str(p), "--arithmetic", arithmetic)
+            assert r.returncode == 1, (name, arithmetic)
+            assert ("index 0" in r.stderr) == (name != "kept"), (name, arithmetic)
 
 
 def test_the_range_certificate_tiles_its_slab_and_rechecks(report, tmp_path):

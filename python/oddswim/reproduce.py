@@ -223,9 +223,12 @@ def table1_displacement_area() -> Claim:
     for chi, g, name, dx, du, area, au in rows:
         c = Swimmer(2.0, 1.0, chi).steady_cycle(g, method="rk4", steps=2000)
         c2 = Swimmer(2.0, 1.0, chi).steady_cycle(g, method="dopri")
+        c3 = Swimmer(2.0, 1.0, chi).steady_cycle(g, method="spectral")
         ok &= _near(c.displacement, dx, du) and _near(c.area, area, au)
         agree = max(abs(c.displacement / c2.displacement - 1), abs(c.area / c2.area - 1))
-        got.append(f"chi={chi:g} {name}: {c.displacement:.3e} / {c.area:.3e} (RK4 vs DOPRI {agree:.0e})")
+        agree3 = max(abs(c3.displacement / c2.displacement - 1), abs(c3.area / c2.area - 1))
+        got.append(f"chi={chi:g} {name}: {c.displacement:.3e} / {c.area:.3e} (RK4 vs DOPRI {agree:.0e}, "
+                   f"Fourier collocation vs DOPRI {agree3:.0e})")
     return Claim("Table 1", "per-cycle |dx| and shape area on the steady orbit (nu = 2, eps = 0.3, omega = 4)",
                  "7.7e-3/-1.3e-1; 5.0e-3/8.0e-2; 1.1e-2/1.7e-1; 1.7e-2/2.8e-1", "; ".join(got),
                  "reproduced" if ok else "differs", "single reciprocal input eps sin(omega t) (1, -1) in Appendix A coordinates")

@@ -254,10 +254,9 @@ pub fn parse(text: &str) -> Result<(Exact, ParamsS<Iv>, Vec<Claim>), String> {
 
 /// Re-verify a certificate file: every box must re-verify, the boxes must not overlap, and
 /// they must cover the torus. The failed boxes are `undecided_indices()` of the result.
-pub fn check(text: &str) -> Result<(Exact, Certificate), String> {
+pub fn check(text: &str, arithmetic: certify::Arithmetic) -> Result<(Exact, Certificate), String> {
     let (exact, p, claims) = parse(text)?;
-    let cert =
-        certify::verify(&p, &claims, certify::Arithmetic::Reference).map_err(|e| e.to_string())?;
+    let cert = certify::verify(&p, &claims, arithmetic).map_err(|e| e.to_string())?;
     Ok((exact, cert))
 }
 

@@ -153,6 +153,11 @@ enum Command {
         /// Re-verify this certificate file (one nu or a range) instead of searching.
         #[arg(long, conflicts_with = "out")]
         check: Option<PathBuf>,
+        /// With --check: "reference" re-encloses with interval coefficients (the proof);
+        /// "fast" uses the search's float coefficients with their rounding bound, several times
+        /// faster, and then that bound is trusted too.
+        #[arg(long, default_value = "reference", requires = "check")]
+        arithmetic: String,
     },
     /// The steady periodic orbit of one gait and its per-cycle statistics, as JSON.
     #[command(
@@ -311,6 +316,7 @@ fn run(cli: Cli) -> Result<(), String> {
             nu_max,
             halvings,
             check,
+            arithmetic,
         } => {
             let options = oddswim_core::certify::Options {
                 start_level,
@@ -318,7 +324,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 minors,
             };
             match (check, nu_max) {
-                (Some(path), _) => check_certificate(&path),
+                (Some(path), _) => check_certificate(&path, arithmetic_named(&arithmetic)?),
                 (None, Some(nu_max)) => {
                     search_range(&model.exact(), &nu_max, options, halvings, out.as_deref())
                 }
@@ -510,19 +516,31 @@ fn report_range(
     outcome(range.certified)
 }
 
-fn check_certificate(path: &std::path::Path) -> Result<(), String> {
+fn arithmetic_named(name: &str) -> Result<oddswim_core::certify::Arithmetic, String> {
+    match name {
+        "reference" => Ok(oddswim_core::certify::Arithmetic::Reference),
+        "fast" => Ok(oddswim_core::certify::Arithmetic::Fast),
+        other => Err(format!(
+            "--arithmetic must be reference or fast, got {other:?}"
+        )),
+    }
+}
+
+fn check_certificate(
+    path: &std::path::Path,
+    arithmetic: oddswim_core::certify::Arithmetic,
+) -> Result<(), String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     if certificate::is_range(&text) {
-        let (lo, hi, range) =
-            certificate::check_range(&text, oddswim_core::certify::Arithmetic::Reference)?;
+        let (lo, hi, range) = certificate::check_range(&text, arithmetic)?;
         return report_range(
             &format!("{}: nu in [{lo}, {hi}]", path.display()),
             &range,
             None,
         );
     }
-    let (exact, cert) = certificate::check(&text)?;
+    let (exact, cert) = certificate::check(&text, arithmetic)?;
     let failed = cert.undecided_indices();
     let overlaps = oddswim_core::certify::overlaps(&cert.boxes);
     output::emit(&format!(
