@@ -205,7 +205,8 @@ def test_collocation_agrees_with_time_stepping(chi, omega, coeffs, mean):
     a = s.steady_cycle(g)
     b = s.steady_cycle(g, method="dopri", rtol=1e-13, atol=1e-15)
     _assert_cycles_agree(a, b, 1e-9)
-    assert 0 <= a.fixed_point_residual < 1e-12  # the Fourier tail: below 1e-13 of the orbit's size
+    if a.method.startswith("spectral"):
+        assert 0 <= a.fixed_point_residual < 1e-12  # the Fourier tail: below 1e-13 of the orbit's size
 
 
 def test_collocation_refines_large_amplitudes():
@@ -225,6 +226,18 @@ def test_collocation_k_scaling_lemma():
         assert getattr(a, f) == pytest.approx(getattr(b, f), rel=1e-11, abs=1e-16), f
     assert a.work == pytest.approx(lam * b.work, rel=1e-11)
     assert a.energy == pytest.approx(b.energy / lam, rel=1e-12)
+
+
+def test_collocation_hands_over_past_129_nodes():
+    # eps = 2.5 is not resolved by 129 Fourier nodes: the cycle is time-stepped instead, and says so.
+    s = Swimmer(2.0, 1.0, 0.6)
+    g = Gait.reciprocal(2.5, OMEGA)
+    c = s.steady_cycle(g)
+    assert c.method.startswith("dopri (collocation gave way: ") and "129" in c.method
+    d = s.steady_cycle(g, method="dopri")
+    assert (c.dx, c.area) == (d.dx, d.area) and d.method == "dopri"
+    assert s.steady_cycle(RECIP).method == "spectral (65 nodes)"
+    assert s.steady_cycle(RECIP, method="rk4").method == "rk4"
 
 
 def test_steady_cycle_method_names():

@@ -90,7 +90,8 @@ class SteadyCycle:
     omitted (= 2 ko area); energy: (1/2) closed integral of |u|^2 dt; alpha0: the shape at t = 0.
     newton_iterations and fixed_point_residual describe the solve: for time stepping, the Newton
     steps on the one-period map and |P(alpha0) - alpha0|; for Fourier collocation, the Newton and
-    chord steps on the finest grid and the tail of the orbit's Fourier series.
+    chord steps on the finest grid and the tail of the orbit's Fourier series. method says which:
+    "dopri", "rk4", "spectral (N nodes)", or "dopri (collocation gave way: ...)".
     """
 
     alpha0: np.ndarray
@@ -105,6 +106,7 @@ class SteadyCycle:
     energy: float
     newton_iterations: int
     fixed_point_residual: float
+    method: str = ""
 
     def lab_displacement(self, theta: float) -> np.ndarray:
         """The per-cycle displacement in the lab frame of a cycle that starts at orientation theta."""

@@ -178,6 +178,7 @@ pub fn cycle_json(c: &oddswim_core::simulate::SteadyCycle, nu: &f64, k: &f64, ko
         "dx": c.dx, "dy": c.dy, "dtheta": c.dtheta, "displacement": c.displacement,
         "area": c.area, "work": c.work, "work_u0": c.work_u0, "energy": c.energy,
         "newton_iterations": c.newton_iterations, "fixed_point_residual": c.fixed_point_residual,
+        "method": c.method,
     });
     format!("{v:#}\n")
 }

@@ -6,7 +6,8 @@
 //! (N odd) asks D alpha = f(alpha, t) at every node at once, with D the exact derivative of
 //! the trigonometric interpolant, and solves it by Newton's method. Its error is that of the
 //! first neglected Fourier coefficients, so N is doubled until the top third of the band is
-//! below 1e-13 of the orbit's size.
+//! below 1e-13 of the orbit's size. Past 129 nodes the dense factorisations cost more than time
+//! stepping, and `steady_cycle` hands over to it.
 //!
 //! The statistics come from the same nodes. Shape area, work and energy have periodic
 //! integrands, for which the trapezoidal rule is spectrally accurate. The net displacement does
@@ -29,9 +30,10 @@ use std::f64::consts::PI;
 type C64 = Complex<f64>;
 
 /// The first node count, and the largest (odd, so that the interpolant of degree (N - 1) / 2 is
-/// unique). 513 nodes mean a Newton matrix of order 1026, about 0.1 s per factorisation.
+/// unique). The factorisation costs O(N^3): beyond 129 nodes (a Newton matrix of order 258)
+/// time stepping is the faster method, and `steady_cycle` gives way to it.
 const FIRST_NODES: usize = 33;
-const MAX_NODES: usize = 513;
+const MAX_NODES: usize = 129;
 /// The top third of the band must lie below this fraction of the orbit's size.
 const RESOLVED: f64 = 1e-13;
 const MAX_ITERATIONS: usize = 40;
@@ -61,7 +63,7 @@ impl Grid {
     }
 
     /// Fourier coefficients c_m, m = -M..=M (index m + M), of samples at the nodes. A direct
-    /// sum: at most 513 nodes, and the Newton factorisation costs O(N^3) anyway.
+    /// sum: at most 129 nodes, and the Newton factorisation costs O(N^3) anyway.
     fn dft(&self, x: &[C64]) -> Vec<C64> {
         let (n, half) = (self.n, self.half() as i64);
         (-half..=half)
@@ -195,7 +197,7 @@ fn collocate(
         if !size.is_finite() || !scale.is_finite() {
             return Err(Error::Numerical(
                 "the Fourier collocation of the steady orbit met a singular or non-finite Newton \
-                 system; method=\"dopri\" integrates in time instead"
+                 system"
                     .into(),
             ));
         }
@@ -210,8 +212,7 @@ fn collocate(
         previous = size;
     }
     Err(Error::Numerical(format!(
-        "the Fourier collocation of the steady orbit did not converge ({n} nodes); \
-         method=\"dopri\" integrates in time instead"
+        "the Fourier collocation of the steady orbit did not converge ({n} nodes)"
     )))
 }
 
@@ -248,7 +249,7 @@ fn resolve(p: &ParamsS<f64>, gait: &Gait) -> Result<(Grid, Vec<[f64; 2]>, usize,
         if 2 * n - 1 > MAX_NODES {
             return Err(Error::Numerical(format!(
                 "the steady orbit is not resolved by {n} Fourier nodes (tail {t:.2e} of size \
-                 {scale:.2e}); method=\"dopri\" integrates in time instead"
+                 {scale:.2e})"
             )));
         }
         n = 2 * n - 1;
@@ -277,11 +278,29 @@ fn exp_integral(x: f64, period: f64) -> C64 {
     C64::from_polar(period * sinc, y)
 }
 
-/// The steady periodic orbit of the gait and its per-cycle statistics, by Fourier collocation.
-/// `fixed_point_residual` is here the largest Fourier coefficient of the top third of the band,
-/// which bounds the truncation error; `newton_iterations` counts the Newton and chord steps at
-/// the finest grid.
+/// The steady periodic orbit of the gait and its per-cycle statistics, by Fourier collocation
+/// where it resolves the orbit within 129 nodes, and by time stepping (Dormand-Prince, rtol
+/// 1e-12, atol 1e-14) where it does not; `method` says which, and why. For collocation,
+/// `fixed_point_residual` is the largest Fourier coefficient of the top third of the band,
+/// which bounds the truncation error, and `newton_iterations` counts the Newton and chord steps
+/// at the finest grid.
 pub fn steady_cycle(p: &Params, gait: &Gait) -> Result<SteadyCycle> {
+    match collocated_cycle(p, gait) {
+        Err(Error::Numerical(why)) => {
+            let dopri = crate::ode::Integrator::Dopri {
+                rtol: 1e-12,
+                atol: 1e-14,
+            };
+            let mut c = crate::simulate::steady_cycle(p, gait, dopri)?;
+            c.method = format!("dopri (collocation gave way: {why})");
+            Ok(c)
+        }
+        other => other,
+    }
+}
+
+/// [`steady_cycle`] by collocation alone: an error where it does not resolve the orbit.
+pub fn collocated_cycle(p: &Params, gait: &Gait) -> Result<SteadyCycle> {
     let ps = p.to_scalar::<f64>();
     let (grid, z, iterations, tail) = resolve(&ps, gait)?;
     let (n, period, omega) = (grid.n, gait.period(), gait.omega());
@@ -339,6 +358,7 @@ pub fn steady_cycle(p: &Params, gait: &Gait) -> Result<SteadyCycle> {
         energy,
         newton_iterations: iterations,
         fixed_point_residual: tail,
+        method: format!("spectral ({n} nodes)"),
     })
 }
 
@@ -424,6 +444,40 @@ mod tests {
             // The identity W0 = 2 ko area (exact for any closed orbit).
             assert!((a.work_u0 - 2.0 * p.ko() * a.area).abs() <= 1e-13 * a.area.abs().max(1e-300));
         }
+        Ok(())
+    }
+
+    /// A strongly nonlinear orbit (eps = 2.5) is not resolved by 129 nodes: the cycle is then
+    /// time-stepped, exactly as `simulate::steady_cycle` does it, and says so.
+    #[test]
+    fn hands_over_to_time_stepping_past_129_nodes() -> Result<()> {
+        use crate::ode::Integrator;
+        let p = Params::new(2.0, 1.0, 0.6)?;
+        let gait = Gait::reciprocal(2.5, 4.0, [1.0, -1.0])?;
+        assert!(matches!(
+            collocated_cycle(&p, &gait),
+            Err(Error::Numerical(_))
+        ));
+        let c = steady_cycle(&p, &gait)?;
+        assert!(
+            c.method.starts_with("dopri (collocation gave way: "),
+            "{}",
+            c.method
+        );
+        let d = crate::simulate::steady_cycle(
+            &p,
+            &gait,
+            Integrator::Dopri {
+                rtol: 1e-12,
+                atol: 1e-14,
+            },
+        )?;
+        assert_eq!(
+            (c.dx, c.dy, c.area, c.alpha0),
+            (d.dx, d.dy, d.area, d.alpha0)
+        );
+        let table = steady_cycle(&p, &Gait::reciprocal(0.3, 4.0, [1.0, -1.0])?)?;
+        assert_eq!(table.method, "spectral (65 nodes)");
         Ok(())
     }
 

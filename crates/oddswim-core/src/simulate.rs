@@ -327,8 +327,11 @@ pub struct SteadyCycle {
     /// (1/2) closed integral of |u|^2 dt.
     pub energy: f64,
     pub newton_iterations: usize,
-    /// |P(alpha0) - alpha0| at the fixed point.
+    /// |P(alpha0) - alpha0| at the fixed point (for Fourier collocation: the Fourier tail).
     pub fixed_point_residual: f64,
+    /// How the orbit was found: "dopri", "rk4", or "spectral (N nodes)"; a collocation that gave
+    /// way to time stepping says so.
+    pub method: String,
 }
 
 /// Newton on P(alpha) - alpha from `start`; returns the fixed point and the iteration count.
@@ -446,6 +449,10 @@ pub fn steady_cycle(p: &Params, gait: &Gait, method: Integrator) -> Result<Stead
         energy: y[8],
         newton_iterations: iterations,
         fixed_point_residual: residual,
+        method: match method {
+            Integrator::Rk4 { .. } => "rk4".into(),
+            Integrator::Dopri { .. } => "dopri".into(),
+        },
     })
 }
 

@@ -514,6 +514,7 @@ fn cycle_dict<'py>(py: Python<'py>, c: &SteadyCycle) -> PyResult<Bound<'py, PyDi
         d.set_item(k, v)?;
     }
     d.set_item("newton_iterations", c.newton_iterations)?;
+    d.set_item("method", &c.method)?;
     Ok(d)
 }
 
