@@ -160,7 +160,7 @@ fn collocate(
     let mut z = start;
     let mut lu = None;
     let mut previous = f64::INFINITY;
-    let mut refresh = true;
+    let mut refresh = false;
     for it in 1..=MAX_ITERATIONS {
         cancel.check()?;
         let local: Vec<([f64; 2], [[f64; 2]; 2])> = (0..n)
@@ -171,8 +171,11 @@ fn collocate(
             let dz: f64 = (0..n).map(|k| d[(j, k)] * z[k][c]).sum();
             dz - local[j].0[c]
         });
-        if refresh || lu.is_none() {
-            let jacobian = Mat::<f64>::from_fn(2 * n, 2 * n, |r, s| {
+        if refresh {
+            lu = None;
+        }
+        let factors = lu.get_or_insert_with(|| {
+            Mat::<f64>::from_fn(2 * n, 2 * n, |r, s| {
                 let (j, c, k, e) = (r / 2, r % 2, s / 2, s % 2);
                 let diagonal = if c == e { d[(j, k)] } else { 0.0 };
                 if j == k {
@@ -180,13 +183,10 @@ fn collocate(
                 } else {
                     diagonal
                 }
-            });
-            lu = Some(jacobian.partial_piv_lu());
-        }
-        let step = match &lu {
-            Some(f) => f.solve(&residual),
-            None => unreachable!("factorised above"),
-        };
+            })
+            .partial_piv_lu()
+        });
+        let step = factors.solve(&residual);
         for j in 0..n {
             for c in 0..2 {
                 z[j][c] -= step[(2 * j + c, 0)];
