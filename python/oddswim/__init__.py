@@ -307,11 +307,13 @@ class Swimmer:
         collocation with Newton's method, and doubles the nodes until the orbit's Fourier series is
         resolved to 1e-13 of its size. Its ``fixed_point_residual`` is then that series' tail, a
         bound of the truncation error. Beyond 129 nodes (strongly nonlinear orbits), where the
-        dense Newton solves cost more than time stepping, it gives way to ``"dopri"`` at rtol 1e-12,
-        and the result's ``method`` says so. ``"dopri"`` and ``"rk4"`` integrate in time instead: Newton on the
-        one-period shape map, with the Jacobian from the variational equations, then one period
-        for the statistics; ``fixed_point_residual`` is |P(alpha0) - alpha0|. The methods agree to
-        about 1e-13 relative on smooth gaits; collocation is about ten times faster."""
+        dense Newton solves cost more than time stepping, it gives way to ``"dopri"`` at rtol
+        1e-12, and the result's ``method`` says so.
+
+        ``"dopri"`` and ``"rk4"`` integrate in time instead: Newton on the one-period shape map,
+        with the Jacobian from the variational equations, then one period for the statistics;
+        ``fixed_point_residual`` is |P(alpha0) - alpha0|. The methods agree to about 1e-13
+        relative on smooth gaits; collocation is about ten times faster."""
         gait = self._gait(gait)
         if method not in ("spectral", "dopri", "rk4"):
             raise ValueError(f'method must be "spectral", "dopri" or "rk4", got {method!r}')
