@@ -243,3 +243,19 @@ def test_collocation_hands_over_past_129_nodes():
 def test_steady_cycle_method_names():
     with pytest.raises(ValueError, match='"spectral", "dopri" or "rk4"'):
         Swimmer(2.0, 1.0, 0.6).steady_cycle(RECIP, method="collocation")
+
+
+def test_steady_orbit_by_collocation():
+    # Every sample from the Fourier series (placement integrated exactly), against one period of
+    # Dormand-Prince at rtol 1e-13 from its own steady shape; the last row is the cycle's motion.
+    s = Swimmer(2.0, 1.0, 0.6)
+    g = Gait.fourier(OMEGA, [[[0, 0.3], [0.1, -0.3]], [[0.1, 0], [0, 0.1]]])
+    a = s.steady_orbit(g, n=50)
+    b = s.steady_orbit(g, n=50, method="dopri", rtol=1e-13, atol=1e-15)
+    assert a.shape == b.shape == (51, 6)
+    np.testing.assert_allclose(a, b, rtol=0, atol=1e-10)
+    c = s.steady_cycle(g)
+    np.testing.assert_allclose(a[-1, 1:4], [c.dx, c.dy, c.dtheta], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(a[0], [0, 0, 0, 0, *c.alpha0], rtol=0, atol=1e-14)
+    with pytest.raises(ValueError, match="method"):
+        s.steady_orbit(g, method="euler")

@@ -315,20 +315,26 @@ class Swimmer:
         ``fixed_point_residual`` is |P(alpha0) - alpha0|. The methods agree to about 1e-13
         relative on smooth gaits; collocation is about ten times faster."""
         gait = self._gait(gait)
+        return SteadyCycle._from(self._core.steady_cycle(gait._args(), self._steady_method(method, steps, rtol, atol)))
+
+    def _steady_method(self, method: str, steps: int, rtol: float, atol: float):
         if method not in ("spectral", "dopri", "rk4"):
             raise ValueError(f'method must be "spectral", "dopri" or "rk4", got {method!r}')
         # steps, rtol and atol are checked whatever the method, though collocation uses none of them.
         m = self._method("dopri" if method == "spectral" else method, steps, rtol, atol)
-        if method == "spectral":
-            m = (method,) + m[1:]
-        return SteadyCycle._from(self._core.steady_cycle(gait._args(), m))
+        return (method,) + m[1:]
 
-    def steady_orbit(self, gait: Gait, n: int = 256, method: str = "dopri", steps: int = 2000,
+    def steady_orbit(self, gait: Gait, n: int = 256, method: str = "spectral", steps: int = 2000,
                      rtol: float = 1e-12, atol: float = 1e-14) -> np.ndarray:
         """The steady orbit over one period at n + 1 equally spaced times, starting at placement 0:
-        rows (t, x, y, theta, alpha_m1, alpha_p1)."""
+        rows (t, x, y, theta, alpha_m1, alpha_p1).
+
+        ``method`` as for :meth:`steady_cycle`. By collocation every row comes from the orbit's
+        Fourier series, the placement by exact term-by-term integration; time stepping samples
+        one integrated period."""
         gait = self._gait(gait)
-        return self._core.steady_orbit(gait._args(), self._method(method, steps, rtol, atol), _count("n", n, 1))
+        return self._core.steady_orbit(gait._args(), self._steady_method(method, steps, rtol, atol),
+                                       _count("n", n, 1))
 
     def transient(self, gait: Gait, cycles: int = 20, method: str = "dopri", steps: int = 2000,
                   rtol: float = 1e-12, atol: float = 1e-14) -> Transient:

@@ -301,65 +301,146 @@ pub fn steady_cycle(p: &Params, gait: &Gait) -> Result<SteadyCycle> {
 
 /// [`steady_cycle`] by collocation alone: an error where it does not resolve the orbit.
 pub fn collocated_cycle(p: &Params, gait: &Gait) -> Result<SteadyCycle> {
-    let ps = p.to_scalar::<f64>();
-    let (grid, z, iterations, tail) = resolve(&ps, gait)?;
-    let (n, period, omega) = (grid.n, gait.period(), gait.omega());
-    let h = period / n as f64;
-    let (k, ko) = (ps.k, ps.ko);
-    let mut velocity = Vec::with_capacity(n);
-    let (mut area, mut work, mut work_u0, mut energy, mut dtheta) = (0.0, 0.0, 0.0, 0.0, 0.0);
-    for j in 0..n {
-        let u = gait.u(grid.time(j));
-        let v = body_velocity(&ps, z[j], u)?;
-        let ([a, b], [da, db]) = (z[j], [v[3], v[4]]);
-        let (va, vb) = (a - u[0], b - u[1]);
-        area += 0.5 * (a * db - b * da);
-        work += -(k * va + ko * vb) * da - (-ko * va + k * vb) * db;
-        work_u0 += -(k * a + ko * b) * da - (-ko * a + k * b) * db;
-        energy += 0.5 * (u[0] * u[0] + u[1] * u[1]);
-        dtheta += v[2];
-        velocity.push(v);
+    Ok(Orbit::solve(p, gait)?.cycle)
+}
+
+/// A resolved steady orbit: the per-cycle statistics, and the Fourier series that give the whole
+/// motion over the period.
+struct Orbit {
+    cycle: SteadyCycle,
+    omega: f64,
+    /// The shape's coefficients, per component (index m + M).
+    alpha: [Vec<C64>; 2],
+    /// thetadot's coefficients, and its mean wbar.
+    rate: Vec<C64>,
+    wbar: f64,
+    /// W = e^{i p} (vx + i vy), with theta = wbar t + p(t).
+    w: Vec<C64>,
+}
+
+impl Orbit {
+    fn solve(p: &Params, gait: &Gait) -> Result<Orbit> {
+        let ps = p.to_scalar::<f64>();
+        let (grid, z, iterations, tail) = resolve(&ps, gait)?;
+        let (n, period, omega) = (grid.n, gait.period(), gait.omega());
+        let h = period / n as f64;
+        let (k, ko) = (ps.k, ps.ko);
+        let mut velocity = Vec::with_capacity(n);
+        let (mut area, mut work, mut work_u0, mut energy, mut dtheta) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for j in 0..n {
+            let u = gait.u(grid.time(j));
+            let v = body_velocity(&ps, z[j], u)?;
+            let ([a, b], [da, db]) = (z[j], [v[3], v[4]]);
+            let (va, vb) = (a - u[0], b - u[1]);
+            area += 0.5 * (a * db - b * da);
+            work += -(k * va + ko * vb) * da - (-ko * va + k * vb) * db;
+            work_u0 += -(k * a + ko * b) * da - (-ko * a + k * b) * db;
+            energy += 0.5 * (u[0] * u[0] + u[1] * u[1]);
+            dtheta += v[2];
+            velocity.push(v);
+        }
+        let (area, work, work_u0, energy, dtheta) =
+            (h * area, h * work, h * work_u0, h * energy, h * dtheta);
+        let rate = grid.dft(&velocity.iter().map(|v| C64::from(v[2])).collect::<Vec<_>>());
+        let wbar = dtheta / period;
+        let mut orbit = Orbit {
+            cycle: SteadyCycle {
+                alpha0: z[0],
+                period,
+                dx: 0.0,
+                dy: 0.0,
+                dtheta,
+                displacement: 0.0,
+                area,
+                work,
+                work_u0,
+                energy,
+                newton_iterations: iterations,
+                fixed_point_residual: tail,
+                method: format!("spectral ({n} nodes)"),
+            },
+            omega,
+            alpha: coefficients(&grid, &z),
+            rate,
+            wbar,
+            w: Vec::new(),
+        };
+        let w: Vec<C64> = (0..n)
+            .map(|j| {
+                let phase = orbit.theta_periodic(grid.time(j));
+                C64::from_polar(1.0, phase) * C64::new(velocity[j][0], velocity[j][1])
+            })
+            .collect();
+        orbit.w = grid.dft(&w);
+        let z_end = orbit.displacement(period);
+        orbit.cycle.dx = z_end.re;
+        orbit.cycle.dy = z_end.im;
+        orbit.cycle.displacement = z_end.norm();
+        Ok(orbit)
     }
-    let (area, work, work_u0, energy, dtheta) =
-        (h * area, h * work, h * work_u0, h * energy, h * dtheta);
-    // theta(t) = wbar t + p(t): p from the Fourier series of thetadot without its mean.
-    let rate = grid.dft(&velocity.iter().map(|v| C64::from(v[2])).collect::<Vec<_>>());
-    let half = grid.half();
-    let wbar = dtheta / period;
-    let w: Vec<C64> = (0..n)
-        .map(|j| {
-            let t = grid.time(j);
-            let phase: f64 = (1..=half)
-                .map(|m| {
-                    let c = rate[half + m] / C64::new(0.0, m as f64 * omega);
-                    // the m and -m terms together: 2 Re(c (e^{i m w t} - 1)).
-                    2.0 * (c * (C64::from_polar(1.0, m as f64 * omega * t) - 1.0)).re
-                })
-                .sum();
-            C64::from_polar(1.0, phase) * C64::new(velocity[j][0], velocity[j][1])
-        })
-        .collect();
-    let wm = grid.dft(&w);
-    let displacement: C64 = wm
-        .iter()
-        .enumerate()
-        .map(|(i, c)| c * exp_integral(wbar + (i as f64 - half as f64) * omega, period))
-        .sum();
-    Ok(SteadyCycle {
-        alpha0: z[0],
-        period,
-        dx: displacement.re,
-        dy: displacement.im,
-        dtheta,
-        displacement: displacement.norm(),
-        area,
-        work,
-        work_u0,
-        energy,
-        newton_iterations: iterations,
-        fixed_point_residual: tail,
-        method: format!("spectral ({n} nodes)"),
-    })
+
+    /// p(t) = theta(t) - wbar t, from thetadot's series without its mean (p(0) = 0).
+    fn theta_periodic(&self, t: f64) -> f64 {
+        let half = (self.rate.len() - 1) / 2;
+        (1..=half)
+            .map(|m| {
+                let c = self.rate[half + m] / C64::new(0.0, m as f64 * self.omega);
+                // the m and -m terms together: 2 Re(c (e^{i m w t} - 1)).
+                2.0 * (c * (C64::from_polar(1.0, m as f64 * self.omega * t) - 1.0)).re
+            })
+            .sum()
+    }
+
+    /// x + i y at time t from placement zero: the integral over [0, t] of e^{i wbar s} W(s),
+    /// term by term on W's series.
+    fn displacement(&self, t: f64) -> C64 {
+        let half = (self.w.len() - 1) / 2;
+        self.w
+            .iter()
+            .enumerate()
+            .map(|(i, c)| c * exp_integral(self.wbar + (i as f64 - half as f64) * self.omega, t))
+            .sum()
+    }
+
+    /// (t, x, y, theta, alpha_m1, alpha_p1) at time t.
+    fn at(&self, t: f64) -> [f64; 6] {
+        let z = self.displacement(t);
+        let a = self
+            .alpha
+            .each_ref()
+            .map(|c| series_at(c, self.omega, t).re);
+        [
+            t,
+            z.re,
+            z.im,
+            self.wbar * t + self.theta_periodic(t),
+            a[0],
+            a[1],
+        ]
+    }
+}
+
+/// The steady orbit sampled at n + 1 equally spaced times over one period, from placement zero:
+/// rows (t, x, y, theta, alpha_m1, alpha_p1), evaluated on the collocation's Fourier series
+/// (spectrally accurate at every time, not only at the nodes). Where collocation gives way,
+/// as in [`steady_cycle`], the orbit is time-stepped by Dormand-Prince at rtol 1e-12.
+pub fn steady_orbit(p: &Params, gait: &Gait, n: usize) -> Result<Vec<[f64; 6]>> {
+    match Orbit::solve(p, gait) {
+        Ok(orbit) => {
+            let period = gait.period();
+            Ok((0..=n)
+                .map(|i| orbit.at(period * i as f64 / n as f64))
+                .collect())
+        }
+        Err(Error::Numerical(_)) => {
+            let dopri = crate::ode::Integrator::Dopri {
+                rtol: 1e-12,
+                atol: 1e-14,
+            };
+            crate::simulate::steady_orbit(p, gait, dopri, n)
+        }
+        Err(e) => Err(e),
+    }
 }
 
 #[cfg(test)]
@@ -478,6 +559,47 @@ mod tests {
         );
         let table = steady_cycle(&p, &Gait::reciprocal(0.3, 4.0, [1.0, -1.0])?)?;
         assert_eq!(table.method, "spectral (65 nodes)");
+        Ok(())
+    }
+
+    /// The sampled orbit against time stepping at every sample (not only the nodes), for a gait
+    /// that turns the swimmer; its ends are placement zero and the cycle's net motion.
+    #[test]
+    fn sampled_orbit_agrees_with_time_stepping() -> Result<()> {
+        use crate::ode::Integrator;
+        let p = Params::new(2.0, 1.0, 0.6)?;
+        let gait = Gait::from_coefficients(
+            1.3,
+            [0.2, -0.1],
+            &[0.3, 0.2, 0.0, 0.4, 0.05, 0.0, 0.1, -0.1],
+        )?;
+        let a = steady_orbit(&p, &gait, 37)?;
+        let dopri = Integrator::Dopri {
+            rtol: 1e-13,
+            atol: 1e-15,
+        };
+        let b = crate::simulate::steady_orbit(&p, &gait, dopri, 37)?;
+        assert_eq!(a.len(), 38);
+        for (ra, rb) in a.iter().zip(&b) {
+            for c in 0..6 {
+                assert!(
+                    (ra[c] - rb[c]).abs() <= 1e-10,
+                    "t {}: column {c}, {} vs {}",
+                    ra[0],
+                    ra[c],
+                    rb[c]
+                );
+            }
+        }
+        let cycle = steady_cycle(&p, &gait)?;
+        assert_eq!(a[0][1..4], [0.0, 0.0, 0.0]);
+        // The series at t = 0 against the node value: the same point, up to rounding.
+        assert!(
+            (a[0][4] - cycle.alpha0[0]).abs() < 1e-14 && (a[0][5] - cycle.alpha0[1]).abs() < 1e-14
+        );
+        let end = a[37];
+        assert!((end[1] - cycle.dx).abs() < 1e-15 && (end[2] - cycle.dy).abs() < 1e-15);
+        assert!((end[3] - cycle.dtheta).abs() < 1e-15 && cycle.dtheta.abs() > 1e-3);
         Ok(())
     }
 

@@ -354,15 +354,7 @@ impl PySwimmer {
         method: MethodSpec,
     ) -> CoreResult<Bound<'py, PyDict>> {
         let (gait, params) = (gait.build()?, self.inner.params);
-        // Fourier collocation is the one method here that is not an integrator.
-        let m = match method.0.as_str() {
-            "spectral" => {
-                // The time-stepping arguments are checked too, though collocation uses none.
-                MethodSpec("dopri".into(), method.1, method.2, method.3).build()?;
-                None
-            }
-            _ => Some(method.build()?),
-        };
+        let m = method.integrator()?;
         let c = interruptible(py, move || match m {
             None => oddswim_core::periodic::steady_cycle(&params, &gait),
             Some(m) => oddswim_core::simulate::steady_cycle(&params, &gait, m),
@@ -378,7 +370,7 @@ impl PySwimmer {
         method: MethodSpec,
         n: usize,
     ) -> CoreResult<Bound<'py, PyArray2<f64>>> {
-        let (gait, m, params) = (gait.build()?, method.build()?, self.inner.params);
+        let (gait, m, params) = (gait.build()?, method.integrator()?, self.inner.params);
         if n == 0 {
             return Err(oddswim_core::Error::InvalidParameter {
                 name: "n",
@@ -387,8 +379,9 @@ impl PySwimmer {
             }
             .into());
         }
-        let rows = interruptible(py, move || {
-            oddswim_core::simulate::steady_orbit(&params, &gait, m, n)
+        let rows = interruptible(py, move || match m {
+            None => oddswim_core::periodic::steady_orbit(&params, &gait, n),
+            Some(m) => oddswim_core::simulate::steady_orbit(&params, &gait, m, n),
         })?;
         Ok(Array2::from_shape_fn((rows.len(), 6), |(i, j)| rows[i][j]).into_pyarray(py))
     }
@@ -493,6 +486,16 @@ impl MethodSpec {
         };
         m.validate()?;
         Ok(m)
+    }
+
+    /// For the steady-orbit methods: None for Fourier collocation, the one method there that
+    /// is not an integrator. The time-stepping arguments are checked either way.
+    pub(crate) fn integrator(&self) -> CoreResult<Option<Integrator>> {
+        if self.0 == "spectral" {
+            MethodSpec("dopri".into(), self.1, self.2, self.3).build()?;
+            return Ok(None);
+        }
+        Ok(Some(self.build()?))
     }
 }
 
