@@ -714,12 +714,12 @@ pub fn range_cuts(lo: &BigRational, hi: &BigRational) -> Result<Vec<(BigRational
     let mut a = lo.clone();
     let grid = BigRational::new(BigInt::one(), BigInt::from(64));
     let one = BigRational::one();
+    let cap = BigRational::new(BigInt::one(), BigInt::from(8));
     while &a < hi {
         let near_one = num_traits::Signed::abs(&(&a - &one)) / BigRational::from_integer(16.into());
-        let cap = BigRational::new(BigInt::one(), BigInt::from(8));
         let wide = (&a / BigRational::from_integer(32.into()))
             .min(near_one)
-            .min(cap)
+            .min(cap.clone())
             .max(grid.clone());
         let step = (wide / &grid).ceil() * &grid;
         let b = (((&a + step) / &grid).floor() * &grid).min(hi.clone());

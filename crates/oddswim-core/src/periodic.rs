@@ -231,9 +231,19 @@ fn tail(c: &[Vec<C64>; 2]) -> f64 {
     )
 }
 
-/// The steady orbit at nodes fine enough to resolve it: (grid, nodal shapes, Newton
-/// iterations at the finest grid, tail).
-fn resolve(p: &ParamsS<f64>, gait: &Gait) -> Result<(Grid, Vec<[f64; 2]>, usize, f64)> {
+/// A resolved orbit at its nodes.
+struct Resolved {
+    grid: Grid,
+    shapes: Vec<[f64; 2]>,
+    /// The shapes' Fourier coefficients, per component.
+    coefficients: [Vec<C64>; 2],
+    /// Newton iterations at the finest grid.
+    iterations: usize,
+    tail: f64,
+}
+
+/// The steady orbit at nodes fine enough to resolve it.
+fn resolve(p: &ParamsS<f64>, gait: &Gait) -> Result<Resolved> {
     let harmonics = gait.harmonics().len();
     let mut n = FIRST_NODES.max(8 * harmonics + 1) | 1;
     let mut grid = Grid::new(n, gait.omega());
@@ -244,7 +254,13 @@ fn resolve(p: &ParamsS<f64>, gait: &Gait) -> Result<(Grid, Vec<[f64; 2]>, usize,
         let t = tail(&c);
         let scale = sup_norm(z.iter().flatten().copied());
         if t <= RESOLVED * scale {
-            return Ok((grid, z, iterations, t));
+            return Ok(Resolved {
+                grid,
+                shapes: z,
+                coefficients: c,
+                iterations,
+                tail: t,
+            });
         }
         if 2 * n - 1 > MAX_NODES {
             return Err(Error::Numerical(format!(
@@ -285,19 +301,22 @@ fn exp_integral(x: f64, period: f64) -> C64 {
 /// which bounds the truncation error, and `newton_iterations` counts the Newton and chord steps
 /// at the finest grid.
 pub fn steady_cycle(p: &Params, gait: &Gait) -> Result<SteadyCycle> {
-    match collocated_cycle(p, gait) {
+    match Orbit::solve(p, gait) {
+        Ok(orbit) => Ok(orbit.cycle),
         Err(Error::Numerical(why)) => {
-            let dopri = crate::ode::Integrator::Dopri {
-                rtol: 1e-12,
-                atol: 1e-14,
-            };
-            let mut c = crate::simulate::steady_cycle(p, gait, dopri)?;
+            let mut c = crate::simulate::steady_cycle(p, gait, HAND_OVER)?;
             c.method = format!("dopri (collocation gave way: {why})");
             Ok(c)
         }
-        other => other,
+        Err(e) => Err(e),
     }
 }
+
+/// What collocation hands over to where it does not resolve the orbit.
+const HAND_OVER: crate::ode::Integrator = crate::ode::Integrator::Dopri {
+    rtol: 1e-12,
+    atol: 1e-14,
+};
 
 /// [`steady_cycle`] by collocation alone: an error where it does not resolve the orbit.
 pub fn collocated_cycle(p: &Params, gait: &Gait) -> Result<SteadyCycle> {
@@ -321,7 +340,13 @@ struct Orbit {
 impl Orbit {
     fn solve(p: &Params, gait: &Gait) -> Result<Orbit> {
         let ps = p.to_scalar::<f64>();
-        let (grid, z, iterations, tail) = resolve(&ps, gait)?;
+        let Resolved {
+            grid,
+            shapes: z,
+            coefficients: alpha,
+            iterations,
+            tail,
+        } = resolve(&ps, gait)?;
         let (n, period, omega) = (grid.n, gait.period(), gait.omega());
         let h = period / n as f64;
         let (k, ko) = (ps.k, ps.ko);
@@ -360,7 +385,7 @@ impl Orbit {
                 method: format!("spectral ({n} nodes)"),
             },
             omega,
-            alpha: coefficients(&grid, &z),
+            alpha,
             rate,
             wbar,
             w: Vec::new(),
@@ -432,13 +457,7 @@ pub fn steady_orbit(p: &Params, gait: &Gait, n: usize) -> Result<Vec<[f64; 6]>> 
                 .map(|i| orbit.at(period * i as f64 / n as f64))
                 .collect())
         }
-        Err(Error::Numerical(_)) => {
-            let dopri = crate::ode::Integrator::Dopri {
-                rtol: 1e-12,
-                atol: 1e-14,
-            };
-            crate::simulate::steady_orbit(p, gait, dopri, n)
-        }
+        Err(Error::Numerical(_)) => crate::simulate::steady_orbit(p, gait, HAND_OVER, n),
         Err(e) => Err(e),
     }
 }
