@@ -98,3 +98,39 @@ def test_bad_files_and_cli_input(tmp_path):
     assert r.returncode == 2 and "--arithmetic must be reference or fast" in r.stderr
     r = run("certify", "--nu", "2", "--arithmetic", "fast")  # only with --check
     assert r.returncode == 2 and "--check" in r.stderr
+
+
+def test_a_symmetric_certificate_covers_the_torus_through_its_images(tmp_path):
+    # nu = 2 over the quarter |alpha_p1| <= alpha_m1: about a quarter of the full search's 4690
+    # boxes (docs/certificate.md), and the reference check must accept the file. Its claims
+    # alone, read without the symmetry or with the reflection only, leave gaps.
+    p = tmp_path / "quarter.json"
+    c = certify.certify(2, symmetry="reflection-and-swap", out=str(p), progress=False)
+    assert c.certified and c.certified_area == 1 and c.symmetry == "reflection-and-swap"
+    assert 0.2 * 4690 < c.n_boxes < 0.3 * 4690
+    centres = c.bounds().mean(axis=2)
+    assert (np.abs(centres[:, 1]) <= centres[:, 0] + 2 * np.pi / 2.0 ** c.level).all()
+    assert c.images().shape == (3 * c.n_boxes, 3)
+    back = certify.check(p)
+    assert back.certified and back.symmetry == "reflection-and-swap" and not back.failed
+    doc = json.loads(p.read_text())
+    for name, symmetry in (("none", None), ("half", "reflection")):
+        bad = dict(doc)
+        if symmetry is None:
+            del bad["symmetry"]
+        else:
+            bad["symmetry"] = symmetry
+        q = tmp_path / f"{name}.json"
+        q.write_text(json.dumps(bad))
+        r = run("certify", "--check", str(q), "--arithmetic", "fast")
+        assert r.returncode == 1 and "0 fail to re-verify" in r.stdout, name
+        assert "re-verified area 1 of" not in r.stdout, name
+
+
+def test_a_bad_symmetry_is_refused():
+    with pytest.raises(ValueError, match="swap"):
+        certify.certify(2, symmetry="swap", progress=False)
+    with pytest.raises(ValueError, match="mirror"):
+        certify.certify_range(2, 3, symmetry="mirror")
+    r = run("certify", "--nu", "2", "--symmetry", "swap")
+    assert r.returncode == 2 and "symmetry" in r.stderr and "swap" in r.stderr

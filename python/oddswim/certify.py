@@ -25,10 +25,20 @@ import numpy as np
 from . import _core
 from ._args import RationalLike, as_fraction, fraction_pair
 
-__all__ = ["Certificate", "RangeCertificate", "certify", "certify_range", "check", "check_range"]
+__all__ = ["SYMMETRIES", "Certificate", "RangeCertificate", "certify", "certify_range", "check", "check_range"]
 
 #: Verdict labels, as used by :meth:`Certificate.verdicts`.
 VERDICTS = ("det L > 0", "det L < 0", "degree-4 minor", "undecided")
+
+#: The symmetries a certificate may use: the boxes then cover a fundamental domain, and their
+#: images under alpha -> -alpha (and the swap of alpha_m1 and alpha_p1) cover the rest.
+SYMMETRIES = ("none", "reflection", "reflection-and-swap")
+
+
+def _symmetry(value) -> str:
+    if value not in SYMMETRIES:
+        raise ValueError(f"symmetry must be one of {', '.join(SYMMETRIES)}, got {value!r}")
+    return value
 
 
 @dataclasses.dataclass
@@ -39,6 +49,8 @@ class Certificate:
     ``(alpha_m1, alpha_p1)``, with ``L = level[n]``. ``columns[n]`` names the minor (columns
     0-4 are det L's, 5-8 the degree-4 brackets of :data:`oddswim.BRACKET_COLUMNS`),
     ``enclosure[n]`` its enclosure over the box and ``sign[n]`` its sign (0: undecided).
+    With a ``symmetry`` other than ``"none"`` the boxes cover a fundamental domain, and
+    ``certified_area`` is that of the boxes together with their images (:meth:`images`).
     """
 
     nu: Fraction
@@ -56,6 +68,7 @@ class Certificate:
     seconds: float
     failed: list = dataclasses.field(default_factory=list)
     path: Optional[str] = None
+    symmetry: str = "none"
 
     @property
     def n_boxes(self) -> int:
@@ -80,6 +93,16 @@ class Certificate:
         side = 2 * np.pi / 2.0**self.level
         lo = np.stack([self.i, self.j], axis=1) * side[:, None] - np.pi
         return np.stack([lo, lo + side[:, None]], axis=2)
+
+    def images(self) -> np.ndarray:
+        """The boxes' images under the symmetry (not the boxes themselves), as (level, i, j)
+        rows: the mirror (n-1-i, n-1-j), and with the swap also (j, i) and (n-1-j, n-1-i)."""
+        last = 2**self.level - 1
+        maps = {"none": [], "reflection": [(last - self.i, last - self.j)],
+                "reflection-and-swap": [(last - self.i, last - self.j), (self.j, self.i),
+                                        (last - self.j, last - self.i)]}[self.symmetry]
+        rows = [np.stack([self.level, i, j], axis=1) for i, j in maps]
+        return np.concatenate(rows) if rows else np.zeros((0, 3), dtype=np.int64)
 
     def verdicts(self) -> np.ndarray:
         """Per box, the index in :data:`VERDICTS`."""
@@ -115,6 +138,12 @@ class Certificate:
         ax.imshow(np.arcsinh(d / (1e-3 * scale)), origin="lower", cmap="RdBu_r",
                   extent=(-np.pi, np.pi, -np.pi, np.pi), alpha=0.55)
         colours = ("#d62728", "#1f77b4", "#2ca02c", "#000000")
+        im = self.images()
+        if im.size:
+            side = 2 * np.pi / 2.0 ** im[:, 0]
+            ax.add_collection(PatchCollection(
+                [Rectangle((i * h - np.pi, j * h - np.pi), h, h) for (_, i, j), h in zip(im, side)],
+                facecolor="none", edgecolor="#999999", linewidth=0.2))
         b, v = self.bounds(), self.verdicts()
         for n, colour in enumerate(colours):
             rects = [Rectangle((lo[0, 0], lo[1, 0]), lo[0, 1] - lo[0, 0], lo[1, 1] - lo[1, 0])
@@ -126,6 +155,7 @@ class Certificate:
         ax.set_xlabel(r"$\alpha_{-1}$")
         ax.set_ylabel(r"$\alpha_{+1}$")
         ax.set_title(f"certificate, nu = {self.nu}: {self.n_boxes} boxes"
+                     + ("" if self.symmetry == "none" else f" (grey: their images, {self.symmetry})")
                      + ("" if self.certified else " (not certified)"))
         ax.legend(handles=[Patch(facecolor="none", edgecolor=c, label=l)
                            for c, l in zip(colours, VERDICTS)], loc="upper right", fontsize=7)
@@ -139,7 +169,8 @@ def _from_dict(d: dict, nu: Fraction, k: Fraction, ko: Fraction, path: Optional[
         j=np.asarray(d["j"]), columns=np.asarray(d["columns"]), sign=np.asarray(d["sign"]),
         enclosure=np.asarray(d["enclosure"]), certified=bool(d["certified"]),
         certified_area=Fraction(int(num), int(den)), overlaps=list(d["overlaps"]),
-        seconds=float(d["seconds"]), failed=list(d.get("failed", [])), path=path)
+        seconds=float(d["seconds"]), failed=list(d.get("failed", [])), path=path,
+        symmetry=str(d["symmetry"]))
 
 
 def _level(name: str, value, lo: int, hi: int) -> int:
@@ -149,7 +180,7 @@ def _level(name: str, value, lo: int, hi: int) -> int:
 
 
 def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, start_level: int = 6,
-            max_level: int = 12, minors: int = 3, out: Optional[str] = None,
+            max_level: int = 12, minors: int = 3, symmetry: str = "none", out: Optional[str] = None,
             progress: Optional[bool] = None) -> Certificate:
     """Search for a certificate of bracket generation at exact parameters.
 
@@ -159,13 +190,19 @@ def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, star
     where det L changes sign in a box. ``out`` writes the certificate as JSON (the format of
     ``oddswim certify --out``), which :func:`check` re-verifies. A progress bar shows the area
     settled (``progress=False`` turns it off). The result does not depend on the thread count.
+
+    ``symmetry`` (one of :data:`SYMMETRIES`) lets the boxes cover only a fundamental domain:
+    ``"reflection"`` the half alpha_m1 >= 0, ``"reflection-and-swap"`` the quarter
+    |alpha_p1| <= alpha_m1, about 4 times less work. The rank of the bracket family is the
+    same at a shape and at its images (the model's reflection and front-back symmetries, with
+    the K-scaling lemma), so the images of the boxes carry the proof to the whole torus.
     """
     fr = [as_fraction(n, v) for n, v in (("nu", nu), ("k", k), ("ko", ko))]
     start_level = _level("start_level", start_level, 0, 12)
     max_level = _level("max_level", max_level, start_level, 30)
     minors = _level("minors", minors, 0, 125)
     nu_s, k_s, ko_s = fraction_pair(*fr)
-    search = _core.CertifySearch(nu_s, k_s, ko_s, start_level, max_level, minors)
+    search = _core.CertifySearch(nu_s, k_s, ko_s, start_level, max_level, minors, _symmetry(symmetry))
     from tqdm import tqdm
 
     with tqdm(total=1000, desc="certify (per mille settled)", disable=progress is False) as bar:
@@ -197,6 +234,7 @@ class RangeCertificate:
     certified: bool
     seconds: float
     path: Optional[str] = None
+    symmetry: str = "none"
 
     def failed(self) -> list:
         """The slabs not certified, as (lo, hi) fractions."""
@@ -206,12 +244,12 @@ class RangeCertificate:
 def _range_from_dict(d, nu: Fraction, nu_max: Fraction, path) -> RangeCertificate:
     slabs = [(Fraction(lo), Fraction(hi), bool(ok), int(n), int(u)) for lo, hi, ok, n, u in d["slabs"]]
     return RangeCertificate(nu, nu_max, slabs, bool(d["certified"]), float(d["seconds"]),
-                            None if path is None else str(path))
+                            None if path is None else str(path), str(d["symmetry"]))
 
 
 def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, ko: RationalLike = 0,
                   *, start_level: int = 6, max_level: int = 10, minors: int = 3, halvings: int = 4,
-                  out: Optional[str] = None) -> RangeCertificate:
+                  symmetry: str = "none", out: Optional[str] = None) -> RangeCertificate:
     """Certify bracket generation at every nu in ``[nu, nu_max]`` (exact ends), for all shapes.
 
     The range is cut into slabs of width min(nu/32, |nu - 1|/16, 1/8); on each slab nu is a third
@@ -219,7 +257,8 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
     fails is halved, at most ``halvings`` times; one that still fails stays in the result,
     uncertified. ``out`` writes the range certificate as JSON (the format of
     ``oddswim certify --nu-max``), which :func:`check_range` re-verifies. Ctrl-C stops it.
-    Long: about 40 s per slab near nu = 2 on two cores.
+    Long: about 40 s per slab near nu = 2 on two cores, a quarter of that with
+    ``symmetry="reflection-and-swap"`` (see :func:`certify`).
     """
     lo, hi = as_fraction("nu", nu), as_fraction("nu_max", nu_max)
     if hi <= lo:
@@ -231,7 +270,7 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
     halvings = _level("halvings", halvings, 0, 30)
     lo_s, hi_s, k_s, ko_s = fraction_pair(lo, hi, *fr)
     d = _core.certify_range(lo_s, hi_s, k_s, ko_s, start_level, max_level, minors, halvings,
-                            None if out is None else str(out))
+                            _symmetry(symmetry), None if out is None else str(out))
     return _range_from_dict(d, lo, hi, out)
 
 

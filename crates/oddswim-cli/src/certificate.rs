@@ -2,7 +2,7 @@
 //! format lives here only; the Python package reads and writes it through these functions.
 
 use num_rational::BigRational;
-use oddswim_core::certify::{self, Cell, Certificate, Claim};
+use oddswim_core::certify::{self, Cell, Certificate, Claim, Symmetry};
 use oddswim_core::interval::Iv;
 use oddswim_core::ParamsS;
 use serde_json::{json, Value};
@@ -67,10 +67,12 @@ pub fn to_json(cert: &Certificate, exact: &Exact, seconds: f64) -> Value {
         "format": FORMAT,
         "claim": "the bracket family up to degree 4 has rank 5 at every shape of the torus \
                   [-pi, pi]^2: on each box det L (columns 0-4), or the named 5 x 5 minor of the \
-                  degree-4 family, keeps the given sign",
+                  degree-4 family, keeps the given sign; the boxes and their images under \
+                  \"symmetry\" cover the torus, and the rank is the same at an image",
         "nu": exact.nu,
         "k": exact.k,
         "ko": exact.ko,
+        "symmetry": cert.symmetry.name(),
         "certified": cert.certified,
         "certified_area": cert.certified_area.to_string(),
         "boxes_total": cert.boxes.len(),
@@ -82,9 +84,18 @@ pub fn to_json(cert: &Certificate, exact: &Exact, seconds: f64) -> Value {
     })
 }
 
-/// The parameters and claims of a certificate file (its enclosures are ignored: the check
-/// recomputes them).
-pub fn from_json(text: &str) -> Result<(Exact, Vec<Claim>), String> {
+/// The symmetries a file's covering uses; files without the field (the first ones) used none.
+fn symmetry_of(v: &Value) -> Result<Symmetry, String> {
+    match &v["symmetry"] {
+        Value::Null => Ok(Symmetry::None),
+        Value::String(s) => Symmetry::named(s).map_err(|e| e.to_string()),
+        other => Err(format!("\"symmetry\" must be a string, got {other}")),
+    }
+}
+
+/// The parameters, symmetry and claims of a certificate file (its enclosures are ignored: the
+/// check recomputes them).
+pub fn from_json(text: &str) -> Result<(Exact, Symmetry, Vec<Claim>), String> {
     let v: Value = serde_json::from_str(text).map_err(|e| format!("not a certificate: {e}"))?;
     if v["format"] != FORMAT {
         return Err(format!(
@@ -103,7 +114,7 @@ pub fn from_json(text: &str) -> Result<(Exact, Vec<Claim>), String> {
         k: text_field("k")?,
         ko: text_field("ko")?,
     };
-    Ok((exact, claims_of(&v)?))
+    Ok((exact, symmetry_of(&v)?, claims_of(&v)?))
 }
 
 fn claims_of(v: &Value) -> Result<Vec<Claim>, String> {
@@ -159,6 +170,7 @@ pub fn range_to_json(
         "complete": nu_max == requested,
         "k": exact.k,
         "ko": exact.ko,
+        "symmetry": range.symmetry.name(),
         "certified": range.certified,
         "seconds": seconds,
         "columns_legend": oddswim_core::brackets::COLUMN_NAMES,
@@ -191,6 +203,7 @@ pub fn check_range(
     let (lo, hi) = (rational(&v, "nu")?, rational(&v, "nu_max")?);
     let (k, ko) = (rational(&v, "k")?, rational(&v, "ko")?);
     ParamsS::rational(lo.clone(), k.clone(), ko.clone()).map_err(|e| e.to_string())?;
+    let symmetry = symmetry_of(&v)?;
     let list = v["slabs"]
         .as_array()
         .ok_or("the certificate has no \"slabs\" list")?;
@@ -204,7 +217,8 @@ pub fn check_range(
         }
         let claims = claims_of(s).map_err(|e| format!("slab {n}: {e}"))?;
         let p = certify::enclose_slab(&a, &b, &k, &ko);
-        let certificate = certify::verify(&p, &claims, arithmetic).map_err(|e| e.to_string())?;
+        let certificate =
+            certify::verify(&p, &claims, arithmetic, symmetry).map_err(|e| e.to_string())?;
         slabs.push(certify::Slab {
             lo: a,
             hi: b,
@@ -216,7 +230,11 @@ pub fn check_range(
     Ok((
         field(&v, "nu")?,
         field(&v, "nu_max")?,
-        certify::RangeCertificate { slabs, certified },
+        certify::RangeCertificate {
+            slabs,
+            certified,
+            symmetry,
+        },
     ))
 }
 
@@ -246,17 +264,17 @@ fn claim(b: &Value) -> Result<Claim, String> {
 
 /// What a check needs from a certificate file: its parameters as given, their enclosures,
 /// and its claims. Errors of the file's contents come out here, before any enclosure is made.
-pub fn parse(text: &str) -> Result<(Exact, ParamsS<Iv>, Vec<Claim>), String> {
-    let (exact, claims) = from_json(text)?;
+pub fn parse(text: &str) -> Result<(Exact, ParamsS<Iv>, Symmetry, Vec<Claim>), String> {
+    let (exact, symmetry, claims) = from_json(text)?;
     let p = certify::enclose(&exact.params()?);
-    Ok((exact, p, claims))
+    Ok((exact, p, symmetry, claims))
 }
 
 /// Re-verify a certificate file: every box must re-verify, the boxes must not overlap, and
 /// they must cover the torus. The failed boxes are `undecided_indices()` of the result.
 pub fn check(text: &str, arithmetic: certify::Arithmetic) -> Result<(Exact, Certificate), String> {
-    let (exact, p, claims) = parse(text)?;
-    let cert = certify::verify(&p, &claims, arithmetic).map_err(|e| e.to_string())?;
+    let (exact, p, symmetry, claims) = parse(text)?;
+    let cert = certify::verify(&p, &claims, arithmetic, symmetry).map_err(|e| e.to_string())?;
     Ok((exact, cert))
 }
 
@@ -288,11 +306,12 @@ mod tests {
             start_level: 1,
             max_level: 1,
             minors: 0,
+            symmetry: Symmetry::None,
         };
         let cert = certify::certify(&p, &options, &|_| {}).expect("runs");
         let text = to_json(&cert, &exact, 0.0).to_string();
-        let (back, claims) = from_json(&text).expect("parses");
-        assert_eq!(back, exact);
+        let (back, symmetry, claims) = from_json(&text).expect("parses");
+        assert_eq!((back, symmetry), (exact.clone(), Symmetry::None));
         assert_eq!(claims.len(), 4);
         for (c, b) in claims.iter().zip(&cert.boxes) {
             assert_eq!((c.cell, c.columns, c.sign), (b.cell, b.columns, b.sign()));

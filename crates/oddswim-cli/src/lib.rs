@@ -158,6 +158,11 @@ enum Command {
         /// faster, and then that bound is trusted too.
         #[arg(long, default_value = "reference", requires = "check")]
         arithmetic: String,
+        /// "none" covers the whole torus with boxes; "reflection" covers alpha_-1 >= 0 and
+        /// "reflection-and-swap" a quarter, the exact symmetries of the rank covering the rest
+        /// (about 2 and 4 times faster). A check reads the symmetry from the file.
+        #[arg(long, default_value = "none", conflicts_with = "check")]
+        symmetry: String,
     },
     /// The steady periodic orbit of one gait and its per-cycle statistics, as JSON.
     #[command(
@@ -317,11 +322,14 @@ fn run(cli: Cli) -> Result<(), String> {
             halvings,
             check,
             arithmetic,
+            symmetry,
         } => {
             let options = oddswim_core::certify::Options {
                 start_level,
                 max_level,
                 minors,
+                symmetry: oddswim_core::certify::Symmetry::named(&symmetry)
+                    .map_err(|e| e.to_string())?,
             };
             match (check, nu_max) {
                 (Some(path), _) => check_certificate(&path, arithmetic_named(&arithmetic)?),
@@ -423,6 +431,7 @@ fn search_range(
     let mut range = oddswim_core::certify::RangeCertificate {
         slabs: Vec::new(),
         certified: true,
+        symmetry: boxes.symmetry,
     };
     // One initial slab at a time, so that the file can be rewritten after each: a run that is
     // stopped leaves a certificate of the part of the range it finished.

@@ -22,7 +22,7 @@ use crate::taylor_model::{Coefficient, Tm};
 use inari::Interval;
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, ToPrimitive, Zero};
+use num_traits::{One, ToPrimitive};
 use std::collections::HashSet;
 
 /// The columns of det L within the degree-4 family (f1, f2, [f1,f2] and the degree-3 pair).
@@ -110,6 +110,114 @@ impl Cell {
             BigInt::from(1u8) << (2 * self.level as usize),
         )
     }
+}
+
+/// The exact symmetries of the rank condition a certificate may use, so that its boxes need
+/// cover only a fundamental domain of the torus. Both maps send the control system to itself
+/// (up to constant invertible combinations of f1, f2), so the rank of the bracket family at a
+/// shape equals its rank at the image (docs/certificate.md, "Symmetry"):
+/// - the reflection alpha -> -alpha, with (x, y, theta) -> (x, -y, -theta): f_i -> -M f_i;
+/// - the swap (alpha_-1, alpha_+1) -> (alpha_+1, alpha_-1), the same swimmer read from its
+///   other end (theta -> theta + pi), with f1 and f2 exchanged and K replaced by its transpose,
+///   which the K-scaling lemma allows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Symmetry {
+    /// Boxes cover the whole torus.
+    #[default]
+    None,
+    /// Boxes cover alpha_-1 >= 0; their reflections cover the rest.
+    Reflection,
+    /// Boxes cover |alpha_+1| <= alpha_-1, a quarter; the group of both maps covers the rest.
+    ReflectionAndSwap,
+}
+
+impl Symmetry {
+    pub const NAMES: [&'static str; 3] = ["none", "reflection", "reflection-and-swap"];
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            Symmetry::None => Self::NAMES[0],
+            Symmetry::Reflection => Self::NAMES[1],
+            Symmetry::ReflectionAndSwap => Self::NAMES[2],
+        }
+    }
+
+    pub fn named(name: &str) -> Result<Symmetry> {
+        match name {
+            "none" => Ok(Symmetry::None),
+            "reflection" => Ok(Symmetry::Reflection),
+            "reflection-and-swap" => Ok(Symmetry::ReflectionAndSwap),
+            other => Err(Error::InvalidParameter {
+                name: "symmetry",
+                requirement: "none, reflection or reflection-and-swap",
+                value: format!("{other:?}"),
+            }),
+        }
+    }
+
+    /// The images of a dyadic cell under the group, the cell itself first. The grid is
+    /// symmetric about 0, so every image is a cell of the same level.
+    pub fn images(&self, c: Cell) -> Vec<Cell> {
+        let last = (1u64 << c.level) - 1;
+        let cell = |i, j| Cell {
+            level: c.level,
+            i,
+            j,
+        };
+        let mirrored = cell(last - c.i, last - c.j);
+        match self {
+            Symmetry::None => vec![c],
+            Symmetry::Reflection => vec![c, mirrored],
+            Symmetry::ReflectionAndSwap => {
+                vec![c, mirrored, cell(c.j, c.i), cell(last - c.j, last - c.i)]
+            }
+        }
+    }
+
+    /// Whether the cell's interior meets the fundamental domain, so that the search needs it.
+    /// In units of pi / 2^level the cell is (2i - n, 2i + 2 - n) x (2j - n, 2j + 2 - n).
+    pub fn needs(&self, c: &Cell) -> bool {
+        let n = 1i64 << c.level;
+        let lo = |k: u64| 2 * k as i64 - n;
+        let (a_hi, b_lo, b_hi) = (lo(c.i) + 2, lo(c.j), lo(c.j) + 2);
+        match self {
+            Symmetry::None => true,
+            Symmetry::Reflection => a_hi > 0,
+            Symmetry::ReflectionAndSwap => {
+                let b_min = if b_lo >= 0 {
+                    b_lo
+                } else if b_hi <= 0 {
+                    -b_hi
+                } else {
+                    0
+                };
+                b_min < a_hi
+            }
+        }
+    }
+}
+
+/// The area of the union of dyadic cells, as a fraction of the torus, exactly: cells inside
+/// another of the set, and repeats, are left out, and the rest have disjoint interiors.
+pub fn union_area(cells: impl IntoIterator<Item = Cell>) -> BigRational {
+    let set: HashSet<Cell> = cells.into_iter().collect();
+    let deepest = set.iter().map(|c| c.level).max().unwrap_or(0);
+    // In cells of the deepest level: at most 4^30 per cell, so fewer than 2^64 cells cannot
+    // overflow the sum.
+    let mut count = 0u128;
+    for c in &set {
+        let mut up = c.parent();
+        let inside = std::iter::from_fn(|| {
+            let p = up?;
+            up = p.parent();
+            Some(p)
+        })
+        .any(|p| set.contains(&p));
+        if !inside {
+            count += 1u128 << (2 * (deepest - c.level) as u32);
+        }
+    }
+    BigRational::new(BigInt::from(count), BigInt::one() << (2 * deepest as usize))
 }
 
 /// Enclosures of exact rational parameters (from [`ParamsS::rational`], which validates them).
@@ -409,6 +517,8 @@ pub struct Options {
     pub max_level: u8,
     /// Degree-4 minors tried on a box where det L is not excluded from 0.
     pub minors: usize,
+    /// The symmetries used: the boxes cover a fundamental domain, their images the rest.
+    pub symmetry: Symmetry,
 }
 
 impl Default for Options {
@@ -417,6 +527,7 @@ impl Default for Options {
             start_level: 6,
             max_level: 12,
             minors: 3,
+            symmetry: Symmetry::None,
         }
     }
 }
@@ -453,24 +564,31 @@ impl Options {
 pub struct Certificate {
     /// Every box: sorted by (level, i, j) after a search, in the claims' order after a check.
     pub boxes: Vec<BoxVerdict>,
-    /// The area of the decided boxes, as a fraction of the torus (4 pi^2).
+    /// The area covered by the decided boxes and their images under `symmetry`, as a fraction
+    /// of the torus (4 pi^2).
     pub certified_area: BigRational,
-    /// The whole torus is covered by decided boxes, with no overlap.
+    /// The whole torus is covered by the decided boxes and their images, and the boxes
+    /// themselves do not overlap.
     pub certified: bool,
+    /// The symmetries the covering uses.
+    pub symmetry: Symmetry,
 }
 
 impl Certificate {
     /// The certificate of these boxes, in the order given.
-    fn from_boxes(boxes: Vec<BoxVerdict>) -> Certificate {
-        let certified_area = boxes
-            .iter()
-            .filter(|b| b.decided)
-            .fold(BigRational::zero(), |a, b| a + b.cell.area());
+    fn from_boxes(boxes: Vec<BoxVerdict>, symmetry: Symmetry) -> Certificate {
+        let certified_area = union_area(
+            boxes
+                .iter()
+                .filter(|b| b.decided)
+                .flat_map(|b| symmetry.images(b.cell)),
+        );
         let certified = certified_area.is_one() && overlaps(&boxes).is_empty();
         Certificate {
             boxes,
             certified_area,
             certified,
+            symmetry,
         }
     }
 
@@ -537,6 +655,8 @@ pub struct Search {
     boxes: Vec<BoxVerdict>,
     evaluated: usize,
     settled: f64,
+    /// The area of the initial cells, as a fraction of the torus.
+    share: f64,
 }
 
 impl Search {
@@ -547,8 +667,11 @@ impl Search {
         // Reversed, so that popping from the end visits (level, j, i) in increasing order.
         let mut frontier: Vec<Cell> = (0..n)
             .flat_map(|j| (0..n).map(move |i| Cell { level, i, j }))
+            .filter(|c| options.symmetry.needs(c))
             .collect();
         frontier.reverse();
+        // Progress counts area within the cells searched, which start as frontier's.
+        let share = frontier.len() as f64 * (-2.0 * level as f64).exp2();
         Ok(Search {
             params,
             options,
@@ -557,6 +680,7 @@ impl Search {
             boxes: Vec::new(),
             evaluated: 0,
             settled: 0.0,
+            share,
         })
     }
 
@@ -589,12 +713,20 @@ impl Search {
         let verdicts = crate::cancel::par_map(chunk.len(), |m| {
             Ok(decide(p, chunk[m], o.minors, o.max_level))
         })?;
+        let area = |c: &Cell| (-2.0 * c.level as f64).exp2() / self.share;
         for v in verdicts {
             if v.decided || v.cell.level >= o.max_level {
-                self.settled += (-2.0 * v.cell.level as f64).exp2();
+                self.settled += area(&v.cell);
                 self.boxes.push(v);
             } else {
-                self.next.extend(v.cell.children());
+                for c in v.cell.children() {
+                    if o.symmetry.needs(&c) {
+                        self.next.push(c);
+                    } else {
+                        // Outside the fundamental domain: its images are searched instead.
+                        self.settled += area(&c);
+                    }
+                }
             }
         }
         self.evaluated += chunk.len();
@@ -608,7 +740,7 @@ impl Search {
 
     pub fn finish(mut self) -> Certificate {
         self.boxes.sort_by_key(|b| b.cell);
-        Certificate::from_boxes(self.boxes)
+        Certificate::from_boxes(self.boxes, self.options.symmetry)
     }
 }
 
@@ -639,6 +771,7 @@ pub struct Slab {
 pub struct RangeCertificate {
     pub slabs: Vec<Slab>,
     pub certified: bool,
+    pub symmetry: Symmetry,
 }
 
 /// How a range of nu is cut: slabs start at a width of min(nu / 32, |nu - 1| / 16, 1/8), at
@@ -801,7 +934,11 @@ pub fn certify_range(
         });
     }
     let certified = slabs.iter().all(|s| s.certificate.certified) && tiles(&slabs, lo, hi);
-    Ok(RangeCertificate { slabs, certified })
+    Ok(RangeCertificate {
+        slabs,
+        certified,
+        symmetry: options.boxes.symmetry,
+    })
 }
 
 /// The slabs, in order, tile [lo, hi]: each starts where the last ended.
@@ -827,8 +964,13 @@ pub struct Claim {
 
 /// Re-verify claims independently of the search that made them: each box's minor is enclosed
 /// afresh and must have the claimed sign; the boxes must not overlap and, for `certified`,
-/// must cover the torus.
-pub fn verify(p: &ParamsS<Iv>, claims: &[Claim], arithmetic: Arithmetic) -> Result<Certificate> {
+/// must cover the torus, with their images under `symmetry`.
+pub fn verify(
+    p: &ParamsS<Iv>,
+    claims: &[Claim],
+    arithmetic: Arithmetic,
+    symmetry: Symmetry,
+) -> Result<Certificate> {
     let boxes = crate::cancel::par_map(claims.len(), |n| {
         let c = &claims[n];
         let enclosure = minor_enclosure(p, &c.cell.sides(), &c.columns, arithmetic);
@@ -845,7 +987,7 @@ pub fn verify(p: &ParamsS<Iv>, claims: &[Claim], arithmetic: Arithmetic) -> Resu
         })
     })?;
     // In the claims' order, so that a failure is reported by its index in the file.
-    Ok(Certificate::from_boxes(boxes))
+    Ok(Certificate::from_boxes(boxes, symmetry))
 }
 
 #[cfg(test)]
@@ -869,9 +1011,9 @@ mod tests {
             .iter()
             .map(|&(i, j)| decided(1, i, j))
             .collect();
-        let c = Certificate::from_boxes(four.clone());
+        let c = Certificate::from_boxes(four.clone(), Symmetry::None);
         assert!(c.certified && c.certified_area.is_one());
-        let c = Certificate::from_boxes(four[..3].to_vec());
+        let c = Certificate::from_boxes(four[..3].to_vec(), Symmetry::None);
         assert!(!c.certified);
         assert_eq!(c.certified_area, BigRational::new(3.into(), 4.into()));
         // A level-2 tiling of the first quadrant in place of its level-1 box: still exact.
@@ -881,20 +1023,93 @@ mod tests {
                 .iter()
                 .map(|&(i, j)| decided(2, i, j)),
         );
-        assert!(Certificate::from_boxes(fine).certified);
+        assert!(Certificate::from_boxes(fine, Symmetry::None).certified);
         let mut nested = four.clone();
         nested.push(decided(2, 3, 3));
-        let c = Certificate::from_boxes(nested);
+        let c = Certificate::from_boxes(nested, Symmetry::None);
         assert!(!c.certified && !overlaps(&c.boxes).is_empty());
         let mut twice = four.clone();
         twice.push(decided(1, 0, 0));
-        assert!(!Certificate::from_boxes(twice).certified);
+        assert!(!Certificate::from_boxes(twice, Symmetry::None).certified);
         // An undecided box covers area but certifies none.
         let mut open = four;
         open[2].decided = false;
-        let c = Certificate::from_boxes(open);
+        let c = Certificate::from_boxes(open, Symmetry::None);
         assert!(!c.certified);
         assert_eq!(c.certified_area, BigRational::new(3.into(), 4.into()));
+    }
+
+    #[test]
+    fn symmetry_keeps_a_fundamental_domain() {
+        // Counted by hand: at level L the reflection keeps the half alpha_-1 >= 0, 4^L / 2
+        // cells; the quarter |alpha_+1| <= alpha_-1 keeps, in column m of that half, the
+        // 2 (m + 1) cells whose interiors meet it: 2 at level 1, 2 + 4 = 6 at level 2,
+        // 2 + 4 + 6 + 8 = 20 at level 3. The root (level 0) is always kept.
+        let cells = |l: u8| {
+            let n = 1u64 << l;
+            (0..n).flat_map(move |i| (0..n).map(move |j| Cell { level: l, i, j }))
+        };
+        let kept = |s: Symmetry, l: u8| cells(l).filter(|c| s.needs(c)).count();
+        for (l, half, quarter) in [(0, 1, 1), (1, 2, 2), (2, 8, 6), (3, 32, 20)] {
+            assert_eq!(kept(Symmetry::None, l), 1 << (2 * l));
+            assert_eq!(kept(Symmetry::Reflection, l), half);
+            assert_eq!(kept(Symmetry::ReflectionAndSwap, l), quarter);
+        }
+        // The images of the kept cells cover the torus exactly, at every level; one kept
+        // cell fewer does not.
+        for s in [Symmetry::Reflection, Symmetry::ReflectionAndSwap] {
+            for l in 1..7 {
+                let mine: Vec<Cell> = cells(l).filter(|c| s.needs(c)).collect();
+                let all = |v: &[Cell]| union_area(v.iter().flat_map(|&c| s.images(c)));
+                assert!(all(&mine).is_one(), "{s:?} at level {l}");
+                assert!(!all(&mine[1..]).is_one(), "{s:?} at level {l}");
+            }
+        }
+        // Images by hand, level 2 (cells 0-3): (1, 0) -> mirror (2, 3), swap (0, 1), both (3, 2).
+        let c = Cell {
+            level: 2,
+            i: 1,
+            j: 0,
+        };
+        let at = |i, j| Cell { level: 2, i, j };
+        assert_eq!(
+            Symmetry::ReflectionAndSwap.images(c),
+            vec![c, at(2, 3), at(0, 1), at(3, 2)]
+        );
+        for name in Symmetry::NAMES {
+            assert_eq!(Symmetry::named(name).map(|s| s.name()).ok(), Some(name));
+        }
+        assert!(Symmetry::named("swap").is_err());
+    }
+
+    #[test]
+    fn union_area_is_exact_with_repeats_and_nesting() {
+        // A level-1 cell, its own child, a repeat of it and a level-3 cell elsewhere:
+        // 1/4 + 1/64 (by hand).
+        let cells = [
+            Cell {
+                level: 1,
+                i: 0,
+                j: 0,
+            },
+            Cell {
+                level: 2,
+                i: 1,
+                j: 1,
+            },
+            Cell {
+                level: 1,
+                i: 0,
+                j: 0,
+            },
+            Cell {
+                level: 3,
+                i: 7,
+                j: 7,
+            },
+        ];
+        assert_eq!(union_area(cells), BigRational::new(17.into(), 64.into()));
+        assert_eq!(union_area([]), BigRational::new(0.into(), 1.into()));
     }
 
     #[test]

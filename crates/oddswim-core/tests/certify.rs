@@ -6,7 +6,8 @@
 use num_rational::BigRational;
 use oddswim_core::brackets::family;
 use oddswim_core::certify::{
-    enclose, minor_enclosure, verify, Arithmetic, Cell, Claim, Family, Options, DET_L, MAX_LEVEL,
+    enclose, minor_enclosure, verify, Arithmetic, Cell, Claim, Family, Options, Symmetry, DET_L,
+    MAX_LEVEL,
 };
 use oddswim_core::interval::Iv;
 use oddswim_core::linalg::det;
@@ -277,6 +278,7 @@ fn at_nu_one_nothing_is_certified() {
         start_level: 2,
         max_level: 3,
         minors: 3,
+        symmetry: Symmetry::None,
     };
     let cert = oddswim_core::certify::certify(&p, &options, &|_| {}).expect("runs");
     assert!(!cert.certified);
@@ -307,18 +309,23 @@ fn the_verifier_rejects_wrong_signs_gaps_and_overlaps() {
         columns: DET_L,
         sign: 1,
     };
-    let checked = verify(&p, &[right], Arithmetic::Reference).expect("runs");
+    let checked = verify(&p, &[right], Arithmetic::Reference, Symmetry::None).expect("runs");
     assert!(checked.boxes[0].decided);
     assert!(!checked.certified, "one box is not the torus");
     let wrong = Claim { sign: -1, ..right };
-    assert!(!verify(&p, &[wrong], Arithmetic::Fast).expect("runs").boxes[0].decided);
-    let twice = verify(&p, &[right, right], Arithmetic::Fast).expect("runs");
+    assert!(
+        !verify(&p, &[wrong], Arithmetic::Fast, Symmetry::None)
+            .expect("runs")
+            .boxes[0]
+            .decided
+    );
+    let twice = verify(&p, &[right, right], Arithmetic::Fast, Symmetry::None).expect("runs");
     assert_eq!(oddswim_core::certify::overlaps(&twice.boxes), vec![(0, 1)]);
     let parent = Claim {
         cell: cell.parent().expect("level 6"),
         ..right
     };
-    let nested = verify(&p, &[parent, right], Arithmetic::Reference).expect("runs");
+    let nested = verify(&p, &[parent, right], Arithmetic::Reference, Symmetry::None).expect("runs");
     assert_eq!(oddswim_core::certify::overlaps(&nested.boxes).len(), 1);
     assert!(Cell::new(MAX_LEVEL + 1, 0, 0).is_err());
     assert!(Cell::new(3, 8, 0).is_err());
@@ -476,6 +483,7 @@ fn a_range_through_nu_one_is_not_certified() {
             start_level: 2,
             max_level: 3,
             minors: 2,
+            symmetry: Symmetry::None,
         },
         halvings: 2,
     };
@@ -526,11 +534,11 @@ fn a_thin_slab_certifies_and_its_claims_fail_on_a_wider_one() {
     assert_eq!(range.slabs.len(), 1);
     let claims = claims_of(&range.slabs[0].certificate, 40);
     let p = oddswim_core::certify::enclose_slab(&lo, &hi, &q(1, 1), &q(0, 1));
-    let again = verify(&p, &claims, Arithmetic::Reference).expect("runs");
+    let again = verify(&p, &claims, Arithmetic::Reference, Symmetry::None).expect("runs");
     assert_eq!(again.undecided().count(), 0);
     let wide = oddswim_core::certify::enclose_slab(&lo, &q(3, 1), &q(1, 1), &q(0, 1));
     let all = claims_of(&range.slabs[0].certificate, 1);
-    let widened = verify(&wide, &all, Arithmetic::Fast).expect("runs");
+    let widened = verify(&wide, &all, Arithmetic::Fast, Symmetry::None).expect("runs");
     assert!(widened.undecided().count() > 0);
 }
 
@@ -555,4 +563,91 @@ fn range_cuts_tile_and_follow_the_width_rule() {
         assert!(cuts.iter().all(|(a, b)| a < b && b - a <= widest));
     }
     assert!(range_cuts(&r(2, 1), &r(2, 1)).is_err());
+}
+
+/// The symmetries a certificate may use hold for the model, at the level of what the proof
+/// needs: the rank of the degree-4 family, seen through its singular values, is the same at
+/// alpha, at -alpha and at the swapped shape (alpha_+1, alpha_-1). Both maps act on the family
+/// by orthogonal matrices (signs and a permutation) on either side, so the singular values
+/// agree to round-off; odd moduli included (the swap exchanges K for its transpose).
+#[test]
+fn the_family_has_the_same_singular_values_at_the_images_of_a_shape() {
+    let mut rng = 0x2545_f491_4f6c_dd1du64;
+    let mut uniform = || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
+    };
+    for (nu, ko) in [(2.0, 0.0), (2.0, 0.6), (7.5, -1.3), (1.2, 0.2)] {
+        let p = Params::new(nu, 1.0, ko).expect("valid").to_scalar::<f64>();
+        let sv = |a: [f64; 2]| {
+            let cols = family(&p, &a, 4).expect("finite family");
+            oddswim_core::svd::singular_values(&cols).expect("finite")
+        };
+        for _ in 0..20 {
+            let a = [uniform(), uniform()];
+            let s = sv(a);
+            for image in [[-a[0], -a[1]], [a[1], a[0]], [-a[1], -a[0]]] {
+                let t = sv(image);
+                for (x, y) in s.iter().zip(&t) {
+                    assert!(
+                        (x - y).abs() <= 1e-11 * s[0],
+                        "nu {nu}, ko {ko}, alpha {a:?} -> {image:?}: {s:?} against {t:?}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// det L itself keeps its value under both maps (the signs of the column maps multiply to 1).
+#[test]
+fn det_l_keeps_its_value_under_both_maps() {
+    let p = Params::new(2.0, 1.0, 0.6).expect("valid");
+    for a in [[0.3, -1.1], [2.0, 0.5], [-2.9, 1.7]] {
+        let d = oddswim_core::detl::det_l(&p, a).expect("finite");
+        for image in [[-a[0], -a[1]], [a[1], a[0]]] {
+            let e = oddswim_core::detl::det_l(&p, image).expect("finite");
+            assert!((d - e).abs() <= 1e-12 * d.abs(), "{a:?}: {d} against {e}");
+        }
+    }
+}
+
+#[test]
+fn a_symmetric_certificate_covers_the_torus_with_a_quarter_of_the_boxes() {
+    // nu = 2: the full search against one over a quarter of the torus. Both must certify, the
+    // quarter's boxes and their images must cover the torus, and the check must accept it
+    // with its symmetry and reject it without.
+    let p = rational_params(2, 1);
+    let full = Options {
+        max_level: 10,
+        ..Options::default()
+    };
+    let quarter = Options {
+        symmetry: Symmetry::ReflectionAndSwap,
+        ..full
+    };
+    let whole = oddswim_core::certify::certify(&p, &full, &|_| {}).expect("runs");
+    let part = oddswim_core::certify::certify(&p, &quarter, &|_| {}).expect("runs");
+    assert!(whole.certified && part.certified);
+    assert!(part.certified_area == BigRational::from_integer(1.into()));
+    let (n, m) = (whole.boxes.len() as f64, part.boxes.len() as f64);
+    assert!(m < 0.3 * n && m > 0.2 * n, "{m} boxes against {n}");
+    let claims = claims_of(&part, 1);
+    let again = verify(&p, &claims, Arithmetic::Fast, Symmetry::ReflectionAndSwap).expect("runs");
+    assert!(again.certified);
+    let plain = verify(&p, &claims, Arithmetic::Fast, Symmetry::None).expect("runs");
+    assert!(!plain.certified && plain.undecided().count() == 0);
+    let half = verify(&p, &claims, Arithmetic::Fast, Symmetry::Reflection).expect("runs");
+    assert!(!half.certified, "the swap's images are needed");
+    // One box fewer leaves a gap that its images do not fill.
+    let short = verify(
+        &p,
+        &claims[1..],
+        Arithmetic::Fast,
+        Symmetry::ReflectionAndSwap,
+    )
+    .expect("runs");
+    assert!(!short.certified);
 }

@@ -5,7 +5,7 @@ use crate::{interruptible, CoreError, CoreResult};
 use numpy::ndarray::{Array1, Array2};
 use numpy::IntoPyArray;
 use oddswim_cli::certificate::{self, Exact};
-use oddswim_core::certify::{self, Certificate, Options, Search};
+use oddswim_core::certify::{self, Certificate, Options, Search, Symmetry};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -34,6 +34,7 @@ impl PySearch {
         start_level: u8,
         max_level: u8,
         minors: usize,
+        symmetry: &str,
     ) -> CoreResult<Self> {
         let exact = Exact { nu, k, ko };
         let p = certify::enclose(&exact.params().map_err(value_error)?);
@@ -41,6 +42,7 @@ impl PySearch {
             start_level,
             max_level,
             minors,
+            symmetry: Symmetry::named(symmetry)?,
         };
         Ok(PySearch {
             search: Some(Search::new(p, options)?),
@@ -96,9 +98,9 @@ fn check_certificate<'py>(py: Python<'py>, path: PathBuf) -> CoreResult<Bound<'p
     let text = std::fs::read_to_string(&path)
         .map_err(|e| value_error(format!("cannot read {}: {e}", path.display())))?;
     let start = Instant::now();
-    let (exact, p, claims) = certificate::parse(&text).map_err(value_error)?;
+    let (exact, p, symmetry, claims) = certificate::parse(&text).map_err(value_error)?;
     let cert = interruptible(py, || {
-        certify::verify(&p, &claims, certify::Arithmetic::Reference)
+        certify::verify(&p, &claims, certify::Arithmetic::Reference, symmetry)
     })?;
     let failed = cert.undecided_indices();
     let with_params = || -> PyResult<Bound<'py, PyDict>> {
@@ -115,7 +117,7 @@ fn check_certificate<'py>(py: Python<'py>, path: PathBuf) -> CoreResult<Bound<'p
 /// Certify every nu in [nu, nu_max] in slabs of nu; writes the range certificate to `out` if
 /// given. Returns the slabs' (lo, hi) as strings, their verdicts and box counts.
 #[pyfunction]
-#[pyo3(signature = (nu, nu_max, k, ko, start_level, max_level, minors, halvings, out=None))]
+#[pyo3(signature = (nu, nu_max, k, ko, start_level, max_level, minors, halvings, symmetry, out=None))]
 #[allow(clippy::too_many_arguments)]
 fn certify_range<'py>(
     py: Python<'py>,
@@ -127,6 +129,7 @@ fn certify_range<'py>(
     max_level: u8,
     minors: usize,
     halvings: u8,
+    symmetry: &str,
     out: Option<PathBuf>,
 ) -> CoreResult<Bound<'py, PyDict>> {
     let exact = Exact { nu, k, ko };
@@ -138,6 +141,7 @@ fn certify_range<'py>(
             start_level,
             max_level,
             minors,
+            symmetry: Symmetry::named(symmetry)?,
         },
         halvings,
     };
@@ -201,6 +205,7 @@ fn range_dict<'py>(
         .collect();
     d.set_item("slabs", slabs)?;
     d.set_item("certified", range.certified)?;
+    d.set_item("symmetry", range.symmetry.name())?;
     d.set_item("seconds", seconds)?;
     Ok(d)
 }
@@ -233,6 +238,7 @@ fn certificate_dict<'py>(
         .into_pyarray(py),
     )?;
     d.set_item("certified", cert.certified)?;
+    d.set_item("symmetry", cert.symmetry.name())?;
     let area = &cert.certified_area;
     d.set_item(
         "certified_area",
