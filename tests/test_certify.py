@@ -77,6 +77,8 @@ def test_python_api_and_the_swimmer_method_agree():
     (dict(nu="2", max_level=2, start_level=3), "max_level"),
     (dict(nu="2", max_level=31), "max_level"),
     (dict(nu="2", minors=-1), "minors"),
+    (dict(nu="2", degree=6), "degree"),
+    (dict(nu="2", degree=3), "degree"),
 ])
 def test_bad_input_is_a_value_error(kwargs, match):
     with pytest.raises(ValueError, match=match):
@@ -134,3 +136,20 @@ def test_a_bad_symmetry_is_refused():
         certify.certify_range(2, 3, symmetry="mirror")
     r = run("certify", "--nu", "2", "--symmetry", "swap")
     assert r.returncode == 2 and "symmetry" in r.stderr and "swap" in r.stderr
+
+
+def test_the_slab_through_nu_star_certifies_at_degree_5(tmp_path):
+    # Around nu* = 1.19845 Sigma meets (pi, 0) and (0, pi), where the degree-4 family has rank
+    # 4: that slab cannot be certified at degree 4 (docs/certificate.md), and is at degree 5.
+    # The file records the step, and the check accepts it.
+    p = tmp_path / "gap.json"
+    r = certify.certify_range("1227/1024", "1228/1024", halvings=0, symmetry="reflection-and-swap",
+                              degree=5, out=str(p))
+    assert r.certified and r.step == 5 and r.symmetry == "reflection-and-swap"
+    doc = json.loads(p.read_text())
+    assert doc["step"] == 5 and doc["slabs"][0]["step"] == 5
+    assert len(doc["columns_legend"]) == 17 and doc["columns_legend"][16] == "[f2,[f2,[f2,[f1,f2]]]]"
+    fives = [b for b in doc["slabs"][0]["boxes"] if max(b["columns"]) >= 9]
+    assert 0 < len(fives) < 40
+    back = certify.check_range(p, reference=False)
+    assert back.certified and back.step == 5

@@ -28,7 +28,7 @@ from ._args import RationalLike, as_fraction, fraction_pair
 __all__ = ["SYMMETRIES", "Certificate", "RangeCertificate", "certify", "certify_range", "check", "check_range"]
 
 #: Verdict labels, as used by :meth:`Certificate.verdicts`.
-VERDICTS = ("det L > 0", "det L < 0", "degree-4 minor", "undecided")
+VERDICTS = ("det L > 0", "det L < 0", "degree-4 minor", "undecided", "degree-5 minor")
 
 #: The symmetries a certificate may use: the boxes then cover a fundamental domain, and their
 #: images under alpha -> -alpha (and the swap of alpha_m1 and alpha_p1) cover the rest.
@@ -107,16 +107,27 @@ class Certificate:
     def verdicts(self) -> np.ndarray:
         """Per box, the index in :data:`VERDICTS`."""
         det_l = (self.columns == np.arange(5)).all(axis=1)
+        five = (self.columns >= 9).any(axis=1)
         out = np.full(self.n_boxes, 3)
         out[det_l & (self.sign > 0)] = 0
         out[det_l & (self.sign < 0)] = 1
-        out[~det_l & (self.sign != 0)] = 2
+        out[~det_l & ~five & (self.sign != 0)] = 2
+        out[five & (self.sign != 0)] = 4
         return out
 
+    @property
+    def step(self) -> int:
+        """The highest bracket degree a decided box uses: the certificate proves step <= this."""
+        decided = self.sign != 0
+        if not decided.any():
+            return 3
+        top = self.columns[decided].max(axis=1)
+        return int(np.where(top >= 9, 5, np.where(top >= 5, 4, 3)).max())
+
     def summary(self) -> str:
-        counts = np.bincount(self.verdicts(), minlength=4)
+        counts = np.bincount(self.verdicts(), minlength=len(VERDICTS))
         parts = ", ".join(f"{c} {v}" for c, v in zip(counts, VERDICTS) if c)
-        verdict = ("bracket-generating of step <= 4 on the whole torus (any k, ko)"
+        verdict = (f"bracket-generating of step <= {self.step} on the whole torus (any k, ko)"
                    if self.certified else "not certified")
         return (f"nu = {self.nu}: {self.n_boxes} boxes ({parts}), smallest side "
                 f"{self.smallest_box:.3g}, certified area {self.certified_area} of 4 pi^2, "
@@ -137,7 +148,7 @@ class Certificate:
         scale = np.abs(d).max()
         ax.imshow(np.arcsinh(d / (1e-3 * scale)), origin="lower", cmap="RdBu_r",
                   extent=(-np.pi, np.pi, -np.pi, np.pi), alpha=0.55)
-        colours = ("#d62728", "#1f77b4", "#2ca02c", "#000000")
+        colours = ("#d62728", "#1f77b4", "#2ca02c", "#000000", "#9467bd")
         im = self.images()
         if im.size:
             side = 2 * np.pi / 2.0 ** im[:, 0]
@@ -149,7 +160,7 @@ class Certificate:
             rects = [Rectangle((lo[0, 0], lo[1, 0]), lo[0, 1] - lo[0, 0], lo[1, 1] - lo[1, 0])
                      for lo in b[v == n]]
             ax.add_collection(PatchCollection(rects, facecolor="none", edgecolor=colour,
-                                              linewidth=0.25 if n < 3 else 1.0))
+                                              linewidth=1.0 if n == 3 else 0.25))
         ax.set_xlim(-np.pi, np.pi)
         ax.set_ylim(-np.pi, np.pi)
         ax.set_xlabel(r"$\alpha_{-1}$")
@@ -180,8 +191,8 @@ def _level(name: str, value, lo: int, hi: int) -> int:
 
 
 def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, start_level: int = 6,
-            max_level: int = 12, minors: int = 3, symmetry: str = "none", out: Optional[str] = None,
-            progress: Optional[bool] = None) -> Certificate:
+            max_level: int = 12, minors: int = 3, symmetry: str = "none", degree: int = 4,
+            out: Optional[str] = None, progress: Optional[bool] = None) -> Certificate:
     """Search for a certificate of bracket generation at exact parameters.
 
     ``nu``, ``k`` and ``ko`` are exact: an int, a :class:`fractions.Fraction` or a string like
@@ -196,13 +207,19 @@ def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, star
     |alpha_p1| <= alpha_m1, about 4 times less work. The rank of the bracket family is the
     same at a shape and at its images (the model's reflection and front-back symmetries, with
     the K-scaling lemma), so the images of the boxes carry the proof to the whole torus.
+
+    ``degree=5`` lets the minors of the family with the eight degree-5 brackets decide a box
+    where the degree-4 ones fail; the certificate then proves step <= 5 (``step`` says which).
+    This is needed near nu* = 1.19845, where Sigma meets the shapes fixed by alpha -> -alpha.
     """
     fr = [as_fraction(n, v) for n, v in (("nu", nu), ("k", k), ("ko", ko))]
     start_level = _level("start_level", start_level, 0, 12)
     max_level = _level("max_level", max_level, start_level, 30)
     minors = _level("minors", minors, 0, 125)
     nu_s, k_s, ko_s = fraction_pair(*fr)
-    search = _core.CertifySearch(nu_s, k_s, ko_s, start_level, max_level, minors, _symmetry(symmetry))
+    degree = _level("degree", degree, 4, 5)
+    search = _core.CertifySearch(nu_s, k_s, ko_s, start_level, max_level, minors, _symmetry(symmetry),
+                                 degree)
     from tqdm import tqdm
 
     with tqdm(total=1000, desc="certify (per mille settled)", disable=progress is False) as bar:
@@ -235,6 +252,8 @@ class RangeCertificate:
     seconds: float
     path: Optional[str] = None
     symmetry: str = "none"
+    #: The highest bracket degree any slab's boxes use: the range proves step <= this.
+    step: int = 4
 
     def failed(self) -> list:
         """The slabs not certified, as (lo, hi) fractions."""
@@ -244,12 +263,13 @@ class RangeCertificate:
 def _range_from_dict(d, nu: Fraction, nu_max: Fraction, path) -> RangeCertificate:
     slabs = [(Fraction(lo), Fraction(hi), bool(ok), int(n), int(u)) for lo, hi, ok, n, u in d["slabs"]]
     return RangeCertificate(nu, nu_max, slabs, bool(d["certified"]), float(d["seconds"]),
-                            None if path is None else str(path), str(d["symmetry"]))
+                            None if path is None else str(path), str(d["symmetry"]), int(d["step"]))
 
 
 def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, ko: RationalLike = 0,
                   *, start_level: int = 6, max_level: int = 10, minors: int = 3, halvings: int = 4,
-                  symmetry: str = "none", out: Optional[str] = None) -> RangeCertificate:
+                  symmetry: str = "none", degree: int = 4,
+                  out: Optional[str] = None) -> RangeCertificate:
     """Certify bracket generation at every nu in ``[nu, nu_max]`` (exact ends), for all shapes.
 
     The range is cut into slabs of width min(nu/32, |nu - 1|/16, 1/8); on each slab nu is a third
@@ -258,7 +278,9 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
     uncertified. ``out`` writes the range certificate as JSON (the format of
     ``oddswim certify --nu-max``), which :func:`check_range` re-verifies. Ctrl-C stops it.
     Long: about 40 s per slab near nu = 2 on two cores, a quarter of that with
-    ``symmetry="reflection-and-swap"`` (see :func:`certify`).
+    ``symmetry="reflection-and-swap"`` (see :func:`certify`). With ``degree=5`` a slab that
+    still fails at degree 4 after its halvings is searched again with degree-5 minors, so
+    step <= 4 is proved wherever it holds and step <= 5 where it does not (``step``).
     """
     lo, hi = as_fraction("nu", nu), as_fraction("nu_max", nu_max)
     if hi <= lo:
@@ -268,9 +290,10 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
     max_level = _level("max_level", max_level, start_level, 30)
     minors = _level("minors", minors, 0, 125)
     halvings = _level("halvings", halvings, 0, 30)
+    degree = _level("degree", degree, 4, 5)
     lo_s, hi_s, k_s, ko_s = fraction_pair(lo, hi, *fr)
     d = _core.certify_range(lo_s, hi_s, k_s, ko_s, start_level, max_level, minors, halvings,
-                            _symmetry(symmetry), None if out is None else str(out))
+                            _symmetry(symmetry), degree, None if out is None else str(out))
     return _range_from_dict(d, lo, hi, out)
 
 

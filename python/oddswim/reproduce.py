@@ -604,6 +604,27 @@ def bracket_generation_over_a_range_of_nu() -> Claim:
                  "cover the torus; docs/certificate.md")
 
 
+#: The slab of nu through nu* that the report certifies at degree 5 (a degree-4 certificate
+#: cannot exist there).
+NU_STAR_SLAB = (Fraction(1227, 1024), Fraction(1228, 1024))
+
+
+@claim
+def bracket_generation_through_nu_star() -> Claim:
+    from .certify import certify_range
+
+    r = certify_range(*NU_STAR_SLAB, 1, halvings=0, symmetry="reflection-and-swap", degree=5)
+    boxes = sum(s[3] for s in r.slabs)
+    return Claim("Remark rem:detL, open question 2", "bracket generation where the degree-4 family loses rank",
+                 "not addressed (the paper fixes nu = 2)",
+                 f"proved for every nu in [{NU_STAR_SLAB[0]}, {NU_STAR_SLAB[1]}], which holds nu*: step <= "
+                 f"{r.step} on the whole torus, {boxes} boxes over a quarter of it, in {r.seconds:.0f} s",
+                 "beyond the paper" if r.certified and r.step == 5 else "differs",
+                 "`oddswim certify --nu 1227/1024 --nu-max 1228/1024 --degree 5 --symmetry reflection-and-swap`: "
+                 "degree-5 minors decide the boxes next to (pi, 0), the rest is degree 4; the quarter's images "
+                 "under alpha -> -alpha and the swap of the joints cover the torus; docs/certificate.md")
+
+
 @claim
 def step_at_the_reflection_fixed_shapes() -> Claim:
     found = structure.sigma_through_fixed_shapes(nu_min=1.01, nu_max=50.0)
@@ -624,7 +645,7 @@ def step_at_the_reflection_fixed_shapes() -> Claim:
                  "beyond the paper" if ok else "differs",
                  "the reflection alpha -> -alpha fixes (0, pi) and (pi, 0); there odd brackets lie in x = 0 and even "
                  "ones on the x axis, so det L = 0 leaves degree 4 one rank short; hence a degree-4 certificate of "
-                 "[1.1, 10] must leave out a neighbourhood of nu*; docs/structure.md")
+                 "[1.1, 10] must leave out a neighbourhood of nu*, which the row on where the degree-4 family loses rank certifies at degree 5; docs/structure-and-cost.md")
 
 
 def certificate_figure():

@@ -45,6 +45,15 @@ pub fn parse_rational(s: &str) -> Option<BigRational> {
     Some(BigRational::new(num, den))
 }
 
+/// The names of columns 0-16: the degree-4 family, then the degree-5 brackets.
+fn columns_legend() -> Vec<&'static str> {
+    let b = &oddswim_core::brackets::COLUMN_NAMES;
+    b.iter()
+        .chain(&oddswim_core::brackets::DEGREE_FIVE_NAMES)
+        .copied()
+        .collect()
+}
+
 fn boxes_json(cert: &Certificate) -> Vec<Value> {
     cert.boxes
         .iter()
@@ -65,10 +74,12 @@ pub fn to_json(cert: &Certificate, exact: &Exact, seconds: f64) -> Value {
     let boxes = boxes_json(cert);
     json!({
         "format": FORMAT,
-        "claim": "the bracket family up to degree 4 has rank 5 at every shape of the torus \
-                  [-pi, pi]^2: on each box det L (columns 0-4), or the named 5 x 5 minor of the \
-                  degree-4 family, keeps the given sign; the boxes and their images under \
-                  \"symmetry\" cover the torus, and the rank is the same at an image",
+        "claim": "the bracket family up to degree \"step\" has rank 5 at every shape of the \
+                  torus [-pi, pi]^2: on each box det L (columns 0-4), or the named 5 x 5 minor \
+                  of the family (columns_legend), keeps the given sign; the boxes and their \
+                  images under \"symmetry\" cover the torus, and the rank is the same at an \
+                  image",
+        "step": cert.step(),
         "nu": exact.nu,
         "k": exact.k,
         "ko": exact.ko,
@@ -79,7 +90,7 @@ pub fn to_json(cert: &Certificate, exact: &Exact, seconds: f64) -> Value {
         "undecided": cert.undecided().count(),
         "deepest_level": cert.deepest_level(),
         "seconds": seconds,
-        "columns_legend": oddswim_core::brackets::COLUMN_NAMES,
+        "columns_legend": columns_legend(),
         "boxes": boxes,
     })
 }
@@ -153,6 +164,7 @@ pub fn range_to_json(
                 "nu_lo": s.lo.to_string(),
                 "nu_hi": s.hi.to_string(),
                 "certified": s.certificate.certified,
+                "step": s.certificate.step(),
                 "boxes_total": s.certificate.boxes.len(),
                 "undecided": s.certificate.undecided().count(),
                 "boxes": boxes_json(&s.certificate),
@@ -161,9 +173,11 @@ pub fn range_to_json(
         .collect();
     json!({
         "format": RANGE_FORMAT,
-        "claim": "for every nu in [nu, nu_max], the bracket family up to degree 4 has rank 5 \
-                  at every shape of the torus: on each slab of nu and each box, det L or the \
-                  named minor keeps the given sign",
+        "claim": "for every nu in [nu, nu_max], the bracket family up to degree \"step\" \
+                  (a slab's own \"step\" on that slab) has rank 5 at every shape of the torus: \
+                  on each slab of nu and each box, det L or the named minor keeps the given \
+                  sign; the boxes and their images under \"symmetry\" cover the torus",
+        "step": range.slabs.iter().map(|s| s.certificate.step()).max().unwrap_or(3),
         "nu": exact.nu,
         "nu_max": nu_max,
         "requested_nu_max": requested,
@@ -173,7 +187,7 @@ pub fn range_to_json(
         "symmetry": range.symmetry.name(),
         "certified": range.certified,
         "seconds": seconds,
-        "columns_legend": oddswim_core::brackets::COLUMN_NAMES,
+        "columns_legend": columns_legend(),
         "slabs": slabs,
     })
 }
@@ -247,7 +261,8 @@ fn claim(b: &Value) -> Result<Claim, String> {
         .iter()
         .map(|c| c.as_u64().and_then(|c| u8::try_from(c).ok()))
         .collect::<Option<_>>()
-        .ok_or("columns must be integers 0-8")?;
+        .filter(|c: &Vec<u8>| c.iter().all(|&c| c <= 16))
+        .ok_or("columns must be integers 0-16")?;
     let columns: [u8; 5] = cols
         .try_into()
         .map_err(|_| "columns must list 5 integers".to_string())?;
@@ -307,6 +322,7 @@ mod tests {
             max_level: 1,
             minors: 0,
             symmetry: Symmetry::None,
+            degree: 4,
         };
         let cert = certify::certify(&p, &options, &|_| {}).expect("runs");
         let text = to_json(&cert, &exact, 0.0).to_string();

@@ -163,6 +163,11 @@ enum Command {
         /// (about 2 and 4 times faster). A check reads the symmetry from the file.
         #[arg(long, default_value = "none", conflicts_with = "check")]
         symmetry: String,
+        /// The highest bracket degree whose minors may decide a box: 4, or 5 where the
+        /// degree-4 family loses rank (near nu = 1.19845, where Sigma meets the shapes fixed
+        /// by alpha -> -alpha). The certificate then proves step <= 5.
+        #[arg(long, default_value_t = 4, conflicts_with = "check")]
+        degree: u8,
     },
     /// The steady periodic orbit of one gait and its per-cycle statistics, as JSON.
     #[command(
@@ -323,6 +328,7 @@ fn run(cli: Cli) -> Result<(), String> {
             check,
             arithmetic,
             symmetry,
+            degree,
         } => {
             let options = oddswim_core::certify::Options {
                 start_level,
@@ -330,7 +336,9 @@ fn run(cli: Cli) -> Result<(), String> {
                 minors,
                 symmetry: oddswim_core::certify::Symmetry::named(&symmetry)
                     .map_err(|e| e.to_string())?,
+                degree,
             };
+            options.validate().map_err(|e| e.to_string())?;
             match (check, nu_max) {
                 (Some(path), _) => check_certificate(&path, arithmetic_named(&arithmetic)?),
                 (None, Some(nu_max)) => {
@@ -399,9 +407,12 @@ fn search_certificate(
         cert.certified_area,
         cert.undecided().count(),
         if cert.certified {
-            "bracket-generating of step <= 4 on the whole torus (any k, ko)"
+            format!(
+                "bracket-generating of step <= {} on the whole torus (any k, ko)",
+                cert.step()
+            )
         } else {
-            NOT_CERTIFIED
+            NOT_CERTIFIED.to_string()
         },
         if undecided.is_empty() {
             String::new()
@@ -512,9 +523,12 @@ fn report_range(
         range.slabs.len(),
         seconds.map_or(String::new(), |t| format!(", {t:.1} s")),
         if range.certified {
-            "bracket-generating of step <= 4 on the whole torus at every nu of the range (any k, ko)"
+            format!(
+                "bracket-generating of step <= {} on the whole torus at every nu of the range (any k, ko)",
+                range.slabs.iter().map(|s| s.certificate.step()).max().unwrap_or(3)
+            )
         } else {
-            NOT_CERTIFIED
+            NOT_CERTIFIED.to_string()
         },
         if failed.is_empty() {
             String::new()

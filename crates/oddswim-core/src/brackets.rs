@@ -61,6 +61,39 @@ pub const COLUMN_NAMES: [&str; 9] = [
     "[f2,[f2,[f1,f2]]]",
 ];
 
+/// Labels of the eight right-nested degree-5 brackets [f_i, c] that [`degree_five`] appends,
+/// for c the degree-4 columns 5-8 in turn and i = 1, 2: columns 9-16 of the degree-5 family.
+pub const DEGREE_FIVE_NAMES: [&str; 8] = [
+    "[f1,[f1,[f1,[f1,f2]]]]",
+    "[f2,[f1,[f1,[f1,f2]]]]",
+    "[f1,[f1,[f2,[f1,f2]]]]",
+    "[f2,[f1,[f2,[f1,f2]]]]",
+    "[f1,[f2,[f1,[f1,f2]]]]",
+    "[f2,[f2,[f1,[f1,f2]]]]",
+    "[f1,[f2,[f2,[f1,f2]]]]",
+    "[f2,[f2,[f2,[f1,f2]]]]",
+];
+
+/// The degree-4 family's jets (9 columns) followed by the eight degree-5 brackets of
+/// [`DEGREE_FIVE_NAMES`], each computed to the order it is exact to (needs ORD >= 4 for values).
+pub fn degree_five<S: Scalar, const ORD: usize, const LEN: usize>(
+    g: &[FieldJet<S, ORD, LEN>; 2],
+) -> Result<Vec<FieldJet<S, ORD, LEN>>> {
+    if ORD < 4 {
+        return Err(Error::Numerical(format!(
+            "degree-5 brackets need jets of order 4, have {ORD}"
+        )));
+    }
+    let mut cols = family_jets(g, 4)?;
+    for c in 5..9 {
+        for gi in g {
+            let b = bracket_upto(gi, &cols[c], ORD - 4);
+            cols.push(b);
+        }
+    }
+    Ok(cols)
+}
+
 /// Number of columns of the family up to `degree` (2: 3 columns, 3: 5, 4: 9).
 pub fn family_size(degree: usize) -> Result<usize> {
     match degree {

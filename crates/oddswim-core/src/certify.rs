@@ -12,7 +12,7 @@
 //! so the whole bracket filtration, does not depend on k or k_o. A certificate at one nu holds
 //! for every chi at that nu.
 
-use crate::brackets::{family, family_from_jets};
+use crate::brackets::{degree_five, family, family_from_jets};
 use crate::error::{Error, Result};
 use crate::fields::field_jets;
 use crate::interval::Iv;
@@ -264,8 +264,18 @@ pub enum Arithmetic {
     Reference,
 }
 
-/// A rigorous enclosure, over the box x, of the 5 x 5 minor of the degree-4 family with these
-/// columns (0-4 are det L's, 5-8 the degree-4 brackets in `brackets::COLUMN_NAMES` order):
+/// The bracket degree a minor needs: 3 for det L's columns, 4 up to column 8, 5 beyond.
+pub fn degree_of(columns: &[u8; 5]) -> u8 {
+    match columns.iter().max() {
+        Some(&c) if c >= 9 => 5,
+        Some(&c) if c >= 5 => 4,
+        _ => 3,
+    }
+}
+
+/// A rigorous enclosure, over the box x, of the 5 x 5 minor of the bracket family with these
+/// columns (0-4 are det L's, 5-8 the degree-4 brackets in `brackets::COLUMN_NAMES` order, 9-16
+/// the degree-5 ones of `brackets::DEGREE_FIVE_NAMES`):
 /// the generic fields, brackets and determinant evaluated on Taylor models in the offset from
 /// the box centre. An evaluation that fails (a singular resistance matrix over the box)
 /// encloses nothing: the whole line.
@@ -275,7 +285,7 @@ pub fn minor_enclosure(
     columns: &[u8; 5],
     arithmetic: Arithmetic,
 ) -> Iv {
-    let degree = if columns.iter().all(|&c| c < 5) { 3 } else { 4 };
+    let degree = degree_of(columns) as usize;
     on_large_stack(|| match arithmetic {
         Arithmetic::Fast => {
             Family::<f64>::over(p, x, degree).map_or(Iv::ENTIRE, |f| f.minor(columns))
@@ -309,7 +319,7 @@ pub enum Family<C> {
 }
 
 impl<C: Coefficient> Family<C> {
-    /// The family up to `degree` (3 or 4) over the box x (times the slab of nu, if p has one).
+    /// The family up to `degree` (3, 4 or 5) over the box x (times the slab of nu, if p has one).
     pub fn over(p: &ParamsS<Iv>, x: &[Iv; 2], degree: usize) -> Result<Family<C>> {
         let (_, rad) = centre_radius(x);
         let r = rad[0].max(rad[1]);
@@ -363,10 +373,12 @@ fn family_models<C: Coefficient, const NV: usize, const N: usize, const L: usize
         k: Tm::constant(p.k),
         ko: Tm::constant(p.ko),
     };
-    if degree == 3 {
-        family_from_jets(&field_jets::<Tm<C, NV, N, L>, 2, 6>(&pm, &alpha)?, 3)
-    } else {
-        family_from_jets(&field_jets::<Tm<C, NV, N, L>, 3, 10>(&pm, &alpha)?, degree)
+    match degree {
+        3 => family_from_jets(&field_jets::<Tm<C, NV, N, L>, 2, 6>(&pm, &alpha)?, 3),
+        4 => family_from_jets(&field_jets::<Tm<C, NV, N, L>, 3, 10>(&pm, &alpha)?, 4),
+        _ => Ok(values(degree_five(&field_jets::<Tm<C, NV, N, L>, 4, 15>(
+            &pm, &alpha,
+        )?)?)),
     }
 }
 
@@ -392,14 +404,31 @@ fn minor_of<C: Coefficient, const NV: usize, const N: usize, const L: usize>(
     }
 }
 
-/// The degree-4 minors (other than det L) ordered by |value| at the point alpha in f64: the
-/// candidates most likely to be bounded away from 0 on a box around it.
-fn best_minors(p: &ParamsS<f64>, alpha: [f64; 2], count: usize) -> Vec<[u8; 5]> {
-    let Ok(cols) = family(p, &alpha, 4) else {
+/// The columns' values at theta = 0.
+fn values<S: crate::scalar::Scalar, const ORD: usize, const LEN: usize>(
+    cols: Vec<crate::fields::FieldJet<S, ORD, LEN>>,
+) -> Vec<[S; 5]> {
+    cols.into_iter()
+        .map(|f| std::array::from_fn(|c| f[c].c[0].clone()))
+        .collect()
+}
+
+/// The minors of the family up to `degree` (4: other than det L; 5: with a degree-5 column)
+/// ordered by |value| at the point alpha in f64: the candidates most likely to be bounded away
+/// from 0 on a box around it.
+fn best_minors(p: &ParamsS<f64>, alpha: [f64; 2], count: usize, degree: u8) -> Vec<[u8; 5]> {
+    let cols = if degree >= 5 {
+        field_jets::<f64, 4, 15>(p, &alpha)
+            .and_then(|g| degree_five(&g))
+            .map(values)
+    } else {
+        family(p, &alpha, 4)
+    };
+    let Ok(cols) = cols else {
         return Vec::new();
     };
-    let mut scored: Vec<(f64, [u8; 5])> = five_subsets()
-        .filter(|s| *s != DET_L)
+    let mut scored: Vec<(f64, [u8; 5])> = five_subsets_of(cols.len())
+        .filter(|s| degree_of(s) == degree.max(4))
         .map(|s| {
             let d: f64 = det(std::array::from_fn(|r| cols[s[r] as usize]));
             (d.abs(), s)
@@ -412,17 +441,25 @@ fn best_minors(p: &ParamsS<f64>, alpha: [f64; 2], count: usize) -> Vec<[u8; 5]> 
 
 /// All 126 increasing 5-subsets of the 9 columns, in increasing bit-mask order.
 pub fn five_subsets() -> impl Iterator<Item = [u8; 5]> {
-    (0u16..512).filter(|m| m.count_ones() == 5).map(|m| {
-        let mut s = [0u8; 5];
-        let mut n = 0;
-        for c in 0..9u8 {
-            if m & (1 << c) != 0 {
-                s[n] = c;
-                n += 1;
+    five_subsets_of(9)
+}
+
+/// All increasing 5-subsets of `n` columns (n <= 17), in increasing bit-mask order.
+fn five_subsets_of(n: usize) -> impl Iterator<Item = [u8; 5]> {
+    let n = n.min(17) as u8;
+    (0u32..1 << n)
+        .filter(|m| m.count_ones() == 5)
+        .map(move |m| {
+            let mut s = [0u8; 5];
+            let mut n_set = 0;
+            for c in 0..n {
+                if m & (1 << c) != 0 {
+                    s[n_set] = c;
+                    n_set += 1;
+                }
             }
-        }
-        s
-    })
+            s
+        })
 }
 
 /// What a box was shown to satisfy.
@@ -459,7 +496,8 @@ fn excludes_zero(e: &Iv) -> bool {
 /// that det L does not decide is better split: its enclosure is wide because the box is.
 /// Measured on nu = 2: trying minors from level 7 on (half-width 0.025) took 12 000 boxes,
 /// against 31 000 when only boxes crossed by Sigma tried them.
-pub fn decide(p: &ParamsS<Iv>, cell: Cell, minors: usize, max_level: u8) -> BoxVerdict {
+pub fn decide(p: &ParamsS<Iv>, cell: Cell, options: &Options) -> BoxVerdict {
+    let (minors, max_level) = (options.minors, options.max_level);
     let x = cell.sides();
     let det_l = minor_enclosure(p, &x, &DET_L, Arithmetic::Fast);
     let verdict = |columns, enclosure, decided| BoxVerdict {
@@ -478,15 +516,18 @@ pub fn decide(p: &ParamsS<Iv>, cell: Cell, minors: usize, max_level: u8) -> BoxV
     };
     let small = cell.level >= MINORS_FROM_LEVEL || cell.level + 2 >= max_level;
     if minors > 0 && (small || sign_changes(&pf, &x)) {
-        let found = on_large_stack(|| {
-            let family = Family::<f64>::over(p, &x, 4).ok()?;
-            best_minors(&pf, [x[0].mid(), x[1].mid()], minors)
-                .into_iter()
-                .map(|columns| (columns, family.minor(&columns)))
-                .find(|(_, e)| excludes_zero(e))
-        });
-        if let Some((columns, e)) = found {
-            return verdict(columns, e, true);
+        // Degree 5 only where degree 4 failed: its models cost several times more.
+        for degree in 4..=options.degree {
+            let found = on_large_stack(|| {
+                let family = Family::<f64>::over(p, &x, degree as usize).ok()?;
+                best_minors(&pf, [x[0].mid(), x[1].mid()], minors, degree)
+                    .into_iter()
+                    .map(|columns| (columns, family.minor(&columns)))
+                    .find(|(_, e)| excludes_zero(e))
+            });
+            if let Some((columns, e)) = found {
+                return verdict(columns, e, true);
+            }
         }
     }
     verdict(DET_L, det_l, false)
@@ -519,6 +560,9 @@ pub struct Options {
     pub minors: usize,
     /// The symmetries used: the boxes cover a fundamental domain, their images the rest.
     pub symmetry: Symmetry,
+    /// The highest bracket degree whose minors may decide a box: 4, or 5 for the boxes where
+    /// the degree-4 family loses rank (Sigma through the reflection-fixed shapes).
+    pub degree: u8,
 }
 
 impl Default for Options {
@@ -528,6 +572,7 @@ impl Default for Options {
             max_level: 12,
             minors: 3,
             symmetry: Symmetry::None,
+            degree: 4,
         }
     }
 }
@@ -546,6 +591,13 @@ impl Options {
                 name: "start_level",
                 requirement: "at most 12 (4^12 boxes)",
                 value: self.start_level.to_string(),
+            });
+        }
+        if !(4..=5).contains(&self.degree) {
+            return Err(Error::InvalidParameter {
+                name: "degree",
+                requirement: "4 or 5",
+                value: self.degree.to_string(),
             });
         }
         if self.minors > 125 {
@@ -601,6 +653,16 @@ impl Certificate {
         (0..self.boxes.len())
             .filter(|&n| !self.boxes[n].decided)
             .collect()
+    }
+
+    /// The highest bracket degree a decided box uses: the certificate proves step <= this.
+    pub fn step(&self) -> u8 {
+        self.boxes
+            .iter()
+            .filter(|b| b.decided)
+            .map(|b| degree_of(&b.columns))
+            .max()
+            .unwrap_or(3)
     }
 
     /// The deepest level used (the smallest box).
@@ -710,9 +772,7 @@ impl Search {
         let take = batch.max(1).min(self.frontier.len());
         let chunk: Vec<Cell> = (0..take).filter_map(|_| self.frontier.pop()).collect();
         let (p, o) = (&self.params, &self.options);
-        let verdicts = crate::cancel::par_map(chunk.len(), |m| {
-            Ok(decide(p, chunk[m], o.minors, o.max_level))
-        })?;
+        let verdicts = crate::cancel::par_map(chunk.len(), |m| Ok(decide(p, chunk[m], o)))?;
         let area = |c: &Cell| (-2.0 * c.level as f64).exp2() / self.share;
         for v in verdicts {
             if v.decided || v.cell.level >= o.max_level {
@@ -866,7 +926,8 @@ pub fn range_cuts(lo: &BigRational, hi: &BigRational) -> Result<Vec<(BigRational
 /// Certify bracket generation at every nu in [lo, hi]: slabs of nu, each searched like one
 /// nu but with nu a variable of the Taylor models. A slab's search stops at its first box
 /// undecided at the depth limit, and the slab is halved; one that fails `halvings` times is
-/// kept, uncertified, with its undecided boxes.
+/// searched again with degree-5 minors if `options.boxes.degree` is 5, and kept, uncertified,
+/// with its undecided boxes if it still fails.
 pub fn certify_range(
     lo: &BigRational,
     hi: &BigRational,
@@ -887,24 +948,41 @@ pub fn certify_range(
     todo.reverse();
     let mut slabs = Vec::new();
     let mut settled = 0.0;
+    // Degree 5 is a last resort: a slab is searched at degree 4, and at degree 5 only once it
+    // has failed at degree 4 and can no longer be halved, so that step <= 4 is proved wherever
+    // it holds.
+    let degree4 = Options {
+        degree: 4,
+        ..options.boxes
+    };
     while let Some((a, b, halved)) = todo.pop() {
+        let last = halved >= options.halvings;
+        let fallback = last && options.boxes.degree > 4;
         let p = enclose_slab(&a, &b, k, ko);
-        let mut search = Search::new(p, options.boxes)?;
+        let mut search = Search::new(p.clone(), degree4)?;
         let slab = (
             ToPrimitive::to_f64(&a).unwrap_or(f64::NAN),
             ToPrimitive::to_f64(&b).unwrap_or(f64::NAN),
         );
-        // Stop at the first box undecided at the depth limit if the slab may still be halved.
-        let can_halve = halved < options.halvings;
-        let stop = |s: &Search| s.is_done() || (can_halve && s.has_failed());
-        while !stop(&search) {
-            let boxes = search.step(1024)?;
-            progress(RangeProgress {
-                slab,
-                settled,
-                boxes,
-                finished: None,
-            });
+        // Stop at the first box undecided at the depth limit if the slab may still be halved,
+        // or searched again at degree 5.
+        let can_halve = !last;
+        let run = |search: &mut Search, early: bool| -> Result<()> {
+            while !(search.is_done() || (early && search.has_failed())) {
+                let boxes = search.step(1024)?;
+                progress(RangeProgress {
+                    slab,
+                    settled,
+                    boxes,
+                    finished: None,
+                });
+            }
+            Ok(())
+        };
+        run(&mut search, can_halve || fallback)?;
+        if fallback && search.has_failed() {
+            search = Search::new(p, options.boxes)?;
+            run(&mut search, false)?;
         }
         let halve = can_halve && search.has_failed();
         if !halve {

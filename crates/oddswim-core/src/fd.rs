@@ -96,6 +96,29 @@ fn family_exprs(degree: usize) -> Result<Vec<Expr>> {
     Ok(all.into_iter().take(n).collect())
 }
 
+/// The eight degree-5 brackets of `brackets::DEGREE_FIVE_NAMES`, [f_i, c] for c the degree-4
+/// columns in turn and i = 1, 2, at the configuration q, by finite differences (nested five
+/// deep: the rounding error grows like eps / step^4, so the step must be large).
+pub fn degree_five_fd(p: &Params, q: [f64; 5], order: usize, step: f64) -> Result<Vec<[f64; 5]>> {
+    let four = family_exprs(4)?;
+    let ev = FdEval {
+        nu: p.nu(),
+        k: [[p.k(), p.ko()], [-p.ko(), p.k()]],
+        weights: stencil(order)?,
+        h: step,
+    };
+    let qv = Vector5::from(q);
+    let mut out = Vec::with_capacity(8);
+    for c in &four[5..9] {
+        for i in 0..2 {
+            let e = Expr::Bracket(Box::new(Expr::Field(i)), Box::new(c.clone()));
+            let v = ev.eval(&e, &qv);
+            out.push([v[0], v[1], v[2], v[3], v[4]]);
+        }
+    }
+    Ok(out)
+}
+
 /// The bracket family at the configuration q (any theta), by finite differences.
 pub fn family_fd(
     p: &Params,

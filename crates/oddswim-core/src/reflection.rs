@@ -14,7 +14,7 @@
 //! det L at the shape for two rational nu with opposite signs, and measures the step there with
 //! the degree-5 brackets.
 
-use crate::brackets::{bracket, family_jets};
+use crate::brackets::degree_five;
 use crate::certify::enclose;
 use crate::error::{Error, Result};
 use crate::fields::field_jets;
@@ -142,12 +142,7 @@ pub fn degree_five_singular_values(p: &Params, alpha: [f64; 2]) -> Result<[Vec<f
     let ps = p.to_scalar::<crate::dd::DD>();
     let a = alpha.map(crate::dd::DD::from_f64);
     let g = field_jets::<crate::dd::DD, 4, 15>(&ps, &a)?;
-    let mut cols = family_jets(&g, 4)?;
-    for &b3 in &[5usize, 6, 7, 8] {
-        for gi in &g {
-            cols.push(bracket(gi, &cols[b3].clone()));
-        }
-    }
+    let cols = degree_five(&g)?;
     let values: Vec<[f64; 5]> = cols
         .iter()
         .map(|f| std::array::from_fn(|c| f[c].c[0].to_f64()))

@@ -279,6 +279,7 @@ fn at_nu_one_nothing_is_certified() {
         max_level: 3,
         minors: 3,
         symmetry: Symmetry::None,
+        degree: 4,
     };
     let cert = oddswim_core::certify::certify(&p, &options, &|_| {}).expect("runs");
     assert!(!cert.certified);
@@ -484,6 +485,7 @@ fn a_range_through_nu_one_is_not_certified() {
             max_level: 3,
             minors: 2,
             symmetry: Symmetry::None,
+            degree: 4,
         },
         halvings: 2,
     };
@@ -650,4 +652,125 @@ fn a_symmetric_certificate_covers_the_torus_with_a_quarter_of_the_boxes() {
     )
     .expect("runs");
     assert!(!short.certified);
+}
+
+/// A minor of the degree-5 family (17 columns) at one point, in double-double.
+fn minor5_dd(nu: f64, alpha: [f64; 2], columns: &[u8; 5]) -> DD {
+    let p = Params::new(nu, 1.0, 0.0).expect("valid").to_scalar::<DD>();
+    let a = [DD::from_f64(alpha[0]), DD::from_f64(alpha[1])];
+    let g = oddswim_core::fields::field_jets::<DD, 4, 15>(&p, &a).expect("finite jets");
+    let cols = oddswim_core::brackets::degree_five(&g).expect("order 4");
+    let m: [[DD; 5]; 5] =
+        std::array::from_fn(|r| std::array::from_fn(|c| cols[columns[r] as usize][c].c[0]));
+    det(m)
+}
+
+/// Degree-5 minors over boxes near the reflection-fixed shape (pi, 0), where the certifier
+/// needs them, and elsewhere, at nu = 2 and over a thin slab of nu around nu* = 1.19845: the
+/// enclosures of both arithmetics contain the double-double values at points of the box
+/// (and, for the slab, at nu of the slab).
+#[test]
+fn degree_5_minor_enclosures_contain_double_double_values() {
+    let pi = std::f64::consts::PI;
+    let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+    let slab =
+        oddswim_core::certify::enclose_slab(&q(1227, 1024), &q(1228, 1024), &q(1, 1), &q(0, 1));
+    let u = [(0.1, 0.9), (0.7, 0.3), (1.0, 0.0), (0.0, 1.0), (0.5, 0.2)];
+    let mut checked = 0;
+    for (centre, half) in [
+        ([pi - 1e-3, 2e-3], 3e-3),
+        ([0.4, -2.2], 1e-2),
+        ([pi, 0.0], 1e-4),
+    ] {
+        let x = boxed(centre, half);
+        for columns in [[0u8, 1, 4, 8, 16], [0, 1, 2, 4, 16], [1, 3, 9, 12, 15]] {
+            for (p, nus) in [
+                (rational_params(2, 1), vec![2.0]),
+                (
+                    slab.clone(),
+                    vec![1227.0 / 1024.0, 1227.5 / 1024.0, 1228.0 / 1024.0],
+                ),
+            ] {
+                for e in both(&p, &x, &columns) {
+                    assert!(e.is_bounded(), "{columns:?} over {x:?}: {e:?}");
+                    for &nu in &nus {
+                        for pt in points(&x, &u) {
+                            let v = minor5_dd(nu, pt, &columns);
+                            assert!(
+                                contains(&e, v),
+                                "{columns:?} at {pt:?}, nu {nu}: {v:?} outside {e:?}"
+                            );
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(checked, 3 * 3 * 2 * 6 * 4);
+}
+
+/// Around nu* Sigma passes through the shapes fixed by alpha -> -alpha, the degree-4 family
+/// has rank 4 there, and no degree-4 certificate exists. With degree 5 allowed the same slab
+/// certifies, searched at degree 5 only after failing at degree 4, and the boxes that need
+/// degree 5 are those next to the fixed shapes.
+#[test]
+fn the_slab_through_nu_star_needs_degree_5() {
+    let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+    let (lo, hi) = (q(1227, 1024), q(1228, 1024));
+    let run = |degree| {
+        let options = oddswim_core::certify::RangeOptions {
+            boxes: Options {
+                max_level: 10,
+                symmetry: Symmetry::ReflectionAndSwap,
+                degree,
+                ..Options::default()
+            },
+            halvings: 0,
+        };
+        oddswim_core::certify::certify_range(&lo, &hi, &q(1, 1), &q(0, 1), &options, &|_| {})
+            .expect("runs")
+    };
+    let four = run(4);
+    assert!(!four.certified);
+    let five = run(5);
+    assert!(five.certified);
+    let cert = &five.slabs[0].certificate;
+    assert_eq!(cert.step(), 5);
+    let pi = std::f64::consts::PI;
+    for b in cert
+        .boxes
+        .iter()
+        .filter(|b| oddswim_core::certify::degree_of(&b.columns) == 5)
+    {
+        let x = b.cell.sides();
+        let far = (x[0].mid() - pi).abs().max(x[1].mid().abs());
+        assert!(far < 0.1, "a degree-5 box away from (pi, 0): {x:?}");
+    }
+}
+
+/// The degree-5 columns the certifier encloses, from jets, against nested finite differences
+/// of the fields through the resistance matrix (an independent method): to 1e-6 of the
+/// column's size, at shapes near the fixed shape (pi, 0) and elsewhere.
+#[test]
+fn degree_5_brackets_agree_with_finite_differences() {
+    let p = Params::new(1.2, 1.0, 0.6).expect("valid");
+    for a in [[3.1, 0.02], [0.4, -2.2], [-1.3, 0.9]] {
+        let g = oddswim_core::fields::field_jets::<f64, 4, 15>(&p.to_scalar::<f64>(), &a)
+            .expect("finite jets");
+        let jets = oddswim_core::brackets::degree_five(&g).expect("order 4");
+        let fd = oddswim_core::fd::degree_five_fd(&p, [0.0, 0.0, 0.0, a[0], a[1]], 8, 2e-2)
+            .expect("finite");
+        for (n, col) in fd.iter().enumerate() {
+            let jet: [f64; 5] = std::array::from_fn(|c| jets[9 + n][c].c[0]);
+            let size = jet.iter().map(|v| v * v).sum::<f64>().sqrt();
+            for c in 0..5 {
+                assert!(
+                    (jet[c] - col[c]).abs() <= 1e-6 * size,
+                    "column {} at {a:?}: {jet:?} against {col:?}",
+                    9 + n
+                );
+            }
+        }
+    }
 }

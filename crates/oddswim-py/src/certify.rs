@@ -27,6 +27,7 @@ pub(crate) struct PySearch {
 #[pymethods]
 impl PySearch {
     #[new]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         nu: String,
         k: String,
@@ -35,6 +36,7 @@ impl PySearch {
         max_level: u8,
         minors: usize,
         symmetry: &str,
+        degree: u8,
     ) -> CoreResult<Self> {
         let exact = Exact { nu, k, ko };
         let p = certify::enclose(&exact.params().map_err(value_error)?);
@@ -43,6 +45,7 @@ impl PySearch {
             max_level,
             minors,
             symmetry: Symmetry::named(symmetry)?,
+            degree,
         };
         Ok(PySearch {
             search: Some(Search::new(p, options)?),
@@ -117,7 +120,7 @@ fn check_certificate<'py>(py: Python<'py>, path: PathBuf) -> CoreResult<Bound<'p
 /// Certify every nu in [nu, nu_max] in slabs of nu; writes the range certificate to `out` if
 /// given. Returns the slabs' (lo, hi) as strings, their verdicts and box counts.
 #[pyfunction]
-#[pyo3(signature = (nu, nu_max, k, ko, start_level, max_level, minors, halvings, symmetry, out=None))]
+#[pyo3(signature = (nu, nu_max, k, ko, start_level, max_level, minors, halvings, symmetry, degree, out=None))]
 #[allow(clippy::too_many_arguments)]
 fn certify_range<'py>(
     py: Python<'py>,
@@ -130,6 +133,7 @@ fn certify_range<'py>(
     minors: usize,
     halvings: u8,
     symmetry: &str,
+    degree: u8,
     out: Option<PathBuf>,
 ) -> CoreResult<Bound<'py, PyDict>> {
     let exact = Exact { nu, k, ko };
@@ -142,6 +146,7 @@ fn certify_range<'py>(
             max_level,
             minors,
             symmetry: Symmetry::named(symmetry)?,
+            degree,
         },
         halvings,
     };
@@ -206,6 +211,8 @@ fn range_dict<'py>(
     d.set_item("slabs", slabs)?;
     d.set_item("certified", range.certified)?;
     d.set_item("symmetry", range.symmetry.name())?;
+    let step = range.slabs.iter().map(|s| s.certificate.step()).max();
+    d.set_item("step", step.unwrap_or(3))?;
     d.set_item("seconds", seconds)?;
     Ok(d)
 }
@@ -239,6 +246,7 @@ fn certificate_dict<'py>(
     )?;
     d.set_item("certified", cert.certified)?;
     d.set_item("symmetry", cert.symmetry.name())?;
+    d.set_item("step", cert.step())?;
     let area = &cert.certified_area;
     d.set_item(
         "certified_area",
