@@ -38,8 +38,9 @@ def test_reproduce_writes_report_and_figures(report):
     # Appendix B: k_o -> -k_o in six components (one with a further sign), and the caption's 0.66
     assert verdicts.count("misprint") == 7
     # the optimal stroke, the finite-amplitude cost, point-to-point steering, the certificate at
-    # nu = 2 and the one over a slab of nu
-    assert verdicts.count("beyond the paper") == 6
+    # nu = 2, the one over a slab of nu, the step at the reflection-fixed shapes, and the
+    # degree-5 certificate of the slab through nu*
+    assert verdicts.count("beyond the paper") == 7
 
 
 def test_reproduce_rejects_bad_arguments():
