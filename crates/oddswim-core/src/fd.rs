@@ -101,12 +101,7 @@ fn family_exprs(degree: usize) -> Result<Vec<Expr>> {
 /// deep: the rounding error grows like eps / step^4, so the step must be large).
 pub fn degree_five_fd(p: &Params, q: [f64; 5], order: usize, step: f64) -> Result<Vec<[f64; 5]>> {
     let four = family_exprs(4)?;
-    let ev = FdEval {
-        nu: p.nu(),
-        k: [[p.k(), p.ko()], [-p.ko(), p.k()]],
-        weights: stencil(order)?,
-        h: step,
-    };
+    let ev = evaluator(p, &q, order, step)?;
     let qv = Vector5::from(q);
     let mut out = Vec::with_capacity(8);
     for c in &four[5..9] {
@@ -119,16 +114,10 @@ pub fn degree_five_fd(p: &Params, q: [f64; 5], order: usize, step: f64) -> Resul
     Ok(out)
 }
 
-/// The bracket family at the configuration q (any theta), by finite differences.
-pub fn family_fd(
-    p: &Params,
-    q: [f64; 5],
-    degree: usize,
-    order: usize,
-    step: f64,
-) -> Result<Vec<[f64; 5]>> {
+/// The stencil evaluator at the configuration q, after checking q and the step.
+fn evaluator(p: &Params, q: &[f64; 5], order: usize, step: f64) -> Result<FdEval> {
     for (name, v) in ["x", "y", "theta", "alpha_m1", "alpha_p1"].iter().zip(q) {
-        check_finite(name, v)?;
+        check_finite(name, *v)?;
     }
     check_finite("step", step)?;
     if step <= 0.0 || step >= 0.5 {
@@ -138,12 +127,23 @@ pub fn family_fd(
             value: step.to_string(),
         });
     }
-    let ev = FdEval {
+    Ok(FdEval {
         nu: p.nu(),
         k: [[p.k(), p.ko()], [-p.ko(), p.k()]],
         weights: stencil(order)?,
         h: step,
-    };
+    })
+}
+
+/// The bracket family at the configuration q (any theta), by finite differences.
+pub fn family_fd(
+    p: &Params,
+    q: [f64; 5],
+    degree: usize,
+    order: usize,
+    step: f64,
+) -> Result<Vec<[f64; 5]>> {
+    let ev = evaluator(p, &q, order, step)?;
     let qv = Vector5::from(q);
     Ok(family_exprs(degree)?
         .iter()

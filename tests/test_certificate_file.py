@@ -1,0 +1,100 @@
+"""The committed certificate of bracket generation for every nu in [1.1, 10]
+(certificates/range-1.1-10.json.xz, written by ``oddswim certify --nu-max``; docs/certificate.md
+says how it was made).
+
+The checker in the Rust crates re-encloses every box; that takes tens of minutes for this file,
+so it is not run here. Instead:
+- the covering is re-checked by a second implementation, in Python with exact fractions: the
+  slabs tile [1.1, 10], and in each slab the decided boxes with their images under the file's
+  symmetry cover the torus exactly;
+- a random sample of the claims is re-enclosed in the reference arithmetic (interval
+  coefficients), so the claims do not rest on the search's fast arithmetic alone.
+"""
+
+import json
+import lzma
+import random
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+
+from oddswim import certify
+
+FILE = Path(__file__).resolve().parent.parent / "certificates" / "range-1.1-10.json.xz"
+
+
+@pytest.fixture(scope="module")
+def doc():
+    return json.loads(lzma.decompress(FILE.read_bytes()))
+
+
+def _images(level, i, j, symmetry):
+    last = 2**level - 1
+    out = [(level, i, j)]
+    if symmetry in ("reflection", "reflection-and-swap"):
+        out.append((level, last - i, last - j))
+    if symmetry == "reflection-and-swap":
+        out += [(level, j, i), (level, last - j, last - i)]
+    return out
+
+
+def _union_area(cells):
+    """The area of a union of dyadic cells of the torus, as a fraction of it."""
+    cells = set(cells)
+    area = Fraction(0)
+    for level, i, j in cells:
+        inside = any((level - d, i >> d, j >> d) in cells for d in range(1, level + 1))
+        if not inside:
+            area += Fraction(1, 4**level)
+    return area
+
+
+def test_the_union_area_by_hand():
+    # Two level-1 quarters, one with a child of itself inside (counted once): 1/2.
+    assert _union_area([(1, 0, 0), (2, 1, 1), (1, 1, 1)]) == Fraction(1, 2)
+    # The half alpha_m1 >= 0 at level 1 and its mirror images: the torus.
+    assert _union_area(c for j in (0, 1) for c in _images(1, 1, j, "reflection")) == 1
+
+
+def test_the_slabs_tile_the_range_and_cover_the_torus(doc):
+    assert doc["format"] == "oddswim-certificate-range/1"
+    lo, hi = Fraction(doc["nu"]), Fraction(doc["nu_max"])
+    assert (lo, hi) == (Fraction(11, 10), Fraction(10))
+    at = lo
+    steps = []
+    for s in doc["slabs"]:
+        a, b = Fraction(s["nu_lo"]), Fraction(s["nu_hi"])
+        assert a == at and b > a
+        at = b
+        decided = [b for b in s["boxes"] if b["sign"] in (1, -1)]
+        assert len(decided) == len(s["boxes"])
+        cells = [c for b in decided for c in _images(b["level"], b["i"], b["j"], doc["symmetry"])]
+        assert _union_area(cells) == 1, (a, b)
+        steps.append(max(5 if max(b["columns"]) >= 9 else 4 if max(b["columns"]) >= 5 else 3
+                         for b in decided))
+    assert at == hi
+    # Degree 5 only on the slab that holds nu* = 1.198446973422.
+    five = [s for s, d in zip(doc["slabs"], steps) if d == 5]
+    assert len(five) == 1
+    assert Fraction(five[0]["nu_lo"]) < Fraction("1.198446973422") < Fraction(five[0]["nu_hi"])
+
+
+def test_a_sample_of_the_claims_holds_in_the_reference_arithmetic(doc, tmp_path):
+    rng = random.Random(20261216)
+    slabs = rng.sample(doc["slabs"], 6)
+    slabs += [s for s in doc["slabs"] if any(max(b["columns"]) >= 9 for b in s["boxes"])][:1]
+    sample = {k: v for k, v in doc.items() if k != "slabs"}
+    sample["slabs"] = [dict(s, boxes=rng.sample(s["boxes"], 12)) for s in slabs]
+    # A slab is also required to contain boxes with degree-5 claims, if it has any.
+    sample["slabs"][-1]["boxes"] += [b for b in slabs[-1]["boxes"] if max(b["columns"]) >= 9][:4]
+    sample["slabs"].sort(key=lambda s: Fraction(s["nu_lo"]))
+    # The sample covers little of the torus and does not tile the range: each slab is
+    # uncertified, but every one of its claims must hold.
+    sample["nu"], sample["nu_max"] = sample["slabs"][0]["nu_lo"], sample["slabs"][-1]["nu_hi"]
+    p = tmp_path / "sample.json"
+    p.write_text(json.dumps(sample))
+    r = certify.check_range(p, reference=True)
+    assert len(r.slabs) == 7
+    for lo, hi, ok, n, undecided in r.slabs:
+        assert n >= 12 and undecided == 0 and not ok, (lo, hi)
