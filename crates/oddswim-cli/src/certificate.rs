@@ -177,7 +177,7 @@ pub fn range_to_json(
                   (a slab's own \"step\" on that slab) has rank 5 at every shape of the torus: \
                   on each slab of nu and each box, det L or the named minor keeps the given \
                   sign; the boxes and their images under \"symmetry\" cover the torus",
-        "step": range.slabs.iter().map(|s| s.certificate.step()).max().unwrap_or(3),
+        "step": range.step(),
         "nu": exact.nu,
         "nu_max": nu_max,
         "requested_nu_max": requested,

@@ -525,7 +525,7 @@ fn report_range(
         if range.certified {
             format!(
                 "bracket-generating of step <= {} on the whole torus at every nu of the range (any k, ko)",
-                range.slabs.iter().map(|s| s.certificate.step()).max().unwrap_or(3)
+                range.step()
             )
         } else {
             NOT_CERTIFIED.to_string()

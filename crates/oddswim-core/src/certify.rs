@@ -1019,6 +1019,17 @@ pub fn certify_range(
     })
 }
 
+impl RangeCertificate {
+    /// The highest bracket degree any slab's decided boxes use: the range proves step <= this.
+    pub fn step(&self) -> u8 {
+        self.slabs
+            .iter()
+            .map(|s| s.certificate.step())
+            .max()
+            .unwrap_or(3)
+    }
+}
+
 /// The slabs, in order, tile [lo, hi]: each starts where the last ended.
 pub fn tiles(slabs: &[Slab], lo: &BigRational, hi: &BigRational) -> bool {
     let mut at = lo.clone();

@@ -211,8 +211,7 @@ fn range_dict<'py>(
     d.set_item("slabs", slabs)?;
     d.set_item("certified", range.certified)?;
     d.set_item("symmetry", range.symmetry.name())?;
-    let step = range.slabs.iter().map(|s| s.certificate.step()).max();
-    d.set_item("step", step.unwrap_or(3))?;
+    d.set_item("step", range.step())?;
     d.set_item("seconds", seconds)?;
     Ok(d)
 }
