@@ -105,6 +105,16 @@ def bench_singular_values(rows, quick):
                  f"{t_many * 1e6:.1f} us per shape in one call on 10000 shapes",
                  f"mpmath {dps} digits, nested central differences: {t_mp:.1f} s", f"{t_mp / t_eng:.0f}x",
                  f"agree to {rel:.1e} relative"))
+    # The vectorised NumPy baseline on a batch of shapes, against the engine's batch call.
+    few = shapes[: 5 if quick else 20]
+    t_np, sv_np = best_of(lambda: baselines.singular_values_numpy(2.0, 1.0, 0.6, few[:, 0], few[:, 1]), repeat=1)
+    t_np /= len(few)
+    ref = s.singular_values(few, 4)
+    err = np.max(np.abs(sv_np - ref) / ref[:, :1])
+    rows.append(("degree-4 singular values, many shapes", f"{t_many * 1e6:.1f} us per shape (one call, 10000 shapes)",
+                 f"NumPy nested 2nd-order central differences + batched SVD, vectorised over {len(few)} shapes: "
+                 f"{t_np * 1e3:.0f} ms per shape", f"{t_np / t_many:.0f}x",
+                 f"NumPy {err:.1e} of s1 (engine: 1e-13 of each column against double-double, tests)"))
 
 
 def bench_trace_sigma(rows, quick):

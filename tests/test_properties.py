@@ -6,7 +6,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import HealthCheck, Phase, example, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -131,6 +131,8 @@ def test_simulation(g, t_end, method, steps):
 
 @SLOW
 @given(omegas, st.one_of(st.floats(-0.5, 0.5), any_float))
+# A huge amplitude whose cycle integrals overflowed to NaN, once returned silently.
+@example(7.846000894682044, 2.377248309671827e222)
 def test_steady_cycle(omega, eps):
     def run():
         c = Swimmer(2.0, 1.0, 0.6).steady_cycle(Gait.reciprocal(eps, omega))
@@ -244,6 +246,8 @@ def test_optimal_inputs(omega, coeffs, objective, energy):
 @given(st.floats(0.3, 20.0), st.floats(0.2, 3.0), st.floats(-2.0, 2.0),
        hnp.arrays(np.float64, st.integers(1, 19), elements=st.floats(-3.2, 3.2)),
        hnp.arrays(np.float64, st.integers(1, 3), elements=st.floats(-3.2, 3.2)))
+# nu = 1: det L vanishes identically, and both codes return rounding noise of either sign.
+@example(1.0, 1.0, 0.0, np.array([0.0]), np.array([0.0]))
 def test_det_l_grid_kernel_agrees_with_the_generic_code(nu, k, ko, am, ap):
     # The vectorised kernel against the generic code it replaces, on any parameters and grid
     # lengths (partial lane blocks included): round-off apart, the same numbers.
@@ -255,4 +259,7 @@ def test_det_l_grid_kernel_agrees_with_the_generic_code(nu, k, ko, am, ap):
             s.det_l_grid(am, ap)
         return
     fast = s.det_l_grid(am, ap)
-    np.testing.assert_allclose(fast, ref, rtol=1e-10, atol=1e-13 * np.abs(ref).max())
+    # Rounding in a determinant is relative to the product of its column norms (Hadamard's
+    # bound), not to the determinant, which may cancel to nothing (nu = 1).
+    hadamard = max(np.prod(np.linalg.norm(s.bracket_matrix([a, b], 3), axis=0)) for a in am for b in ap)
+    np.testing.assert_allclose(fast, ref, rtol=1e-10, atol=1e-12 * hadamard)

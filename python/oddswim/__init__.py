@@ -44,7 +44,8 @@ def _vector(name: str, value, n: int) -> np.ndarray:
     # A few entries: the Python test is several times faster than np.isfinite's ufunc call.
     if not all(map(math.isfinite, arr.tolist())):
         raise ValueError(f"{name} must be finite, got {arr.tolist()}")
-    return np.ascontiguousarray(arr)
+    # The binding reads the entries through the array's strides: no contiguous copy is needed.
+    return arr
 
 
 def _axis(name: str, value) -> np.ndarray:
@@ -363,14 +364,15 @@ class Swimmer:
         thread count)."""
         degree = _count("degree", degree, 0)
         arr = _floats("alpha", alpha)
-        if arr.ndim == 2:
-            if arr.shape[1] != 2 or arr.shape[0] == 0:
-                raise ValueError(f"alpha must have shape (2,) or (m, 2) with m >= 1, got shape {arr.shape}")
-            if not np.isfinite(arr).all():
-                bad = arr[~np.isfinite(arr)][0]
-                raise ValueError(f"alpha must be finite, got {bad}")
-            return self._core.singular_values_many(np.ascontiguousarray(arr), degree)
-        return self._core.singular_values(_vector("alpha", arr, 2), degree)
+        if arr.shape == (2,):
+            # The binding checks that both angles are finite, and names the one that is not.
+            return self._core.singular_values(arr, degree)
+        if arr.ndim != 2 or arr.shape[1] != 2 or arr.shape[0] == 0:
+            raise ValueError(f"alpha must have shape (2,) or (m, 2) with m >= 1, got shape {arr.shape}")
+        if not np.isfinite(arr).all():
+            bad = arr[~np.isfinite(arr)][0]
+            raise ValueError(f"alpha must be finite, got {bad}")
+        return self._core.singular_values_many(np.ascontiguousarray(arr), degree)
 
 
 def _phase_shift(gait: Gait, t0: float):

@@ -43,6 +43,8 @@ class ArgumentTypeError(TypeError, ValueError):
 
 def _floats(name: str, value) -> np.ndarray:
     """value as a float64 array; anything that is not an array of real numbers names ``name``."""
+    if type(value) is np.ndarray and value.dtype == np.float64:
+        return value
     if isinstance(value, (str, bytes)) or np.iscomplexobj(value):
         raise ArgumentTypeError(f"{name} must be an array of real numbers, got {value!r}")
     try:
@@ -53,6 +55,9 @@ def _floats(name: str, value) -> np.ndarray:
 
 def _count(name: str, value, lowest: int) -> int:
     """An integer argument >= lowest: ValueError naming it otherwise (never an OverflowError)."""
+    if type(value) is int and lowest <= value <= 2**62:
+        # The common case, without the checks below (np.isfinite on an int costs about 1 us).
+        return value
     if isinstance(value, bool) or not isinstance(value, (int, np.integer, float, np.floating)):
         raise ArgumentTypeError(f"{name} must be an integer, got {value!r}")
     if not np.isfinite(value) or int(value) != value:

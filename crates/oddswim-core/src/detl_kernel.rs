@@ -19,12 +19,12 @@ use std::ops::{Add, Mul, Neg, Sub};
 pub const LANES: usize = 8;
 
 #[derive(Clone, Copy, Debug)]
-struct L<const W: usize>([f64; W]);
+pub(crate) struct L<const W: usize>(pub(crate) [f64; W]);
 
 impl<const W: usize> L<W> {
-    const Z: Self = L([0.0; W]);
+    pub(crate) const Z: Self = L([0.0; W]);
     #[inline(always)]
-    fn splat(x: f64) -> Self {
+    pub(crate) fn splat(x: f64) -> Self {
         L([x; W])
     }
     #[inline(always)]
@@ -69,39 +69,63 @@ impl<const W: usize> Neg for L<W> {
     }
 }
 
-/// A function of one angle as a jet of order 2: coefficients of 1, d, d^2.
-type Tri<const W: usize> = [L<W>; 3];
+/// A function of one angle as a jet in its offset d: coefficients of 1, d, ..., d^(T-1).
+pub(crate) type Tri<const W: usize, const T: usize> = [L<W>; T];
 
-/// sin, cos, sin 2x, cos 2x of the angles x + d, as order-2 jets in d.
+/// sin, cos, sin 2x, cos 2x of the angles x + d, as jets of T terms in d (T <= 4). Each
+/// coefficient is the derivative's sign pattern times 2^m / m! (exact for m <= 2).
 #[inline(always)]
-fn trig<const W: usize>(s: L<W>, c: L<W>, s2: L<W>, c2: L<W>) -> [Tri<W>; 4] {
+pub(crate) fn trig<const W: usize, const T: usize>(
+    s: L<W>,
+    c: L<W>,
+    s2: L<W>,
+    c2: L<W>,
+) -> [Tri<W, T>; 4] {
+    const FACTORIAL: [f64; 4] = [1.0, 1.0, 2.0, 6.0];
+    // The m-th derivatives of sin and cos cycle through (s, c, -s, -c) and (c, -s, -c, s).
+    let series = |v: [L<W>; 4], two: f64| -> Tri<W, T> {
+        std::array::from_fn(|m| {
+            let f = two.powi(m as i32) / FACTORIAL[m];
+            if f == 1.0 {
+                v[m % 4]
+            } else {
+                v[m % 4] * f
+            }
+        })
+    };
     [
-        [s, c, s * -0.5],
-        [c, -s, c * -0.5],
-        [s2, c2 * 2.0, s2 * -2.0],
-        [c2, s2 * -2.0, c2 * -2.0],
+        series([s, c, -s, -c], 1.0),
+        series([c, -s, -c, s], 1.0),
+        series([s2, c2, -s2, -c2], 2.0),
+        series([c2, -s2, -c2, s2], 2.0),
     ]
 }
 
 #[inline(always)]
-fn lin<const W: usize>(terms: &[(f64, &Tri<W>)]) -> Tri<W> {
-    let mut t = [L::Z; 3];
+fn lin<const W: usize, const T: usize>(terms: &[(f64, &Tri<W, T>)]) -> Tri<W, T> {
+    let mut t = [L::Z; T];
     for (w, f) in terms {
-        for m in 0..3 {
+        for m in 0..T {
             t[m] = t[m] + f[m] * *w;
         }
     }
     t
 }
 
-type M5<const W: usize> = [[L<W>; 5]; 5];
-type V5<const W: usize> = [L<W>; 5];
+pub(crate) type M5<const W: usize> = [[L<W>; 5]; 5];
+pub(crate) type V5<const W: usize> = [L<W>; 5];
 
-/// A = -R_loc as A0 + Ax x + Axx x^2 + Ay y + Ayy y^2, with x, y the offsets of alpha_-1 and
-/// alpha_+1 (the closed form of `resistance::r_loc_of`, collected the same way), with rows and
-/// columns permuted into the elimination order.
+/// A = -R_loc as A0 + Ax x + Ay y + Axx x^2 + Ayy y^2 + ..., to x^(T-1) and y^(T-1), in
+/// `out` in that order (2T - 1 parts), with x, y the offsets of alpha_-1 and alpha_+1 (the
+/// closed form of `resistance::r_loc_of`, collected the same way), with rows and columns
+/// permuted into the elimination order.
 #[inline(always)]
-fn minus_r<const W: usize>(nu: f64, ta: &[Tri<W>; 4], tb: &[Tri<W>; 4], out: &mut [M5<W>; 5]) {
+pub(crate) fn minus_r<const W: usize, const T: usize>(
+    nu: f64,
+    ta: &[Tri<W, T>; 4],
+    tb: &[Tri<W, T>; 4],
+    out: &mut [M5<W>],
+) {
     let (hm, hn, qm, em) = (
         (nu - 1.0) / 2.0,
         nu / 2.0,
@@ -111,8 +135,8 @@ fn minus_r<const W: usize>(nu: f64, ta: &[Tri<W>; 4], tb: &[Tri<W>; 4], out: &mu
     let [sa, ca, s2a, c2a] = ta;
     let [sb, cb, s2b, c2b] = tb;
     // Each entry of R: a constant, its alpha_-1 part, its alpha_+1 part.
-    let e = |c: f64, a: Tri<W>, b: Tri<W>| (c, a, b);
-    let none = [L::Z; 3];
+    let e = |c: f64, a: Tri<W, T>, b: Tri<W, T>| (c, a, b);
+    let none = [L::Z; T];
     let r = [
         [
             e(-(nu + 2.0), lin(&[(hm, c2a)]), lin(&[(hm, c2b)])),
@@ -166,12 +190,16 @@ fn minus_r<const W: usize>(nu: f64, ta: &[Tri<W>; 4], tb: &[Tri<W>; 4], out: &mu
     for i in 0..5 {
         for j in i..5 {
             let (c, a, b) = &r[i][j];
-            // A = -R: value, x, x^2, y, y^2.
-            let parts = [-(L::splat(*c) + a[0] + b[0]), -a[1], -a[2], -b[1], -b[2]];
+            // A = -R: the value, then x^m and y^m.
             let (pi, pj) = (POSITION[i], POSITION[j]);
-            for (o, v) in out.iter_mut().zip(parts) {
-                o[pi][pj] = v;
-                o[pj][pi] = v;
+            let v = -(L::splat(*c) + a[0] + b[0]);
+            out[0][pi][pj] = v;
+            out[0][pj][pi] = v;
+            for m in 1..T {
+                for (o, v) in [(2 * m - 1, -a[m]), (2 * m, -b[m])] {
+                    out[o][pi][pj] = v;
+                    out[o][pj][pi] = v;
+                }
             }
         }
     }
@@ -179,7 +207,7 @@ fn minus_r<const W: usize>(nu: f64, ta: &[Tri<W>; 4], tb: &[Tri<W>; 4], out: &mu
 
 /// LDL^T of a symmetric positive definite A0: unit lower L and 1/D.
 #[inline(always)]
-fn ldl<const W: usize>(a: &M5<W>) -> (M5<W>, V5<W>) {
+pub(crate) fn ldl<const W: usize>(a: &M5<W>) -> (M5<W>, V5<W>) {
     let mut l = [[L::Z; 5]; 5];
     let mut d = [L::Z; 5];
     let mut inv = [L::Z; 5];
@@ -261,39 +289,47 @@ const ORDER: [usize; 5] = [3, 4, 0, 1, 2];
 /// POSITION[ORDER[p]] = p.
 const POSITION: [usize; 5] = [2, 3, 4, 0, 1];
 
-/// One degree of the series solve: the coefficient computed, the terms A_hi g that feed it (a
-/// part of A, its pattern, the coefficient of g it multiplies), and how many of them are used.
-type Step<'a, const W: usize> = (usize, [(&'a M5<W>, &'a [[bool; 5]; 5], usize); 2], usize);
+/// The series solve, coefficient by coefficient (graded: 1, x, y, x^2, xy, y^2, x^3, x^2 y,
+/// x y^2, y^3): the terms A_hi g that feed coefficient m, as (part of A in `minus_r`'s order,
+/// coefficient of g it multiplies), and how many of them there are. A's jet has no mixed terms.
+type Step = (usize, [(usize, usize); 3], usize);
+const STEPS: [Step; 9] = [
+    (1, [(1, 0), (0, 0), (0, 0)], 1),
+    (2, [(2, 0), (0, 0), (0, 0)], 1),
+    (3, [(1, 1), (3, 0), (0, 0)], 2),
+    (4, [(1, 2), (2, 1), (0, 0)], 2),
+    (5, [(2, 2), (4, 0), (0, 0)], 2),
+    (6, [(1, 3), (3, 1), (5, 0)], 3),
+    (7, [(1, 4), (3, 2), (2, 3)], 3),
+    (8, [(1, 5), (2, 4), (4, 1)], 3),
+    (9, [(2, 5), (4, 2), (6, 0)], 3),
+];
 
-/// g = A^{-1} rhs degree by degree: A0 g_d = -(A_hi g)_d, with A's jet free of xy. A and rhs
-/// are in the elimination order; g comes out in the model's.
+/// g = A^{-1} rhs degree by degree: A0 g_d = -(A_hi g)_d. A (from `minus_r`, enough parts for
+/// the order) and rhs are in the elimination order; g comes out in the model's. Only the first
+/// `coefficients` (1: the value, 3: order 1, 6: order 2, 10: order 3) are computed.
 #[inline(always)]
-fn field<const W: usize>(
-    a: &[M5<W>; 5],
+pub(crate) fn field<const W: usize>(
+    a: &[M5<W>],
     l: &M5<W>,
     inv: &V5<W>,
     rhs: &V5<W>,
     coefficients: usize,
-    g: &mut F6<W>,
+    g: &mut [V5<W>],
 ) {
-    let [_, ax, axx, ay, ayy] = a;
-    let mut p: [V5<W>; 6] = [[L::Z; 5]; 6];
+    let mut p: [V5<W>; 10] = [[L::Z; 5]; 10];
     p[0] = *rhs;
     solve(l, inv, &mut p[0]);
-    let (px, py) = (&PATTERN_X, &PATTERN_Y);
-    // (coefficient, [(matrix, its pattern, coefficient it multiplies)], number of terms)
-    let steps: [Step<'_, W>; 5] = [
-        (1, [(ax, px, 0), (ax, px, 0)], 1),
-        (2, [(ay, py, 0), (ay, py, 0)], 1),
-        (3, [(ax, px, 1), (axx, px, 0)], 2),
-        (4, [(ax, px, 2), (ay, py, 1)], 2),
-        (5, [(ay, py, 2), (ayy, py, 0)], 2),
-    ];
-    // Only the first `coefficients` (1: the value, 3: order 1, 6: order 2) are computed.
-    for &(m, terms, n) in &steps[..coefficients - 1] {
+    for &(m, terms, n) in &STEPS[..coefficients - 1] {
         let mut r = [L::Z; 5];
-        for &(mat, on, c) in &terms[..n] {
-            matvec_sub(mat, &p[c], &mut r, on);
+        for &(part, c) in &terms[..n] {
+            // Odd parts are powers of x (alpha_-1), even ones of y.
+            let on = if part % 2 == 1 {
+                &PATTERN_X
+            } else {
+                &PATTERN_Y
+            };
+            matvec_sub(&a[part], &p[c], &mut r, on);
         }
         solve(l, inv, &mut r);
         p[m] = r;
@@ -454,9 +490,9 @@ impl KernelParams {
 #[inline(always)]
 fn columns<const W: usize>(p: &KernelParams, a: &[[f64; 4]; W], b: &[f64; 4]) -> [V5<W>; 5] {
     let col = |t: usize| L(std::array::from_fn(|i| a[i][t]));
-    let ta = trig(col(0), col(1), col(2), col(3));
+    let ta = trig::<W, 3>(col(0), col(1), col(2), col(3));
     let s = |t: usize| L::splat(b[t]);
-    let tb = trig(s(0), s(1), s(2), s(3));
+    let tb = trig::<W, 3>(s(0), s(1), s(2), s(3));
     let mut am = [[[L::Z; 5]; 5]; 5];
     minus_r(p.nu, &ta, &tb, &mut am);
     let (l, inv) = ldl(&am[0]);
@@ -484,7 +520,7 @@ pub fn fields_f64(p: &KernelParams, alpha: [f64; 2], derivatives: bool) -> [[[f6
         // of steady_cycle.
         let (s, c) = a.sin_cos();
         let t = [s, c, 2.0 * s * c, (c - s) * (c + s)].map(L::<1>::splat);
-        trig(t[0], t[1], t[2], t[3])
+        trig::<1, 3>(t[0], t[1], t[2], t[3])
     });
     let mut am = [[[L::Z; 5]; 5]; 5];
     minus_r(p.nu, &ta, &tb, &mut am);

@@ -14,6 +14,7 @@ pub mod dd;
 pub mod detl;
 pub mod detl_kernel;
 pub mod error;
+pub mod family_kernel;
 pub mod fd;
 pub mod fields;
 pub mod gait;

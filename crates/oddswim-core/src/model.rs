@@ -107,7 +107,12 @@ impl Swimmer {
     ) -> Result<Vec<[f64; 5]>> {
         check_alpha(&alpha)?;
         let cols = match method {
-            Method::Jet => brackets::family(&self.params.to_scalar::<f64>(), &alpha, degree),
+            // The f64 kernel; `brackets::family` is its reference (the kernel's tests).
+            Method::Jet => {
+                let n = brackets::family_size(degree)?;
+                let p = crate::detl_kernel::KernelParams::of(&self.params.to_scalar::<f64>());
+                Ok(crate::family_kernel::family(&p, alpha)[..n].to_vec())
+            }
             Method::FiniteDifference { order, step } => crate::fd::family_fd(
                 &self.params,
                 [0.0, 0.0, 0.0, alpha[0], alpha[1]],

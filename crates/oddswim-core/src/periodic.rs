@@ -302,7 +302,7 @@ fn exp_integral(x: f64, period: f64) -> C64 {
 /// at the finest grid.
 pub fn steady_cycle(p: &Params, gait: &Gait) -> Result<SteadyCycle> {
     match Orbit::solve(p, gait) {
-        Ok(orbit) => Ok(orbit.cycle),
+        Ok(orbit) => orbit.cycle.finite(),
         Err(Error::Numerical(why)) => {
             let mut c = crate::simulate::steady_cycle(p, gait, HAND_OVER)?;
             c.method = format!("dopri (collocation gave way: {why})");
@@ -320,7 +320,7 @@ const HAND_OVER: crate::ode::Integrator = crate::ode::Integrator::Dopri {
 
 /// [`steady_cycle`] by collocation alone: an error where it does not resolve the orbit.
 pub fn collocated_cycle(p: &Params, gait: &Gait) -> Result<SteadyCycle> {
-    Ok(Orbit::solve(p, gait)?.cycle)
+    Orbit::solve(p, gait)?.cycle.finite()
 }
 
 /// A resolved steady orbit: the per-cycle statistics, and the Fourier series that give the whole

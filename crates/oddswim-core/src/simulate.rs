@@ -429,6 +429,30 @@ pub fn steady_start(
     }
 }
 
+impl SteadyCycle {
+    /// The cycle itself if every statistic is a finite number; an error that says so otherwise
+    /// (a gait of enormous amplitude drives the integrals out of f64's range).
+    pub fn finite(self) -> Result<SteadyCycle> {
+        let stats = [
+            ("dx", self.dx),
+            ("dy", self.dy),
+            ("dtheta", self.dtheta),
+            ("displacement", self.displacement),
+            ("area", self.area),
+            ("work", self.work),
+            ("work_u0", self.work_u0),
+            ("energy", self.energy),
+        ];
+        match stats.iter().find(|(_, v)| !v.is_finite()) {
+            None => Ok(self),
+            Some((name, v)) => Err(Error::OutOfRange(format!(
+                "the steady cycle of this gait has {name} = {v}, outside f64's range: the gait's \
+                 amplitude is far beyond the shapes the model is meant for"
+            ))),
+        }
+    }
+}
+
 /// The steady periodic orbit of the gait and its per-cycle statistics.
 pub fn steady_cycle(p: &Params, gait: &Gait, method: Integrator) -> Result<SteadyCycle> {
     let ps = p.to_scalar::<f64>();
@@ -436,7 +460,7 @@ pub fn steady_cycle(p: &Params, gait: &Gait, method: Integrator) -> Result<Stead
     // The statistics pass integrates the full period, so it also gives the fixed-point residual.
     let y = one_cycle(&ps, gait, alpha0, method)?;
     let residual = (y[3] - alpha0[0]).hypot(y[4] - alpha0[1]);
-    Ok(SteadyCycle {
+    SteadyCycle {
         alpha0,
         period: gait.period(),
         dx: y[0],
@@ -453,7 +477,8 @@ pub fn steady_cycle(p: &Params, gait: &Gait, method: Integrator) -> Result<Stead
             Integrator::Rk4 { .. } => "rk4".into(),
             Integrator::Dopri { .. } => "dopri".into(),
         },
-    })
+    }
+    .finite()
 }
 
 /// The steady orbit sampled over one period: rows (t, x, y, theta, alpha_m1, alpha_p1).

@@ -93,6 +93,22 @@ pub(crate) fn interruptible<T: Send>(
     }
 }
 
+/// Work too short to need Ctrl-C (a few ms at most): with the GIL released but on this thread,
+/// since starting `interruptible`'s worker and its watch costs about 50 us, more than the work.
+pub(crate) fn short<T: Send>(
+    py: Python<'_>,
+    work: impl FnOnce() -> oddswim_core::Result<T> + Send,
+) -> CoreResult<T> {
+    py.detach(move || {
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(work)).unwrap_or_else(|_| {
+            Err(oddswim_core::Error::Numerical(
+                "the computation panicked".into(),
+            ))
+        })
+    })
+    .map_err(CoreError::from)
+}
+
 pub(crate) type CoreResult<T> = Result<T, CoreError>;
 
 mod analysis;
@@ -435,7 +451,12 @@ impl PySwimmer {
     ) -> CoreResult<Bound<'py, PyArray2<f64>>> {
         let a = crate::analysis::rows::<2>(&alphas, "shape coordinates (columns)")?;
         let sw = &self.inner;
-        let s = interruptible(py, move || sw.singular_values_many(&a, degree))?;
+        // About 3 us a shape: a thousand take a few ms, too short for a worker thread.
+        let s = if a.len() <= 1024 {
+            short(py, move || sw.singular_values_many(&a, degree))?
+        } else {
+            interruptible(py, move || sw.singular_values_many(&a, degree))?
+        };
         let width = s.first().map_or(5, Vec::len);
         Ok(Array2::from_shape_fn((s.len(), width), |(i, j)| s[i][j]).into_pyarray(py))
     }
