@@ -14,9 +14,11 @@
 
 use std::ops::{Add, Mul, Neg, Sub};
 
-/// Shapes per call of the grid kernel: one AVX-512 register, or two AVX2 ones. The code is
-/// generic in the lane count W; the ODE right-hand sides use W = 1.
-pub const LANES: usize = 8;
+/// Shapes per block of the grid kernel: one AVX-512 register where the CPU has AVX-512, one
+/// AVX2 register otherwise (`det_l_row` picks at run time). The code is generic in the lane
+/// count W; the ODE right-hand sides and the bracket family use W = 1.
+pub const LANES_AVX512: usize = 8;
+pub const LANES_AVX2: usize = 4;
 
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct L<const W: usize>(pub(crate) [f64; W]);
@@ -115,17 +117,17 @@ fn lin<const W: usize, const T: usize>(terms: &[(f64, &Tri<W, T>)]) -> Tri<W, T>
 pub(crate) type M5<const W: usize> = [[L<W>; 5]; 5];
 pub(crate) type V5<const W: usize> = [L<W>; 5];
 
-/// A = -R_loc as A0 + Ax x + Ay y + Axx x^2 + Ayy y^2 + ..., to x^(T-1) and y^(T-1), in
-/// `out` in that order (2T - 1 parts), with x, y the offsets of alpha_-1 and alpha_+1 (the
-/// closed form of `resistance::r_loc_of`, collected the same way), with rows and columns
-/// permuted into the elimination order.
+/// A = -R_loc as A0 + Ax x + Ay y + Axx x^2 + Ayy y^2 + ..., to x^(T-1) and y^(T-1), in that
+/// order (P = 2T - 1 parts), with x, y the offsets of alpha_-1 and alpha_+1 (the closed form
+/// of `resistance::r_loc_of`, collected the same way), with rows and columns permuted into the
+/// elimination order.
 #[inline(always)]
-pub(crate) fn minus_r<const W: usize, const T: usize>(
+pub(crate) fn minus_r<const W: usize, const T: usize, const P: usize>(
     nu: f64,
     ta: &[Tri<W, T>; 4],
     tb: &[Tri<W, T>; 4],
-    out: &mut [M5<W>],
-) {
+) -> [M5<W>; P] {
+    const { assert!(P == 2 * T - 1) };
     let (hm, hn, qm, em) = (
         (nu - 1.0) / 2.0,
         nu / 2.0,
@@ -187,10 +189,11 @@ pub(crate) fn minus_r<const W: usize, const T: usize>(
         ],
     ];
     // Rows and columns go straight to their place in the elimination order.
+    let mut out = [[[L::Z; 5]; 5]; P];
     for i in 0..5 {
         for j in i..5 {
             let (c, a, b) = &r[i][j];
-            // A = -R: the value, then x^m and y^m.
+            // A = -R: the value, then x^m (part 2m - 1) and y^m (part 2m).
             let (pi, pj) = (POSITION[i], POSITION[j]);
             let v = -(L::splat(*c) + a[0] + b[0]);
             out[0][pi][pj] = v;
@@ -203,6 +206,7 @@ pub(crate) fn minus_r<const W: usize, const T: usize>(
             }
         }
     }
+    out
 }
 
 /// LDL^T of a symmetric positive definite A0: unit lower L and 1/D.
@@ -307,20 +311,17 @@ const STEPS: [Step; 9] = [
 
 /// g = A^{-1} rhs degree by degree: A0 g_d = -(A_hi g)_d. A (from `minus_r`, enough parts for
 /// the order) and rhs are in the elimination order; g comes out in the model's. Only the first
-/// `coefficients` (1: the value, 3: order 1, 6: order 2, 10: order 3) are computed.
+/// C coefficients (1: the value, 3: order 1, 6: order 2, 10: order 3) are computed.
 #[inline(always)]
-pub(crate) fn field<const W: usize>(
+pub(crate) fn field<const W: usize, const C: usize>(
     a: &[M5<W>],
     l: &M5<W>,
     inv: &V5<W>,
     rhs: &V5<W>,
-    coefficients: usize,
-    g: &mut [V5<W>],
-) {
-    let mut p: [V5<W>; 10] = [[L::Z; 5]; 10];
-    p[0] = *rhs;
+) -> [V5<W>; C] {
+    let mut p: [V5<W>; C] = [*rhs; C];
     solve(l, inv, &mut p[0]);
-    for &(m, terms, n) in &STEPS[..coefficients - 1] {
+    for &(m, terms, n) in &STEPS[..C - 1] {
         let mut r = [L::Z; 5];
         for &(part, c) in &terms[..n] {
             // Odd parts are powers of x (alpha_-1), even ones of y.
@@ -334,11 +335,7 @@ pub(crate) fn field<const W: usize>(
         solve(l, inv, &mut r);
         p[m] = r;
     }
-    for m in 0..coefficients {
-        for i in 0..5 {
-            g[m][ORDER[i]] = p[m][i];
-        }
-    }
+    p.map(|v| std::array::from_fn(|c| v[POSITION[c]]))
 }
 
 /// Component c of a field and its two shape derivatives, as order-1 jets.
@@ -493,16 +490,13 @@ fn columns<const W: usize>(p: &KernelParams, a: &[[f64; 4]; W], b: &[f64; 4]) ->
     let ta = trig::<W, 3>(col(0), col(1), col(2), col(3));
     let s = |t: usize| L::splat(b[t]);
     let tb = trig::<W, 3>(s(0), s(1), s(2), s(3));
-    let mut am = [[[L::Z; 5]; 5]; 5];
-    minus_r(p.nu, &ta, &tb, &mut am);
+    let am: [M5<W>; 5] = minus_r(p.nu, &ta, &tb);
     let (l, inv) = ldl(&am[0]);
     let k = p.stiffness;
     // B K's column c, (0, 0, 0, k_0c, k_1c), in the elimination order.
     let rhs = |c: usize| ORDER.map(|i| if i >= 3 { L::splat(k[i - 3][c]) } else { L::Z });
-    let mut g1 = [[L::Z; 5]; 6];
-    let mut g2 = [[L::Z; 5]; 6];
-    field(&am, &l, &inv, &rhs(0), 6, &mut g1);
-    field(&am, &l, &inv, &rhs(1), 6, &mut g2);
+    let g1: F6<W> = field(&am, &l, &inv, &rhs(0));
+    let g2: F6<W> = field(&am, &l, &inv, &rhs(1));
     let b12 = bracket1(&g1, &g2);
     let first = |f: &F6<W>| -> F3<W> { [f[0], f[1], f[2]] };
     let b112 = bracket0(&first(&g1), &b12);
@@ -522,18 +516,19 @@ pub fn fields_f64(p: &KernelParams, alpha: [f64; 2], derivatives: bool) -> [[[f6
         let t = [s, c, 2.0 * s * c, (c - s) * (c + s)].map(L::<1>::splat);
         trig::<1, 3>(t[0], t[1], t[2], t[3])
     });
-    let mut am = [[[L::Z; 5]; 5]; 5];
-    minus_r(p.nu, &ta, &tb, &mut am);
+    let am: [M5<1>; 5] = minus_r(p.nu, &ta, &tb);
     let (l, inv) = ldl(&am[0]);
     let k = p.stiffness;
-    let coefficients = if derivatives { 3 } else { 1 };
     let mut out = [[[0.0; 5]; 3]; 2];
     for (c, o) in out.iter_mut().enumerate() {
         let rhs = ORDER.map(|i| if i >= 3 { L::splat(k[i - 3][c]) } else { L::Z });
-        let mut g = [[L::Z; 5]; 6];
-        field(&am, &l, &inv, &rhs, coefficients, &mut g);
-        for m in 0..3 {
-            o[m] = g[m].map(|v| v.0[0]);
+        let plain = |v: V5<1>| v.map(|e| e.0[0]);
+        if derivatives {
+            let g: [V5<1>; 3] = field(&am, &l, &inv, &rhs);
+            *o = g.map(plain);
+        } else {
+            let g: [V5<1>; 1] = field(&am, &l, &inv, &rhs);
+            o[0] = plain(g[0]);
         }
     }
     out
@@ -543,9 +538,59 @@ pub fn fields_f64(p: &KernelParams, alpha: [f64; 2], derivatives: bool) -> [[[f6
 /// columns, into `out` (same length). The last partial block repeats its last shape.
 #[multiversion::multiversion(targets("x86_64+avx512f+avx512dq+avx512vl", "x86_64+avx2+fma"))]
 pub fn det_l_row(p: &KernelParams, a: &[[f64; 4]], b: &[f64; 4], out: &mut [f64]) {
-    for (ac, oc) in a.chunks(LANES).zip(out.chunks_mut(LANES)) {
-        let block: [[f64; 4]; LANES] = std::array::from_fn(|i| ac[i.min(ac.len() - 1)]);
+    // The working set of a block lives in L1, not in registers; with AVX2's 16 registers of 4
+    // lanes, blocks of 4 measured 1.22x faster than blocks of 8 (149 against 182 ms for the
+    // 1024^2 map on an AMD EPYC). The lane count does not change any value.
+    if multiversion::target::selected_target!().supports_feature_str("avx512f") {
+        row_in_blocks::<LANES_AVX512>(p, a, b, out)
+    } else {
+        row_in_blocks::<LANES_AVX2>(p, a, b, out)
+    }
+}
+
+#[inline(always)]
+fn row_in_blocks<const W: usize>(p: &KernelParams, a: &[[f64; 4]], b: &[f64; 4], out: &mut [f64]) {
+    for (ac, oc) in a.chunks(W).zip(out.chunks_mut(W)) {
+        let block: [[f64; 4]; W] = std::array::from_fn(|i| ac[i.min(ac.len() - 1)]);
         let v = det5(&columns(p, &block, b)).0;
         oc.copy_from_slice(&v[..oc.len()]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every lane does the same operations, so the block width cannot change a value: the
+    /// widths of the AVX2 and AVX-512 paths, one lane, and the run-time dispatch (whatever this
+    /// CPU has) agree bit for bit (on rows whose
+    /// length is a multiple of neither, so that partial blocks are compared too).
+    #[test]
+    fn the_block_width_changes_no_value() {
+        let p = KernelParams::of(
+            &crate::params::Params::new(1.7, 0.8, 0.25)
+                .expect("valid")
+                .to_scalar::<f64>(),
+        );
+        let a: Vec<[f64; 4]> = (0..13)
+            .map(|i| angle_trig(-3.0 + 0.47 * i as f64))
+            .collect();
+        let b = angle_trig(0.9);
+        let row = |w: usize| {
+            let mut out = vec![0.0; a.len()];
+            match w {
+                1 => row_in_blocks::<1>(&p, &a, &b, &mut out),
+                LANES_AVX2 => row_in_blocks::<LANES_AVX2>(&p, &a, &b, &mut out),
+                _ => row_in_blocks::<LANES_AVX512>(&p, &a, &b, &mut out),
+            }
+            out.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        };
+        assert_eq!(row(1), row(LANES_AVX2));
+        assert_eq!(row(1), row(LANES_AVX512));
+        let mut dispatched = vec![0.0; a.len()];
+        det_l_row(&p, &a, &b, &mut dispatched);
+        // The instruction set does not change a value either (no fused operations).
+        let bits: Vec<u64> = dispatched.iter().map(|v| v.to_bits()).collect();
+        assert_eq!(bits, row(1));
     }
 }

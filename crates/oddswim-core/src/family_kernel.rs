@@ -92,8 +92,7 @@ fn fields(p: &KernelParams, alpha: [f64; 2]) -> [Jet3; 2] {
         let (s2, c2) = (2.0 * s * c, (c - s) * (c + s));
         trig::<1, 4>(L([s]), L([c]), L([s2]), L([c2]))
     });
-    let mut am: [M5<1>; 7] = [[[L::Z; 5]; 5]; 7];
-    minus_r(p.nu, &ta, &tb, &mut am);
+    let am: [M5<1>; 7] = minus_r(p.nu, &ta, &tb);
     let (l, inv) = ldl(&am[0]);
     let k = p.stiffness;
     std::array::from_fn(|col| {
@@ -101,8 +100,7 @@ fn fields(p: &KernelParams, alpha: [f64; 2]) -> [Jet3; 2] {
         let mut rhs: V5<1> = [L::Z; 5];
         rhs[0] = L([k[0][col]]);
         rhs[1] = L([k[1][col]]);
-        let mut g: [V5<1>; 10] = [[L::Z; 5]; 10];
-        field(&am, &l, &inv, &rhs, 10, &mut g);
+        let g: [V5<1>; 10] = field(&am, &l, &inv, &rhs);
         g.map(|v| v.map(|e| e.0[0]))
     })
 }
