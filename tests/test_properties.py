@@ -260,6 +260,7 @@ def test_det_l_grid_kernel_agrees_with_the_generic_code(nu, k, ko, am, ap):
         return
     fast = s.det_l_grid(am, ap)
     # Rounding in a determinant is relative to the product of its column norms (Hadamard's
-    # bound), not to the determinant, which may cancel to nothing (nu = 1).
+    # bound), not to the determinant, which may cancel to nothing (nu = 1): a floor of a few
+    # ulps of that bound, under the tolerance the test always had.
     hadamard = max(np.prod(np.linalg.norm(s.bracket_matrix([a, b], 3), axis=0)) for a in am for b in ap)
-    np.testing.assert_allclose(fast, ref, rtol=1e-10, atol=1e-12 * hadamard)
+    np.testing.assert_allclose(fast, ref, rtol=1e-10, atol=max(1e-13 * np.abs(ref).max(), 1e-15 * hadamard))

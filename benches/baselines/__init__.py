@@ -103,26 +103,9 @@ def _bracket(fx, fy, h, order):
     return br
 
 
-def det_l_numpy(nu, k, ko, am, ap, h=1e-3, order=4):
-    """det L at arrays of shapes by nested central differences, vectorised over the points."""
-    am, ap = np.broadcast_arrays(np.asarray(am, float), np.asarray(ap, float))
-    z0 = np.stack([np.zeros_like(am), am, ap], -1)
-
-    def f(i):
-        return lambda z: fields_numpy(nu, k, ko, z[..., 0], z[..., 1], z[..., 2])[..., i]
-
-    f1, f2 = f(0), f(1)
-    b12 = _bracket(f1, f2, h, order)
-    cols = [f1(z0), f2(z0), b12(z0), _bracket(f1, b12, h, order)(z0), _bracket(f2, b12, h, order)(z0)]
-    return np.linalg.det(np.stack(cols, -1))
-
-
-def singular_values_numpy(nu, k, ko, am, ap, h=1e-3, order=2):
-    """Singular values of the degree-4 family at arrays of shapes: the nine columns by nested
-    central differences (as det_l_numpy; by default second order, the paper's scheme), then one
-    batched np.linalg.svd, vectorised over the points. Three nested differences trade truncation
-    (h^order) against rounding (eps / h^3): about 1e-5 relative at the defaults. Each nesting
-    multiplies the field solves by 1 + 3 order, so order 4 costs 6x more for 3e-6."""
+def _family_fd(nu, k, ko, am, ap, h, order, degree):
+    """The degree-3 (5) or degree-4 (9) bracket columns at arrays of shapes, stacked as
+    (..., 5, n), by nested central differences vectorised over the points."""
     am, ap = np.broadcast_arrays(np.asarray(am, float), np.asarray(ap, float))
     z0 = np.stack([np.zeros_like(am), am, ap], -1)
 
@@ -132,10 +115,25 @@ def singular_values_numpy(nu, k, ko, am, ap, h=1e-3, order=2):
     f1, f2 = f(0), f(1)
     b12 = _bracket(f1, f2, h, order)
     b112, b212 = _bracket(f1, b12, h, order), _bracket(f2, b12, h, order)
-    fams = [f1, f2, b12, b112, b212] + [_bracket(x, y, h, order) for x in (f1, f2) for y in (b112, b212)]
-    # The engine's column order: [f1,[f1,b]], [f1,[f2,b]], [f2,[f1,b]], [f2,[f2,b]].
-    cols = [g(z0) for g in fams]
-    return np.linalg.svd(np.stack(cols, -1), compute_uv=False)
+    fams = [f1, f2, b12, b112, b212]
+    if degree == 4:
+        # The engine's order: [f1,[f1,b]], [f1,[f2,b]], [f2,[f1,b]], [f2,[f2,b]], b = [f1,f2].
+        fams += [_bracket(x, y, h, order) for x in (f1, f2) for y in (b112, b212)]
+    return np.stack([g(z0) for g in fams], -1)
+
+
+def det_l_numpy(nu, k, ko, am, ap, h=1e-3, order=4):
+    """det L at arrays of shapes by nested central differences, vectorised over the points."""
+    return np.linalg.det(_family_fd(nu, k, ko, am, ap, h, order, 3))
+
+
+def singular_values_numpy(nu, k, ko, am, ap, h=1e-3, order=2):
+    """Singular values of the degree-4 family at arrays of shapes: the nine columns by nested
+    central differences (as det_l_numpy; by default second order, the paper's scheme), then one
+    batched np.linalg.svd, vectorised over the points. Three nested differences trade truncation
+    (h^order) against rounding (eps / h^3): about 1e-5 relative at the defaults. Each nesting
+    multiplies the field solves by 1 + 3 order, so order 4 costs 6x more for 3e-6."""
+    return np.linalg.svd(_family_fd(nu, k, ko, am, ap, h, order, 4), compute_uv=False)
 
 
 # ---------------------------------------------------------------- mpmath, one point, high precision
