@@ -69,6 +69,8 @@ class Certificate:
     failed: list = dataclasses.field(default_factory=list)
     path: Optional[str] = None
     symmetry: str = "none"
+    #: The highest bracket degree a decided box uses: the certificate proves step <= this.
+    step: int = 4
 
     @property
     def n_boxes(self) -> int:
@@ -114,15 +116,6 @@ class Certificate:
         out[~det_l & ~five & (self.sign != 0)] = 2
         out[five & (self.sign != 0)] = 4
         return out
-
-    @property
-    def step(self) -> int:
-        """The highest bracket degree a decided box uses: the certificate proves step <= this."""
-        decided = self.sign != 0
-        if not decided.any():
-            return 3
-        top = self.columns[decided].max(axis=1)
-        return int(np.where(top >= 9, 5, np.where(top >= 5, 4, 3)).max())
 
     def summary(self) -> str:
         counts = np.bincount(self.verdicts(), minlength=len(VERDICTS))
@@ -181,7 +174,7 @@ def _from_dict(d: dict, nu: Fraction, k: Fraction, ko: Fraction, path: Optional[
         enclosure=np.asarray(d["enclosure"]), certified=bool(d["certified"]),
         certified_area=Fraction(int(num), int(den)), overlaps=list(d["overlaps"]),
         seconds=float(d["seconds"]), failed=list(d.get("failed", [])), path=path,
-        symmetry=str(d["symmetry"]))
+        symmetry=str(d["symmetry"]), step=int(d["step"]))
 
 
 def _level(name: str, value, lo: int, hi: int) -> int:
