@@ -126,7 +126,8 @@ pub(crate) fn minus_r<const W: usize, const T: usize, const P: usize>(
     nu: f64,
     ta: &[Tri<W, T>; 4],
     tb: &[Tri<W, T>; 4],
-) -> [M5<W>; P] {
+    out: &mut [M5<W>; P],
+) {
     const { assert!(P == 2 * T - 1) };
     let (hm, hn, qm, em) = (
         (nu - 1.0) / 2.0,
@@ -188,8 +189,8 @@ pub(crate) fn minus_r<const W: usize, const T: usize, const P: usize>(
             e(-nu / 3.0, none, none),
         ],
     ];
-    // Rows and columns go straight to their place in the elimination order.
-    let mut out = [[[L::Z; 5]; 5]; P];
+    // Rows and columns go straight to their place in the elimination order; every entry of
+    // `out` is written, so a caller may reuse it without clearing it.
     for i in 0..5 {
         for j in i..5 {
             let (c, a, b) = &r[i][j];
@@ -206,7 +207,6 @@ pub(crate) fn minus_r<const W: usize, const T: usize, const P: usize>(
             }
         }
     }
-    out
 }
 
 /// LDL^T of a symmetric positive definite A0: unit lower L and 1/D.
@@ -485,18 +485,23 @@ impl KernelParams {
 
 /// The columns of L at W shapes (alpha_m1 = a[i], alpha_p1 = b), given their `angle_trig`.
 #[inline(always)]
-fn columns<const W: usize>(p: &KernelParams, a: &[[f64; 4]; W], b: &[f64; 4]) -> [V5<W>; 5] {
+fn columns<const W: usize>(
+    p: &KernelParams,
+    a: &[[f64; 4]; W],
+    b: &[f64; 4],
+    am: &mut [M5<W>; 5],
+) -> [V5<W>; 5] {
     let col = |t: usize| L(std::array::from_fn(|i| a[i][t]));
     let ta = trig::<W, 3>(col(0), col(1), col(2), col(3));
     let s = |t: usize| L::splat(b[t]);
     let tb = trig::<W, 3>(s(0), s(1), s(2), s(3));
-    let am: [M5<W>; 5] = minus_r(p.nu, &ta, &tb);
+    minus_r(p.nu, &ta, &tb, am);
     let (l, inv) = ldl(&am[0]);
     let k = p.stiffness;
     // B K's column c, (0, 0, 0, k_0c, k_1c), in the elimination order.
     let rhs = |c: usize| ORDER.map(|i| if i >= 3 { L::splat(k[i - 3][c]) } else { L::Z });
-    let g1: F6<W> = field(&am, &l, &inv, &rhs(0));
-    let g2: F6<W> = field(&am, &l, &inv, &rhs(1));
+    let g1: F6<W> = field(am, &l, &inv, &rhs(0));
+    let g2: F6<W> = field(am, &l, &inv, &rhs(1));
     let b12 = bracket1(&g1, &g2);
     let first = |f: &F6<W>| -> F3<W> { [f[0], f[1], f[2]] };
     let b112 = bracket0(&first(&g1), &b12);
@@ -516,7 +521,8 @@ pub fn fields_f64(p: &KernelParams, alpha: [f64; 2], derivatives: bool) -> [[[f6
         let t = [s, c, 2.0 * s * c, (c - s) * (c + s)].map(L::<1>::splat);
         trig::<1, 3>(t[0], t[1], t[2], t[3])
     });
-    let am: [M5<1>; 5] = minus_r(p.nu, &ta, &tb);
+    let mut am = [[[L::Z; 5]; 5]; 5];
+    minus_r(p.nu, &ta, &tb, &mut am);
     let (l, inv) = ldl(&am[0]);
     let k = p.stiffness;
     let mut out = [[[0.0; 5]; 3]; 2];
@@ -550,9 +556,12 @@ pub fn det_l_row(p: &KernelParams, a: &[[f64; 4]], b: &[f64; 4], out: &mut [f64]
 
 #[inline(always)]
 fn row_in_blocks<const W: usize>(p: &KernelParams, a: &[[f64; 4]], b: &[f64; 4], out: &mut [f64]) {
+    // A's jet, cleared once per row rather than once per block (the clearing was 8 % of a
+    // profile); `minus_r` overwrites all of it.
+    let mut am = [[[L::Z; 5]; 5]; 5];
     for (ac, oc) in a.chunks(W).zip(out.chunks_mut(W)) {
         let block: [[f64; 4]; W] = std::array::from_fn(|i| ac[i.min(ac.len() - 1)]);
-        let v = det5(&columns(p, &block, b)).0;
+        let v = det5(&columns(p, &block, b, &mut am)).0;
         oc.copy_from_slice(&v[..oc.len()]);
     }
 }

@@ -92,7 +92,8 @@ fn fields(p: &KernelParams, alpha: [f64; 2]) -> [Jet3; 2] {
         let (s2, c2) = (2.0 * s * c, (c - s) * (c + s));
         trig::<1, 4>(L([s]), L([c]), L([s2]), L([c2]))
     });
-    let am: [M5<1>; 7] = minus_r(p.nu, &ta, &tb);
+    let mut am: [M5<1>; 7] = [[[L::Z; 5]; 5]; 7];
+    minus_r(p.nu, &ta, &tb, &mut am);
     let (l, inv) = ldl(&am[0]);
     let k = p.stiffness;
     std::array::from_fn(|col| {
