@@ -509,35 +509,42 @@ fn columns<const W: usize>(
     [g1[0], g2[0], b12[0], b112, b212]
 }
 
-/// The fields g1, g2 at one shape (theta = 0), with their first derivatives in alpha_-1 and
-/// alpha_+1 when `derivatives`: out[i] = [g_i, d g_i / d alpha_-1, d g_i / d alpha_+1]. The same
-/// as `fields::field_jets` of order 1 (tested to 1e-13), for the ODE right-hand sides.
-pub fn fields_f64(p: &KernelParams, alpha: [f64; 2], derivatives: bool) -> [[[f64; 5]; 3]; 2] {
+/// Jets of g1 and g2 about one shape (theta = 0), their first C graded coefficients in plain
+/// f64 (1, x, y, x^2, ...), from R's jet to T terms per angle (P = 2T - 1 parts of A).
+#[inline(always)]
+pub(crate) fn fields_at<const T: usize, const P: usize, const C: usize>(
+    p: &KernelParams,
+    alpha: [f64; 2],
+) -> [[[f64; 5]; C]; 2] {
     let [ta, tb] = alpha.map(|a| {
         // One sincos per angle, and the double angle from it (to a few ulps): on a grid the
         // trig is per line and costs nothing, but two sincos per angle were 12 % of a profile
         // of steady_cycle.
         let (s, c) = a.sin_cos();
         let t = [s, c, 2.0 * s * c, (c - s) * (c + s)].map(L::<1>::splat);
-        trig::<1, 3>(t[0], t[1], t[2], t[3])
+        trig::<1, T>(t[0], t[1], t[2], t[3])
     });
-    let mut am = [[[L::Z; 5]; 5]; 5];
+    let mut am = [[[L::Z; 5]; 5]; P];
     minus_r(p.nu, &ta, &tb, &mut am);
     let (l, inv) = ldl(&am[0]);
     let k = p.stiffness;
-    let mut out = [[[0.0; 5]; 3]; 2];
-    for (c, o) in out.iter_mut().enumerate() {
+    std::array::from_fn(|c| {
+        // B K's column c, (0, 0, 0, k_0c, k_1c), in the elimination order.
         let rhs = ORDER.map(|i| if i >= 3 { L::splat(k[i - 3][c]) } else { L::Z });
-        let plain = |v: V5<1>| v.map(|e| e.0[0]);
-        if derivatives {
-            let g: [V5<1>; 3] = field(&am, &l, &inv, &rhs);
-            *o = g.map(plain);
-        } else {
-            let g: [V5<1>; 1] = field(&am, &l, &inv, &rhs);
-            o[0] = plain(g[0]);
-        }
+        let g: [V5<1>; C] = field(&am, &l, &inv, &rhs);
+        g.map(|v| v.map(|e| e.0[0]))
+    })
+}
+
+/// The fields g1, g2 at one shape (theta = 0), with their first derivatives in alpha_-1 and
+/// alpha_+1 when `derivatives`: out[i] = [g_i, d g_i / d alpha_-1, d g_i / d alpha_+1]. The same
+/// as `fields::field_jets` of order 1 (tested to 1e-13), for the ODE right-hand sides.
+pub fn fields_f64(p: &KernelParams, alpha: [f64; 2], derivatives: bool) -> [[[f64; 5]; 3]; 2] {
+    if derivatives {
+        fields_at::<3, 5, 3>(p, alpha)
+    } else {
+        fields_at::<3, 5, 1>(p, alpha).map(|[g]| [g, [0.0; 5], [0.0; 5]])
     }
-    out
 }
 
 /// det L along one grid row: the shapes (a_j, b) for the `angle_trig` values `a` of the

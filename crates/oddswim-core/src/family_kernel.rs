@@ -6,7 +6,7 @@
 //! L kernel's series solve carried to order 3 (A = -R_loc has no mixed terms). The two agree to
 //! rounding (tests below, and against finite differences in tests/).
 
-use crate::detl_kernel::{field, ldl, minus_r, trig, KernelParams, L, M5, V5};
+use crate::detl_kernel::{fields_at, KernelParams};
 
 /// A field as a jet in the shape offsets (x, y) to order 3, graded: coefficients of 1, x, y,
 /// x^2, xy, y^2, x^3, x^2 y, x y^2, y^3, each a 5-vector.
@@ -84,32 +84,10 @@ fn bracket(x: &Jet3, y: &Jet3, order: usize) -> Jet3 {
     z
 }
 
-/// g1 and g2 about alpha, to order 3 (`fields::field_jets` of order 3).
-fn fields(p: &KernelParams, alpha: [f64; 2]) -> [Jet3; 2] {
-    let [ta, tb] = alpha.map(|a| {
-        // The double angle from one sincos, to a few ulps (as `detl_kernel::fields_f64`).
-        let (s, c) = a.sin_cos();
-        let (s2, c2) = (2.0 * s * c, (c - s) * (c + s));
-        trig::<1, 4>(L([s]), L([c]), L([s2]), L([c2]))
-    });
-    let mut am: [M5<1>; 7] = [[[L::Z; 5]; 5]; 7];
-    minus_r(p.nu, &ta, &tb, &mut am);
-    let (l, inv) = ldl(&am[0]);
-    let k = p.stiffness;
-    std::array::from_fn(|col| {
-        // B K's column, (0, 0, 0, k_0c, k_1c), in the elimination order (shape rows first).
-        let mut rhs: V5<1> = [L::Z; 5];
-        rhs[0] = L([k[0][col]]);
-        rhs[1] = L([k[1][col]]);
-        let g: [V5<1>; 10] = field(&am, &l, &inv, &rhs);
-        g.map(|v| v.map(|e| e.0[0]))
-    })
-}
-
 /// The nine columns f1, f2, [f1,f2], ..., [f2,[f2,[f1,f2]]] of `brackets::COLUMN_NAMES` at the
 /// shape alpha (theta = 0). The degree-3 family is the first five, the degree-2 the first three.
 pub fn family(p: &KernelParams, alpha: [f64; 2]) -> [[f64; 5]; 9] {
-    let [g1, g2] = fields(p, alpha);
+    let [g1, g2]: [Jet3; 2] = fields_at::<4, 7, 10>(p, alpha);
     let b12 = bracket(&g1, &g2, 2);
     let b112 = bracket(&g1, &b12, 1);
     let b212 = bracket(&g2, &b12, 1);
