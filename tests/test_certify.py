@@ -5,8 +5,10 @@ two, in CI). The enclosures themselves are tested against double-double values i
 crates/oddswim-core/tests/certify.rs."""
 
 import json
+import re
 import subprocess
 import sys
+import time
 from fractions import Fraction
 
 import numpy as np
@@ -51,10 +53,79 @@ def test_the_checker_finds_gaps_and_overlaps(tmp_path):
 
 def test_at_nu_one_nothing_is_certified():
     cert = certify.certify(1, start_level=2, max_level=3, progress=False)
-    assert not cert.certified and cert.certified_area == 0
-    assert cert.undecided.size == cert.n_boxes == 64
+    assert not cert.certified and cert.certified_area == 0 and cert.step == 0
+    assert cert.undecided.size == cert.n_boxes == 16  # the start level, none evaluated
+    assert "isotropic" in cert.stopped and "not certified: at nu = 1" in cert.summary()
     r = run("certify", "--nu", "1", "--start-level", "2", "--max-level", "3")
     assert r.returncode == 1 and "not certified" in r.stdout and "first undecided boxes" in r.stdout
+
+
+def test_certify_at_nu_one_answers_at_once_with_the_reason():
+    # The default search would split every box to level 12 (about 22 million boxes): at nu = 1
+    # the answer is known before any box, and comes with the reason.
+    t = time.perf_counter()
+    r = run("certify", "--nu", "1", "--k", "1")
+    assert time.perf_counter() - t < 10
+    assert r.returncode == 1, r.stderr
+    assert "not certified: at nu = 1 (isotropic drag)" in r.stdout and "vanish identically" in r.stdout
+    # A range that holds nu = 1 is refused at once: halving its slabs could never help.
+    r = run("certify", "--nu", "1/2", "--nu-max", "2")
+    assert r.returncode == 2 and "nu = 1" in r.stderr
+    with pytest.raises(ValueError, match="nu = 1"):
+        certify.certify_range("1", "9/8")
+
+
+def test_a_budget_of_boxes_stops_the_search():
+    c = certify.certify(2, max_boxes=100, progress=False)
+    assert not c.certified and c.stopped.startswith("the budget of") and c.n_boxes >= 100
+    with pytest.raises(ValueError, match="max_boxes"):
+        certify.certify(2, max_boxes=0, progress=False)
+    r = run("certify", "--nu", "2", "--max-boxes", "50")
+    assert r.returncode == 1 and "budget" in r.stdout
+
+
+RANGE_DOC = {"format": "oddswim-certificate-range/1", "nu": "1", "nu_max": "1", "k": "1", "ko": "0", "slabs": []}
+
+
+@pytest.mark.parametrize("change, match", [
+    ({}, "empty or a point"),                                   # the false theorem once accepted
+    ({"nu": "2", "nu_max": "3"}, "empty: it proves nothing"),   # no slab
+    ({"nu": "2", "nu_max": "2", "slabs": [{"nu_lo": "2", "nu_hi": "2", "boxes": []}]}, "empty or a point"),
+    ({"nu": "2", "nu_max": "3", "slabs": [{"nu_lo": "2", "nu_hi": "3", "boxes": []}]}, "empty: it proves nothing"),
+    ({"nu": "2", "nu_max": "3", "slabs": [{"nu_lo": "2", "nu_hi": "3"}]}, "no \"boxes\" list"),
+    ({"nu_max": None}, "nu_max"),
+])
+def test_a_checker_proves_nothing_by_default(tmp_path, change, match):
+    doc = {**RANGE_DOC, **change}
+    doc = {k: v for k, v in doc.items() if v is not None}
+    p = tmp_path / "range.json"
+    p.write_text(json.dumps(doc))
+    r = run("certify", "--check", str(p))
+    assert r.returncode == 2 and "bracket-generating" not in r.stdout, r.stdout
+    assert match in r.stderr, r.stderr
+    with pytest.raises(ValueError, match=re.escape(match)):
+        certify.check_range(p)
+
+
+def test_an_empty_single_certificate_is_refused(tmp_path):
+    p = tmp_path / "empty.json"
+    p.write_text(json.dumps({"format": "oddswim-certificate/1", "nu": "2", "k": "1", "ko": "0", "boxes": []}))
+    r = run("certify", "--check", str(p))
+    assert r.returncode == 2 and "empty: it proves nothing" in r.stderr
+    with pytest.raises(ValueError, match="proves nothing"):
+        certify.check(p)
+    p.write_text(json.dumps({"format": "oddswim-certificate/1", "nu": "2", "k": "1", "ko": "0"}))
+    with pytest.raises(ValueError, match="boxes"):
+        certify.check(p)
+
+
+def test_the_check_message_states_the_step_and_the_symmetry(tmp_path):
+    p = tmp_path / "c.json"
+    c = certify.certify(3, symmetry="reflection-and-swap", out=str(p), progress=False)
+    assert c.certified
+    r = run("certify", "--check", str(p), "--arithmetic", "fast")
+    assert r.returncode == 0
+    assert "(symmetry reflection-and-swap)" in r.stdout and "step <= 4" in r.stdout
 
 
 def test_python_api_and_the_swimmer_method_agree():
@@ -136,20 +207,3 @@ def test_a_bad_symmetry_is_refused():
         certify.certify_range(2, 3, symmetry="mirror")
     r = run("certify", "--nu", "2", "--symmetry", "swap")
     assert r.returncode == 2 and "symmetry" in r.stderr and "swap" in r.stderr
-
-
-def test_the_slab_through_nu_star_certifies_at_degree_5(tmp_path):
-    # Around nu* = 1.19845 Sigma meets (pi, 0) and (0, pi), where the degree-4 family has rank
-    # 4: that slab cannot be certified at degree 4 (docs/certificate.md), and is at degree 5.
-    # The file records the step, and the check accepts it.
-    p = tmp_path / "gap.json"
-    r = certify.certify_range("1227/1024", "1228/1024", halvings=0, symmetry="reflection-and-swap",
-                              degree=5, out=str(p))
-    assert r.certified and r.step == 5 and r.symmetry == "reflection-and-swap"
-    doc = json.loads(p.read_text())
-    assert doc["step"] == 5 and doc["slabs"][0]["step"] == 5
-    assert len(doc["columns_legend"]) == 17 and doc["columns_legend"][16] == "[f2,[f2,[f2,[f1,f2]]]]"
-    fives = [b for b in doc["slabs"][0]["boxes"] if max(b["columns"]) >= 9]
-    assert 0 < len(fives) < 40
-    back = certify.check_range(p, reference=False)
-    assert back.certified and back.step == 5

@@ -16,15 +16,19 @@ CLI = [sys.executable, "-m", "oddswim._cli"]
 COARSE = dict(start_level=2, max_level=3, minors=2, halvings=1)
 
 
-def test_a_range_holding_nu_one_is_not_certified_and_the_file_checks(tmp_path):
-    # det L and every minor vanish at nu = 1: the slab that holds it can never certify.
+def test_a_range_holding_nu_one_is_refused_and_a_failing_range_checks(tmp_path):
+    # det L and every minor vanish at nu = 1: a range that holds it is refused with the reason
+    # (no slab holding it can ever certify, however often halved).
+    with pytest.raises(ValueError, match="vanish identically"):
+        certify.certify_range(1, "9/8", **COARSE)
+    # Boxes of side pi/2 and pi/4 (levels 2 and 3) decide nothing: every slab fails.
     out = tmp_path / "range.json"
-    r = certify.certify_range(1, "9/8", **COARSE, out=out)
+    r = certify.certify_range("9/8", "5/4", **COARSE, out=out)
     assert not r.certified
-    assert r.slabs[0][0] == Fraction(1) and r.slabs[-1][1] == Fraction(9, 8)
-    # The slabs tile [1, 9/8]: each starts where the last ended.
+    assert r.slabs[0][0] == Fraction(9, 8) and r.slabs[-1][1] == Fraction(5, 4)
+    # The slabs tile [9/8, 5/4]: each starts where the last ended.
     assert all(a[1] == b[0] for a, b in zip(r.slabs, r.slabs[1:]))
-    assert (Fraction(1), r.slabs[0][1]) in r.failed()
+    assert (Fraction(9, 8), r.slabs[0][1]) in r.failed()
     again = certify.check_range(out)
     assert not again.certified
     assert [s[:2] for s in again.slabs] == [s[:2] for s in r.slabs]
@@ -51,13 +55,13 @@ def test_bad_ranges_are_value_errors(args, match):
 
 def test_cli_range_exit_codes(tmp_path):
     out = tmp_path / "range.json"
-    r = subprocess.run([*CLI, "certify", "--nu", "1", "--nu-max", "9/8", "--start-level", "2",
+    r = subprocess.run([*CLI, "certify", "--nu", "9/8", "--nu-max", "5/4", "--start-level", "2",
                         "--max-level", "3", "--halvings", "1", "--out", str(out)], capture_output=True, text=True)
     assert r.returncode == 1 and "slabs not certified" in r.stdout
     # The file is rewritten after every initial slab; at the end it reaches the requested end.
     d = json.loads(out.read_text())
-    assert d["complete"] is True and d["nu_max"] == d["requested_nu_max"] == "9/8"
-    assert d["slabs"][0]["nu_lo"] == "1" and d["slabs"][-1]["nu_hi"] == "9/8"
+    assert d["complete"] is True and d["nu_max"] == d["requested_nu_max"] == "5/4"
+    assert d["slabs"][0]["nu_lo"] == "9/8" and d["slabs"][-1]["nu_hi"] == "5/4"
     assert all(a["nu_hi"] == b["nu_lo"] for a, b in zip(d["slabs"], d["slabs"][1:]))
     r = subprocess.run([*CLI, "certify", "--nu", "2", "--nu-max", "1"], capture_output=True, text=True)
     assert r.returncode == 2 and "nu_max" in r.stderr

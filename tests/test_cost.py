@@ -204,6 +204,68 @@ def test_table2_full_model():
     assert np.all(np.abs(got - np.array(paper.TABLE2_FULL[1:])) > 0.05)
 
 
+def _fd_mu(chi, steady, harmonics=H, index=0, magnitude=False):
+    """The top eigenvalue of a per-cycle quadratic form on closed gaits, by the central
+    differences of this file (independent of the jets): from rest, the f64 one-period map and
+    its closure map (closed gaits are ker B); on the steady orbit, the steady cycle (closed)."""
+    s = Swimmer(2.0, 1.0, chi)
+    n = 4 * harmonics
+
+    def fourier(c):
+        return Gait.fourier(OMEGA, np.asarray(c, dtype=float).reshape(harmonics, 2, 2))
+
+    if steady:
+        def f(c):
+            cyc = s.steady_cycle(fourier(c))
+            return np.array([cyc.dx, cyc.area])
+    else:
+        def f(c):
+            return _core.one_period(s._core, fourier(c)._args(), np.zeros(2), ("dopri", 0, 1e-13, 1e-15))
+
+    e = np.eye(n) * 1e-3
+    f0, h = f(np.zeros(n)), 1e-3
+    q = np.zeros((n, n))
+    lin = np.array([(f(e[i]) - f(-e[i])) / (2 * h) for i in range(n)]).T
+    for i in range(n):
+        q[i, i] = ((f(e[i]) - 2 * f0 + f(-e[i])) / (2 * h * h))[index]
+        for j in range(i):
+            q[i, j] = q[j, i] = ((f(e[i] + e[j]) - f(e[i] - e[j]) - f(-e[i] + e[j]) + f(-e[i] - e[j]))
+                                 / (8 * h * h))[index]
+    if not steady:
+        _, sv, vt = np.linalg.svd(lin[3:5])
+        z = vt[int(np.sum(sv > 1e-12 * sv[0])):].T
+        q = z.T @ q @ z
+    ev = np.linalg.eigvalsh(q)
+    return max(abs(ev[0]), abs(ev[-1])) if magnitude else ev[-1]
+
+
+# README's Table 2 numbers, each against central differences of the plain simulation (the
+# expected value), and to the 3 digits README prints.
+@pytest.mark.parametrize("steady, printed", [(False, (0.690, 0.435, 0.248)), (True, (0.681, 0.414, 0.214))])
+def test_table2_ratios_against_central_differences(steady, printed):
+    got = cost.table2(2.0, 1.0, OMEGA, [0.3, 0.6, 1.0], steady=steady)
+    mus = [_fd_mu(chi, steady) for chi in (0.0, 0.3, 0.6, 1.0)]
+    np.testing.assert_allclose(got, mus[0] / np.array(mus[1:]), rtol=1e-5)
+    np.testing.assert_allclose(got, printed, atol=5e-4)
+
+
+def test_full_c0_closed_form_against_the_steady_cycle_and_eq_closedform():
+    # README's 0.718, 0.498, 0.352: the spectral radius with the model's C0 is the one-harmonic
+    # steady-orbit area form (max |eigenvalue|), which central differences of the steady cycle
+    # give independently.
+    got = cost.closed_form_full(Swimmer(2.0, 1.0, 0.0), OMEGA, [0.3, 0.6, 1.0])
+    mus = [_fd_mu(chi, True, harmonics=1, index=1, magnitude=True) for chi in (0.0, 0.3, 0.6, 1.0)]
+    np.testing.assert_allclose(got, mus[0] / np.array(mus[1:]), rtol=1e-5)
+    np.testing.assert_allclose(got, (0.718, 0.498, 0.352), atol=5e-4)
+    # With C0 = 9.6 I the spectral radius is eq. (closedform), written out here as printed:
+    # (a^2 + (omega - a|chi|)^2) / ((1 + chi^2)(a^2 + omega^2)).
+    a = 9.6
+    for chi in (0.3, 0.6, 1.0):
+        lam = [cost.area_form_radius(a * np.eye(2), 1.0, x, OMEGA) for x in (0.0, chi)]
+        want = (a**2 + (OMEGA - a * chi) ** 2) / ((1 + chi**2) * (a**2 + OMEGA**2))
+        assert lam[0] / lam[1] == pytest.approx(want, rel=1e-13)
+
+
 def test_table2_is_even_in_chi_only_for_a_target_of_either_sign():
     plus = cost.table2(2.0, 1.0, OMEGA, [0.6], magnitude=True)
     minus = cost.table2(2.0, 1.0, OMEGA, [-0.6], magnitude=True)

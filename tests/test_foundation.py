@@ -52,7 +52,7 @@ def test_resistance_symmetric_negative_definite():
 
 
 def test_straight_shape_fields_are_documented_rationals():
-    # ARCHITECTURE.md gives them in Appendix A's sign; the engine's physical sign flips them.
+    # docs/conventions.md, in the physical sign (exact rationals; Appendix A's sign flips both).
     f = Swimmer(2.0, 1.0, 0.0).control_fields(np.zeros(5))
     np.testing.assert_allclose(f[:, 0], [0, 0.5, -4.2, 9.6, 6.6], atol=1e-14)
     np.testing.assert_allclose(f[:, 1], [0, -0.5, -4.2, 6.6, 9.6], atol=1e-14)
@@ -124,7 +124,7 @@ def test_jets_agree_with_independent_numpy_fd_det_l():
 # ------------------------------------------------------------------ det L
 
 
-def test_det_l_exact_reading_md_value():
+def test_det_l_exact_documented_value():
     assert oddswim.det_l_straight_exact(2, 1, "3/5") == Fraction(668046171592224, 6103515625)
     assert oddswim.det_l_straight_exact(2, 1, Fraction(3, 5)) == Fraction(668046171592224, 6103515625)
 

@@ -96,7 +96,7 @@ def test_bad_input():
         optimal.cost_curve(2, 1, OMEGA, [0.3], "theta")
 
 
-# ------------------------------------------------ pieces of point-to-point steering (not yet solved)
+# ------------------------------------------------ pieces of point-to-point steering (oddswim.steer)
 
 def test_piecewise_linear_control_simulates_like_its_samples():
     from oddswim import PiecewiseLinear

@@ -2,6 +2,7 @@
 numbers of the documented shape, or raises ValueError/TypeError naming the offending argument.
 Nothing crashes the interpreter. Example counts are bounded to keep the suite short."""
 
+import re
 from fractions import Fraction
 
 import numpy as np
@@ -35,13 +36,38 @@ def arrays(n):
     return st.one_of(right, other, strided, wrong)
 
 
+def names_argument(msg: str, name: str) -> bool:
+    """Whether the message names the argument as the one at fault: a phrase ("bracket column",
+    "outside the range") anywhere; a name ("k", "alpha") only as a word that the message goes on
+    to judge ("k must ...", "alpha_m1 is ...", "omega: ..."), not inside a list of parameters
+    such as "for nu = 2, k = 1"."""
+    if " " in name:
+        return name in msg
+    verbs = r"(must|is|are|has|have|should|cannot|needs|need|got|:|\(|\[|,? got)"
+    if re.search(rf"(?<![\w.]){re.escape(name)}(_\w+)?\s*`?'?\s*{verbs}", msg):
+        return True
+    # "chi = 3e182 is outside ...": the name, its value, and a verb (a word: not the ":" that
+    # ends a list of parameters)
+    return re.search(rf"(?<![\w.]){re.escape(name)}(_\w+)? = \S+ (is|must|has)\b", msg) is not None
+
+
+def test_names_argument_is_not_fooled_by_a_list_of_parameters():
+    assert names_argument("k must be positive, got -1.0", "k")
+    assert names_argument("alpha_m1 must be a finite number, got NaN", "alpha")
+    assert not names_argument("det L is outside the range of f64 for nu = 2, k = 1, ko = 0", "k")
+    assert names_argument("chi = -2.9e+182 is outside the range where the metric fits in f64", "chi")
+    assert not names_argument("bad for nu = 2, k = 1, ko = 0: its largest entry is 0", "ko")
+    assert not names_argument("something broke near a bend", "a")
+    assert names_argument("the bracket column 3 is outside the range of f64", "outside the range")
+
+
 def ok_or_named(fn, names, finite_shape=None):
     """Call fn; it returns finite values (of the given shape) or raises naming an argument."""
     try:
         out = fn()
     except (ValueError, TypeError) as e:
         msg = str(e)
-        assert any(n in msg for n in names), f"message does not name {names}: {msg!r}"
+        assert any(names_argument(msg, n) for n in names), f"message does not name {names}: {msg!r}"
         return None
     for v in (out if isinstance(out, tuple) else (out,)):
         arr = np.asarray(v, dtype=np.float64)
@@ -79,8 +105,14 @@ def test_configuration_functions(s, q):
 
 @FAST
 @given(swimmers, arrays(2), st.sampled_from([2, 3, 4, 5, -1, 2.5, "3"]))
+# nu = 1 at the straight shape: [f1,f2] is exactly zero there, a value and not an underflow
+# (found by a random draw; the error it raised is fixed).
+@example(Swimmer(1.0, 1.0, 1.0), np.zeros(2), 3)
+@example(Swimmer(1.0, 1.0, 1.0), np.zeros(2), 4)
+# ko = 1e40: det L's gradient overflowed inside the jets and came back as NaN (now an error).
+@example(Swimmer(2.0, 1.0, 1e40), np.array([0.84765625, 0.84765625]), 2)
 def test_shape_functions(s, alpha, degree):
-    names = ["alpha", "degree", "nu", "k", "ko", "bracket column"]
+    names = ["alpha", "degree", "nu", "k", "ko", "bracket column", "outside the range"]
     ok_or_named(lambda: s.det_l(alpha), names)
     ok_or_named(lambda: s.det_l_gradient(alpha), names)
     ok_or_named(lambda: s.det_l_dd(alpha), names)
@@ -133,6 +165,8 @@ def test_simulation(g, t_end, method, steps):
 @given(omegas, st.one_of(st.floats(-0.5, 0.5), any_float))
 # A huge amplitude whose cycle integrals overflowed to NaN, once returned silently.
 @example(7.846000894682044, 2.377248309671827e222)
+# omega = 1e300: a period of 6e-300, which no integrator resolves; the error now names omega.
+@example(1e300, 0.02060530273798522)
 def test_steady_cycle(omega, eps):
     def run():
         c = Swimmer(2.0, 1.0, 0.6).steady_cycle(Gait.reciprocal(eps, omega))
@@ -151,7 +185,7 @@ def test_exact_paths(ko):
         try:
             assert isinstance(fn(), Fraction)
         except (ValueError, TypeError) as e:
-            assert any(n in str(e) for n in names), str(e)
+            assert any(names_argument(str(e), n) for n in names), str(e)
 
 
 @FAST
@@ -161,7 +195,7 @@ def test_weak_drift(alpha, w):
     try:
         structure.weak_drift(alpha, w)
     except (ValueError, TypeError) as e:
-        assert "alpha" in str(e) or "W" in str(e), str(e)
+        assert names_argument(str(e), "alpha") or names_argument(str(e), "W"), str(e)
 
 
 @FAST
@@ -200,7 +234,7 @@ def test_gait_fourier(omega, coeffs):
     try:
         g = Gait.fourier(omega, coeffs)
     except (ValueError, TypeError) as e:
-        assert any(n in str(e) for n in ("omega", "coeffs", "mean")), str(e)
+        assert any(names_argument(str(e), n) for n in ("omega", "coeffs", "mean")), str(e)
         return
     assert np.all(np.isfinite(g.u(np.linspace(0, g.period, 5))))
 
@@ -217,6 +251,10 @@ def test_structure_and_curvature(s, alpha):
 @FAST
 @given(st.one_of(st.floats(0.5, 5), any_float), st.one_of(st.floats(-2, 2), any_float),
        st.one_of(hnp.arrays(np.float64, (2, 2), elements=st.floats(-5, 5)), wrong))
+# A zero c0 has no area form; the error named omega, and now names c0.
+@example(1.0, 0.0, np.zeros((2, 2)))
+# An omega so large that Lambda underflows: the message names omega as the cause.
+@example(2.7315484008013998e+162, 0.0, None)
 def test_area_form(omega, chi, c0):
     ok_or_named(lambda: cost.area_form_radius(c0, 1.0, chi, omega), ["c0", "k", "chi", "omega"])
     ok_or_named(lambda: cost.closed_form_full(Swimmer(2.0, 1.0, 0.0), omega, [chi]), ["omega", "chis"])
@@ -248,6 +286,9 @@ def test_optimal_inputs(omega, coeffs, objective, energy):
        hnp.arrays(np.float64, st.integers(1, 3), elements=st.floats(-3.2, 3.2)))
 # nu = 1: det L vanishes identically, and both codes return rounding noise of either sign.
 @example(1.0, 1.0, 0.0, np.array([0.0]), np.array([0.0]))
+# nu = 1 next to the straight shape: the kernel gives 0.0 and the generic code 3.8e-24, both
+# rounding around an exact 0, below a Hadamard bound of the computed (vanishing) columns.
+@example(1.0, 1.0, 0.2, np.array([0.0]), np.array([4e-159]))
 def test_det_l_grid_kernel_agrees_with_the_generic_code(nu, k, ko, am, ap):
     # The vectorised kernel against the generic code it replaces, on any parameters and grid
     # lengths (partial lane blocks included): round-off apart, the same numbers.
@@ -260,7 +301,13 @@ def test_det_l_grid_kernel_agrees_with_the_generic_code(nu, k, ko, am, ap):
         return
     fast = s.det_l_grid(am, ap)
     # Rounding in a determinant is relative to the product of its column norms (Hadamard's
-    # bound), not to the determinant, which may cancel to nothing (nu = 1): a floor of a few
-    # ulps of that bound, under the tolerance the test always had.
-    hadamard = max(np.prod(np.linalg.norm(s.bracket_matrix([a, b], 3), axis=0)) for a in am for b in ap)
-    np.testing.assert_allclose(fast, ref, rtol=1e-10, atol=max(1e-13 * np.abs(ref).max(), 1e-15 * hadamard))
+    # bound), not to the determinant, which may cancel to nothing (nu = 1). A column that
+    # itself cancels (at nu = 1, [f1,f2] -> 0 at the straight shape) still carries the rounding
+    # of its natural size |f|^d, d its bracket degree, |f| the larger of f1 and f2: each column
+    # counts with the larger of its norm and that size. A floor of a few ulps of that bound.
+    def hadamard(a, b):
+        cols = np.linalg.norm(s.bracket_matrix([a, b], 3), axis=0)
+        return np.prod(np.maximum(cols, max(cols[0], cols[1]) ** np.array([1, 1, 2, 3, 3])))
+
+    bound = max(hadamard(a, b) for a in am for b in ap)
+    np.testing.assert_allclose(fast, ref, rtol=1e-10, atol=max(1e-13 * np.abs(ref).max(), 1e-14 * bound))

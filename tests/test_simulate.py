@@ -117,6 +117,18 @@ def test_isotropic_drag_model_answer():
     assert c1.displacement < 1e-2 * c2.displacement
 
 
+def test_second_harmonic_gait_rotates_per_cycle():
+    # Without u(t + T/2) = -u(t) the reflection no longer forces a zero steady rotation: a gait
+    # with a second harmonic turns every cycle at nu = 2. Expected: nonzero (the symmetry no
+    # longer applies), and the same by Fourier collocation and by DOPRI5 (independent methods).
+    g = Gait.fourier(OMEGA, [[[0, 0.3], [0, -0.3]], [[0.1, 0], [0, 0.1]]])
+    s = Swimmer(2.0, 1.0, 0.6)
+    spectral, dopri = s.steady_cycle(g), s.steady_cycle(g, method="dopri")
+    assert abs(spectral.dtheta) > 1e-6  # 5.5e-5 per cycle, against rounding at 1e-15
+    assert spectral.dtheta == pytest.approx(dopri.dtheta, rel=1e-8)
+    assert abs(s.steady_cycle(RECIP).dtheta) <= 1e-12
+
+
 def test_figures_draw(tmp_path):
     from oddswim import plot
 

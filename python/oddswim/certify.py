@@ -1,5 +1,6 @@
 """A computer-assisted proof that the swimmer's distribution is bracket-generating, of step at
-most 4, at every shape of the torus [-pi, pi]^2.
+most 4 (at most 5 with ``degree=5``, as near nu* = 1.19845), at every shape of the torus
+[-pi, pi]^2.
 
 The torus is covered by dyadic boxes. On each box a rigorous enclosure excludes 0 either from
 det L (the degree-3 family has rank 5 on the whole box) or from a named 5 x 5 minor of the
@@ -69,8 +70,11 @@ class Certificate:
     failed: list = dataclasses.field(default_factory=list)
     path: Optional[str] = None
     symmetry: str = "none"
-    #: The highest bracket degree a decided box uses: the certificate proves step <= this.
-    step: int = 4
+    #: The highest bracket degree a decided box uses: the certificate proves step <= this
+    #: (0 when no box is decided).
+    step: int = 0
+    #: Why the search stopped before its depth limit, not certified (None: it did not).
+    stopped: Optional[str] = None
 
     @property
     def n_boxes(self) -> int:
@@ -121,7 +125,7 @@ class Certificate:
         counts = np.bincount(self.verdicts(), minlength=len(VERDICTS))
         parts = ", ".join(f"{c} {v}" for c, v in zip(counts, VERDICTS) if c)
         verdict = (f"bracket-generating of step <= {self.step} on the whole torus (any k, ko)"
-                   if self.certified else "not certified")
+                   if self.certified else "not certified" + (f": {self.stopped}" if self.stopped else ""))
         return (f"nu = {self.nu}: {self.n_boxes} boxes ({parts}), smallest side "
                 f"{self.smallest_box:.3g}, certified area {self.certified_area} of 4 pi^2, "
                 f"{self.seconds:.1f} s: {verdict}")
@@ -174,7 +178,8 @@ def _from_dict(d: dict, nu: Fraction, k: Fraction, ko: Fraction, path: Optional[
         enclosure=np.asarray(d["enclosure"]), certified=bool(d["certified"]),
         certified_area=Fraction(int(num), int(den)), overlaps=list(d["overlaps"]),
         seconds=float(d["seconds"]), failed=list(d.get("failed", [])), path=path,
-        symmetry=str(d["symmetry"]), step=int(d["step"]))
+        symmetry=str(d["symmetry"]), step=int(d["step"]),
+        stopped=None if d.get("stopped") is None else str(d["stopped"]))
 
 
 def _level(name: str, value, lo: int, hi: int) -> int:
@@ -185,6 +190,7 @@ def _level(name: str, value, lo: int, hi: int) -> int:
 
 def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, start_level: int = 6,
             max_level: int = 12, minors: int = 3, symmetry: str = "none", degree: int = 4,
+            max_boxes: Optional[int] = None, exhaustive: bool = False,
             out: Optional[str] = None, progress: Optional[bool] = None) -> Certificate:
     """Search for a certificate of bracket generation at exact parameters.
 
@@ -204,15 +210,30 @@ def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, star
     ``degree=5`` lets the minors of the family with the eight degree-5 brackets decide a box
     where the degree-4 ones fail; the certificate then proves step <= 5 (``step`` says which).
     This is needed near nu* = 1.19845, where Sigma meets the shapes fixed by alpha -> -alpha.
+
+    The search stops early, not certified, with the reason in ``stopped``: at once at nu = 1,
+    where det L and every minor vanish identically; once a whole level of boxes has decided
+    nothing (near nu = 1 it would otherwise split every box to ``max_level``; ``exhaustive=True``
+    goes on); and after ``max_boxes`` boxes, if given. The boxes not reached are undecided.
+
+    Example::
+
+        >>> c = certify("1", "1", progress=False)
+        >>> c.certified, c.stopped.startswith("at nu = 1 (isotropic drag)")
+        (False, True)
     """
     fr = [as_fraction(n, v) for n, v in (("nu", nu), ("k", k), ("ko", ko))]
+    if max_boxes is not None:
+        max_boxes = _level("max_boxes", max_boxes, 1, 2**62)
+    if not isinstance(exhaustive, bool):
+        raise ValueError(f"exhaustive must be True or False, got {exhaustive!r}")
     start_level = _level("start_level", start_level, 0, 12)
     max_level = _level("max_level", max_level, start_level, 30)
     minors = _level("minors", minors, 0, 125)
     nu_s, k_s, ko_s = fraction_pair(*fr)
     degree = _level("degree", degree, 4, 5)
     search = _core.CertifySearch(nu_s, k_s, ko_s, start_level, max_level, minors, _symmetry(symmetry),
-                                 degree)
+                                 degree, max_boxes, exhaustive)
     from tqdm import tqdm
 
     with tqdm(total=1000, desc="certify (per mille settled)", disable=progress is False) as bar:
@@ -245,8 +266,9 @@ class RangeCertificate:
     seconds: float
     path: Optional[str] = None
     symmetry: str = "none"
-    #: The highest bracket degree any slab's boxes use: the range proves step <= this.
-    step: int = 4
+    #: The highest bracket degree any slab's boxes use: the range proves step <= this
+    #: (0 when no box is decided).
+    step: int = 0
 
     def failed(self) -> list:
         """The slabs not certified, as (lo, hi) fractions."""

@@ -157,14 +157,18 @@ def area_form_radius(c0, k: float, chi: float, omega: float) -> float:
     c0 = _floats("c0", c0)
     if c0.shape != (2, 2) or not np.all(np.isfinite(c0)):
         raise ValueError(f"c0 must be a finite 2 x 2 matrix, got {c0.tolist()}")
+    # C0 is a shape block of (-R)^-1: symmetric positive definite; anything else (a zero matrix,
+    # say) has no area form to speak of.
+    if abs(c0[0, 1] - c0[1, 0]) > 1e-12 * np.abs(c0).max() or not (c0[0, 0] > 0 and np.linalg.det(c0) > 0):
+        raise ValueError(f"c0 must be symmetric positive definite (a shape block of (-R)^-1), got {c0.tolist()}")
     kmat = _positive("k", k) * (np.eye(2) + float(chi) * _J)
     a = c0 @ kmat
     m = np.linalg.solve(1j * _positive("omega", omega) * np.eye(2) + a, a)
     h = m.conj().T @ _J @ m / 2j
     lam = float(np.max(np.abs(np.linalg.eigvalsh((h + h.conj().T) / 2))))
     if not np.isfinite(lam) or lam == 0:
-        raise ValueError(f"Lambda is outside the range of f64 for omega = {omega!r}, chi = {chi!r} "
-                         f"(it falls like 1/omega^2)")
+        raise ValueError(f"omega = {omega!r} is too large: Lambda, which falls like 1/omega^2, is outside the "
+                         f"range of f64 (chi = {chi!r})")
     return lam
 
 
@@ -361,7 +365,8 @@ def turn(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: bool = Fals
     ker B, with lambda solving B^T lambda = linear['theta'].
     """
     sa = small_amplitude(swimmer, omega, harmonics, steady, order=3, **method)
-    assert sa.cubic is not None  # order 3 always carries the cubic forms
+    if sa.cubic is None:  # order 3 always carries them; a guard that survives python -O
+        raise RuntimeError("the order-3 expansion returned no cubic forms")
     t = sa.cubic["theta"]
     if not steady:
         lam = np.linalg.lstsq(sa.B.T, sa.linear["theta"], rcond=None)[0]

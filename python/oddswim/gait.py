@@ -11,6 +11,10 @@ from . import _core
 from ._args import _floats, _real
 
 
+#: The shortest gait period the integrators resolve: their smallest step is 1e-14 of the span
+#: integrated, and a period must hold many steps.
+MIN_PERIOD = 1e-10
+
 @dataclasses.dataclass(frozen=True)
 class Gait:
     """Rest angles u(t) = mean + sum_n (c_n cos(n omega t) + s_n sin(n omega t)), per joint.
@@ -28,6 +32,9 @@ class Gait:
         omega = _real("omega", self.omega)
         if not np.isfinite(omega) or omega <= 0 or not np.isfinite(2 * np.pi / omega):
             raise ValueError(f"omega must be positive and finite, with a finite period 2 pi / omega, got {self.omega}")
+        if 2 * np.pi / omega < MIN_PERIOD:
+            raise ValueError(f"omega must be at most {2 * np.pi / MIN_PERIOD:.3g} (a period of at least "
+                             f"{MIN_PERIOD:g}, which the integrators resolve), got {self.omega}")
         h = _floats("coeffs", self.harmonics)
         if h.ndim != 3 or h.shape[1:] != (2, 2):
             raise ValueError(f"coeffs must have shape (H, 2, 2), got shape {h.shape}")

@@ -177,7 +177,8 @@ def stroke(swimmer: Swimmer, omega: float, harmonics: int = 2, objective: str = 
         runs.append({"start": name, **res})
         if best is None or (res["success"], res["value"]) > (best[0], best[1]):
             best = (res["success"], res["value"], res["x"])
-    assert best is not None
+    if best is None:  # _starts yields at least one start; a guard that survives python -O
+        raise RuntimeError("the optimiser was given no start")
     ok, value, c = best
     gait = Gait.fourier(omega, c.reshape(harmonics, 2, 2))
     cyc = s.steady_cycle(gait)
@@ -192,7 +193,8 @@ class CostCurve:
     ``ratio[i, j]`` is the minimal energy of the per-cycle motion ``targets[i]`` at ``chis[j]``,
     over its minimal energy at chi = 0, which is ``energies[i]``. ``small_amplitude`` is the
     limit mu(0)/mu(chi) of the steady quadratic form (``None`` for the turn, whose form is cubic).
-    ``converged`` flags every optimisation.
+    ``converged`` flags every optimisation. ``strokes[i]`` holds the optimal strokes at energy
+    ``energies[i]``: at chi = 0 first, then at each of ``chis``.
     """
 
     chis: np.ndarray
@@ -201,6 +203,7 @@ class CostCurve:
     ratio: np.ndarray
     small_amplitude: Optional[np.ndarray]
     converged: np.ndarray
+    strokes: Optional[List[List[Stroke]]] = None
 
 
 def cost_curve(nu: float, k: float, omega: float, chis, objective: str = "x",
@@ -224,12 +227,15 @@ def cost_curve(nu: float, k: float, omega: float, chis, objective: str = "x",
     ratio = np.empty((levels.size, chi_axis.size))
     conv = np.zeros_like(ratio, dtype=bool)
     targets = np.empty(levels.size)
+    strokes: List[List[Stroke]] = []
     for i, j0 in enumerate(levels):
         base = stroke(Swimmer(nu, k, 0.0), omega, harmonics, objective, j0, starts, seed)
         targets[i] = base.value
+        strokes.append([base])
         for j, chi in enumerate(chi_axis):
             s = Swimmer(nu, k, chi * k)
             first = stroke(s, omega, harmonics, objective, j0, starts, seed)
+            strokes[i].append(first)
             energy, c, ok = j0, first.coefficients, first.converged
             value = first.value
             ev = _Evaluator(s, omega, objective)
@@ -244,7 +250,7 @@ def cost_curve(nu: float, k: float, omega: float, chis, objective: str = "x",
     limit = None
     if objective in ("x", "area"):
         limit = cost.table2(nu, k, omega, chi_axis, component=objective, harmonics=harmonics, steady=True)
-    return CostCurve(chi_axis, levels, targets, ratio, limit, conv)
+    return CostCurve(chi_axis, levels, targets, ratio, limit, conv, strokes)
 
 
 

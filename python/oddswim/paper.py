@@ -196,3 +196,9 @@ def appendix_b_coefficients(i: int, j: int, nu, k, ko, f: Optional[Callable] = N
     out = {(0, 0, 0, 0, 0): c0, (1, 0, 0, 0, 0): lin1, (0, 1, 0, 0, 0): lin2,
            (2, 0, 0, 0, 0): quad1, (0, 2, 0, 0, 0): quad2, (1, 1, 0, 0, 0): mixed}
     return {m: c for m, c in out.items() if c != 0}
+
+
+def closed_form(chi, a, omega):
+    """Eq. (closedform), as printed: J*(chi)/J*(0) = (a^2 + (omega - a|chi|)^2) / ((1 + chi^2)(a^2 + omega^2))."""
+    c = abs(chi)
+    return (a**2 + (omega - a * c) ** 2) / ((1 + chi**2) * (a**2 + omega**2))

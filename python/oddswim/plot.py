@@ -140,7 +140,7 @@ def rotator_figure(chi: float = 0.6, eps: float = 0.3, omega: float = 4.0, cycle
 
 
 def cost_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Optional[Sequence[float]] = None,
-                turn_chis: Sequence[float] = (0.0, 0.3, 0.6, 1.0)) -> "Figure":
+                turn_chis: Sequence[float] = (0.0, 0.3, 0.6, 1.0), turn_ratios: Optional[dict] = None) -> "Figure":
     """Small-amplitude optimal cost J*(chi)/J*(0) on the full model, against the closed forms and
     the paper's Table 2.
 
@@ -148,19 +148,28 @@ def cost_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Optio
     on closed gaits; a fixed turn (cubic order, steady orbit and from rest, at ``turn_chis`` and
     their negatives, since the turn's cost is even in chi); eq. (closedform) with a = 9.6 and the
     spectral-radius form with the model's full C0. Markers: Table 2 and its caption.
+    ``turn_ratios`` maps ``steady`` (True, False) to the turn's ratios at ``turn_chis``, where a
+    caller has them already (the main job's Table 2 row); otherwise they are computed.
     """
     from . import Swimmer, cost, paper
 
     axis = np.linspace(-1, 1, 21) if chis is None else np.asarray(chis, dtype=float)
     fig = _figure(figsize=(7.2, 4.8))
     ax = fig.add_subplot()
-    ax.plot(axis, cost.table2(nu, k, omega, axis), color="C0", lw=2, label="full model, fixed +x (from rest, ker B)")
-    ax.plot(axis, cost.table2(nu, k, omega, axis, magnitude=True), color="C0", lw=1.2, ls="--",
+    # One expansion per chi serves both curves: mu(chi) for +x, the largest |eigenvalue| for |x|.
+    mus = np.array(cost._map(lambda chi: cost.small_amplitude(Swimmer(nu, k, chi * k), omega).mu("x"),
+                             np.concatenate([[0.0], axis])))
+    signed, either = mus[:, 1], np.abs(mus).max(axis=1)
+    ax.plot(axis, signed[0] / signed[1:], color="C0", lw=2, label="full model, fixed +x (from rest, ker B)")
+    ax.plot(axis, either[0] / either[1:], color="C0", lw=1.2, ls="--",
             label="full model, fixed |x| (either direction)")
     tc = np.asarray(turn_chis, dtype=float)
     for steady, colour, name in ((True, "C3", "steady orbit"), (False, "C1", "from rest, closed")):
-        r = np.concatenate([[1.0], cost.turn_table(nu, k, omega, tc[tc > 0], steady=steady)]) if np.any(tc == 0) else \
-            cost.turn_table(nu, k, omega, tc, steady=steady)
+        if turn_ratios is not None:
+            r = np.asarray(turn_ratios[steady], dtype=float)
+        else:
+            r = np.concatenate([[1.0], cost.turn_table(nu, k, omega, tc[tc > 0], steady=steady)]) if np.any(tc == 0) \
+                else cost.turn_table(nu, k, omega, tc, steady=steady)
         x = np.concatenate([-tc[::-1], tc]) if np.any(tc == 0) else tc
         y = np.concatenate([r[::-1], r]) if np.any(tc == 0) else r
         ax.plot(x, y, "o-", color=colour, ms=4, lw=1.2, label=f"full model, fixed turn (cubic), {name}")
@@ -179,12 +188,14 @@ def cost_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Optio
 
 
 def optimal_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Sequence[float] = (0.0, 0.3, 0.6, 1.0),
-                   energy: float = 0.0707, n: int = 128) -> "Figure":
+                   energy: float = 0.0707, n: int = 128, curve=None) -> "Figure":
     """Energy-optimal forward strokes at finite amplitude (the open Problem prob:opt).
 
     Left: the steady shape loops of the optimal +x stroke at control energy ``energy`` for each
     chi, over the det L map (chi = 0.6). Right: the finite-amplitude cost ratio J*(chi)/J*(0) at
     that energy and at 1e-4, beside the small-amplitude limit and the paper's Table 2.
+    ``curve``: that :func:`oddswim.optimal.cost_curve` at the positive ``chis``, if the caller
+    has it already (the main job's row); otherwise it is computed. The strokes run two at a time.
     """
     from matplotlib.colors import SymLogNorm
 
@@ -197,10 +208,21 @@ def optimal_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Se
     vmax = float(np.abs(grid).max())
     ax.imshow(grid, origin="lower", cmap="RdBu_r", norm=SymLogNorm(linthresh=vmax * 1e-4, vmin=-vmax, vmax=vmax),
               extent=(-np.pi, np.pi, -np.pi, np.pi), alpha=0.5)
-    for chi in chis:
+    known = {}
+    if curve is not None and curve.strokes is not None and energy in list(curve.energies):
+        row = curve.strokes[list(curve.energies).index(energy)]
+        known = dict(zip([0.0, *curve.chis], row))
+
+    def loop(chi):
         s = Swimmer(nu, k, chi * k)
-        st = optimal.stroke(s, omega, 2, "x", energy)
-        orbit = s.steady_orbit(st.gait, n=200)
+        st = known.get(float(chi)) or optimal.stroke(s, omega, 2, "x", energy)
+        return st, s.steady_orbit(st.gait, n=200)
+
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        loops = list(pool.map(loop, chis))
+    for chi, (st, orbit) in zip(chis, loops):
         ax.plot(orbit[:, 4], orbit[:, 5], lw=1.8, label=rf"$\chi={chi:g}$: dx = {st.value:.4f}/cycle")
     lim = 1.1 * max(0.5, float(np.abs(ax.lines[-1].get_xydata()).max())) if ax.lines else np.pi
     ax.set(xlim=(-lim, lim), ylim=(-lim, lim), xlabel=r"$\alpha_{-1}$", ylabel=r"$\alpha_{+1}$",
@@ -208,7 +230,7 @@ def optimal_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Se
     ax.set_aspect("equal")
     ax.legend(fontsize=8)
     positive = np.array([c for c in chis if c > 0], dtype=float)
-    cc = optimal.cost_curve(nu, k, omega, positive, "x", energies=(1e-4, energy))
+    cc = curve if curve is not None else optimal.cost_curve(nu, k, omega, positive, "x", energies=(1e-4, energy))
     xs = np.concatenate([[0.0], positive])
     for i, e in enumerate(cc.energies):
         bx.plot(xs, np.concatenate([[1.0], cc.ratio[i]]), "o-", label=f"finite amplitude, J = {e:g}")

@@ -186,7 +186,8 @@ def _start(s: Swimmer, q_start, control: PiecewiseLinear, T: float, t: np.ndarra
 
 def _transitions(s: Swimmer, Y, h: float, winv) -> np.ndarray:
     _, phi = _core.extremal_flows(s._core, Y, h, winv, _FLOW_JACOBIAN, True)
-    assert phi is not None
+    if phi is None:  # requested with its Jacobian above; a guard that survives python -O
+        raise RuntimeError("the extremal flow returned no transition Jacobians")
     return phi
 
 
@@ -297,7 +298,8 @@ def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40
         runs.append(run)
         if best is None or (run["success"], -res.fun) > (best[0]["success"], -best[2].fun):
             best = (run, nlp, res)
-    assert best is not None
+    if best is None:  # starts >= 1 is checked above; a guard that survives python -O
+        raise RuntimeError("the steering solver was given no start")
     run, nlp, res = best
     Q, U = nlp.split(res.x)
     times = np.linspace(0.0, T, nodes)

@@ -11,7 +11,7 @@
 * :func:`weak_drift`: the weak-drift domain U = {alpha^T W alpha < 1}.
 * :func:`sigma_through_fixed_shapes`: the values of nu where Sigma passes through a shape fixed by
   the reflection alpha -> -alpha ((0, pi) and (pi, 0) near nu = 1.1984), proved by enclosures;
-  the step there is 5, not 4 (docs/structure.md).
+  the step there is 5, not 4 (docs/structure-and-cost.md).
 
 Fields are in the physical sign (see the package docstring); none of the results here depends on
 that choice, except the signs of f1, f2 and the odd-degree brackets.
@@ -361,7 +361,7 @@ def sigma_through_fixed_shapes(k: RationalLike = 1, ko: RationalLike = 0, nu_min
     double-double, and proved by enclosures of det L at nu -/+ ``width`` (as exact fractions).
 
     At those shapes the reflection splits the brackets by the parity of their degree, so det L = 0
-    there means the degree-4 family has rank 4: the step is at least 5 (docs/structure.md). By
+    there means the degree-4 family has rank 4: the step is at least 5 (docs/structure-and-cost.md). By
     the K-scaling lemma the crossings do not depend on k and ko. A crossing is only reported if
     its sign change is proved; a sign change closer than the sampling step is not seen."""
     kf, kof = as_fraction("k", k), as_fraction("ko", ko)

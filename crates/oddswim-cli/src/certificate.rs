@@ -132,6 +132,9 @@ fn claims_of(v: &Value) -> Result<Vec<Claim>, String> {
     let boxes = v["boxes"]
         .as_array()
         .ok_or("the certificate has no \"boxes\" list")?;
+    if boxes.is_empty() {
+        return Err("the \"boxes\" list is empty: it proves nothing".into());
+    }
     boxes
         .iter()
         .enumerate()
@@ -215,12 +218,20 @@ pub fn check_range(
         parse_rational(&s).ok_or_else(|| format!("{name} must be a rational number, got {s:?}"))
     };
     let (lo, hi) = (rational(&v, "nu")?, rational(&v, "nu_max")?);
+    if hi <= lo {
+        return Err(format!(
+            "the range [{lo}, {hi}] is empty or a point: a range certificate needs nu < nu_max"
+        ));
+    }
     let (k, ko) = (rational(&v, "k")?, rational(&v, "ko")?);
     ParamsS::rational(lo.clone(), k.clone(), ko.clone()).map_err(|e| e.to_string())?;
     let symmetry = symmetry_of(&v)?;
     let list = v["slabs"]
         .as_array()
         .ok_or("the certificate has no \"slabs\" list")?;
+    if list.is_empty() {
+        return Err("the certificate's \"slabs\" list is empty: it proves nothing".into());
+    }
     let mut slabs = Vec::new();
     for (n, s) in list.iter().enumerate() {
         let (a, b) = (rational(s, "nu_lo")?, rational(s, "nu_hi")?);
@@ -323,6 +334,7 @@ mod tests {
             minors: 0,
             symmetry: Symmetry::None,
             degree: 4,
+            ..certify::Options::default()
         };
         let cert = certify::certify(&p, &options, &|_| {}).expect("runs");
         let text = to_json(&cert, &exact, 0.0).to_string();

@@ -168,6 +168,13 @@ enum Command {
         /// by alpha -> -alpha). The certificate then proves step <= 5.
         #[arg(long, default_value_t = 4, conflicts_with = "check")]
         degree: u8,
+        /// Stop, not certified, after evaluating this many boxes (per slab over a range).
+        #[arg(long, conflicts_with = "check")]
+        max_boxes: Option<usize>,
+        /// Search to the depth limit even after a whole level of boxes has decided nothing
+        /// (by default the search stops there: near nu = 1 it would split every box).
+        #[arg(long, conflicts_with = "check")]
+        exhaustive: bool,
     },
     /// The steady periodic orbit of one gait and its per-cycle statistics, as JSON.
     #[command(
@@ -329,6 +336,8 @@ fn run(cli: Cli) -> Result<(), String> {
             arithmetic,
             symmetry,
             degree,
+            max_boxes,
+            exhaustive,
         } => {
             let options = oddswim_core::certify::Options {
                 start_level,
@@ -337,6 +346,8 @@ fn run(cli: Cli) -> Result<(), String> {
                 symmetry: oddswim_core::certify::Symmetry::named(&symmetry)
                     .map_err(|e| e.to_string())?,
                 degree,
+                max_boxes,
+                stop_when_a_level_decides_nothing: !exhaustive,
             };
             options.validate().map_err(|e| e.to_string())?;
             match (check, nu_max) {
@@ -411,6 +422,8 @@ fn search_certificate(
                 "bracket-generating of step <= {} on the whole torus (any k, ko)",
                 cert.step()
             )
+        } else if let Some(why) = cert.stopped {
+            format!("{NOT_CERTIFIED}: {why}")
         } else {
             NOT_CERTIFIED.to_string()
         },
@@ -519,8 +532,9 @@ fn report_range(
         })
         .collect();
     output::emit(&format!(
-        "{what}: {} slabs, {boxes} boxes{}: {}\n{}",
+        "{what}: {} slabs, {boxes} boxes (symmetry {}){}: {}\n{}",
         range.slabs.len(),
+        range.symmetry.name(),
         seconds.map_or(String::new(), |t| format!(", {t:.1} s")),
         if range.certified {
             format!(
@@ -567,14 +581,23 @@ fn check_certificate(
     let failed = cert.undecided_indices();
     let overlaps = oddswim_core::certify::overlaps(&cert.boxes);
     output::emit(&format!(
-        "{}: nu = {}, {} boxes, {} fail to re-verify, {} overlapping pairs, re-verified area {} of 4 pi^2: {}\n",
+        "{}: nu = {}, {} boxes, {} fail to re-verify, {} overlapping pairs, re-verified area {} of 4 pi^2 \
+         (symmetry {}): {}\n",
         path.display(),
         exact.nu,
         cert.boxes.len(),
         failed.len(),
         overlaps.len(),
         cert.certified_area,
-        if cert.certified { "certificate holds" } else { NOT_CERTIFIED }
+        cert.symmetry.name(),
+        if cert.certified {
+            format!(
+                "certificate holds: bracket-generating of step <= {} on the whole torus (recomputed)",
+                cert.step()
+            )
+        } else {
+            NOT_CERTIFIED.to_string()
+        }
     ))?;
     if let Some(&n) = failed.first() {
         let b = &cert.boxes[n];

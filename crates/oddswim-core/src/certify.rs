@@ -1,5 +1,6 @@
 //! A computer-assisted proof that the distribution span(f1, f2) is bracket-generating, of step
-//! at most 4, at every shape of the torus [-pi, pi]^2.
+//! at most 4 (at most 5 with `Options::degree` 5, as near nu* = 1.19845), at every shape of the
+//! torus [-pi, pi]^2.
 //!
 //! The torus is covered by dyadic boxes. On each box a rigorous enclosure excludes 0 either from
 //! det L (the degree-3 family has rank 5 on the whole box) or from a 5 x 5 minor of the degree-4
@@ -563,6 +564,55 @@ pub struct Options {
     /// The highest bracket degree whose minors may decide a box: 4, or 5 for the boxes where
     /// the degree-4 family loses rank (Sigma through the reflection-fixed shapes).
     pub degree: u8,
+    /// Stop, not certified, once this many boxes have been evaluated (None: no limit).
+    pub max_boxes: Option<usize>,
+    /// Stop, not certified, once a whole level has decided none of its boxes: near nu = 1
+    /// every minor is a power of nu - 1 times a finite function, so there the search would
+    /// otherwise split every box to `max_level` (4^12 boxes). False searches to the end.
+    pub stop_when_a_level_decides_nothing: bool,
+}
+
+/// Why a search stopped without a certificate before reaching its depth limit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Stop {
+    /// nu = 1 lies in the parameters' enclosure.
+    Isotropic,
+    /// Every box of this level was evaluated and none was decided.
+    LevelDecidedNothing { level: u8, boxes: usize },
+    /// The budget of boxes was spent.
+    Budget { boxes: usize },
+}
+
+/// Why no certificate exists at nu = 1: there the drag is isotropic, the total drag force is
+/// proportional to the velocity of the links' centroid, so zero force fixes the centroid and
+/// the reachable directions are the shape and the orientation alone. Every bracket then lies
+/// in a 3-dimensional space: det L and every 5 x 5 minor vanish identically (eq. (detL) has
+/// the factor (nu - 1)^2).
+pub const ISOTROPIC_REASON: &str =
+    "at nu = 1 (isotropic drag) zero total force fixes the links' centroid, so \
+every bracket lies in the 3-dimensional span of the shape and orientation directions: det L \
+(which has the factor (nu - 1)^2) and every 5 x 5 minor vanish identically, on every box";
+
+impl std::fmt::Display for Stop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Stop::Isotropic => write!(f, "{ISOTROPIC_REASON}"),
+            Stop::LevelDecidedNothing { level, boxes } => write!(
+                f,
+                "level {level} decided none of its {boxes} boxes, so the search stopped \
+                 (near nu = 1 every minor is a power of nu - 1 times a finite function; \
+                 search to the depth limit with --exhaustive)"
+            ),
+            Stop::Budget { boxes } => {
+                write!(f, "the budget of {boxes} boxes was spent (--max-boxes)")
+            }
+        }
+    }
+}
+
+/// Whether nu = 1 lies in the enclosure of nu (a slab, or one nu).
+pub fn holds_isotropic(p: &ParamsS<Iv>) -> bool {
+    p.nu.inf() <= 1.0 && 1.0 <= p.nu.sup()
 }
 
 impl Default for Options {
@@ -573,6 +623,8 @@ impl Default for Options {
             minors: 3,
             symmetry: Symmetry::None,
             degree: 4,
+            max_boxes: None,
+            stop_when_a_level_decides_nothing: true,
         }
     }
 }
@@ -600,6 +652,13 @@ impl Options {
                 value: self.degree.to_string(),
             });
         }
+        if self.max_boxes == Some(0) {
+            return Err(Error::InvalidParameter {
+                name: "max_boxes",
+                requirement: "at least 1",
+                value: "0".into(),
+            });
+        }
         if self.minors > 125 {
             return Err(Error::InvalidParameter {
                 name: "minors",
@@ -624,6 +683,9 @@ pub struct Certificate {
     pub certified: bool,
     /// The symmetries the covering uses.
     pub symmetry: Symmetry,
+    /// Set when the search stopped early (the boxes it did not reach are undecided, with an
+    /// unbounded enclosure); None after a full search or a check.
+    pub stopped: Option<Stop>,
 }
 
 impl Certificate {
@@ -635,12 +697,14 @@ impl Certificate {
                 .filter(|b| b.decided)
                 .flat_map(|b| symmetry.images(b.cell)),
         );
-        let certified = certified_area.is_one() && overlaps(&boxes).is_empty();
+        // An empty list covers nothing, so certifies nothing, whatever the symmetry.
+        let certified = !boxes.is_empty() && certified_area.is_one() && overlaps(&boxes).is_empty();
         Certificate {
             boxes,
             certified_area,
             certified,
             symmetry,
+            stopped: None,
         }
     }
 
@@ -655,14 +719,15 @@ impl Certificate {
             .collect()
     }
 
-    /// The highest bracket degree a decided box uses: the certificate proves step <= this.
+    /// The highest bracket degree a decided box uses: the certificate proves step <= this
+    /// (0 when no box is decided: nothing is proved).
     pub fn step(&self) -> u8 {
         self.boxes
             .iter()
             .filter(|b| b.decided)
             .map(|b| degree_of(&b.columns))
             .max()
-            .unwrap_or(3)
+            .unwrap_or(0)
     }
 
     /// The deepest level used (the smallest box).
@@ -719,6 +784,10 @@ pub struct Search {
     settled: f64,
     /// The area of the initial cells, as a fraction of the torus.
     share: f64,
+    /// Boxes evaluated, and decided, at the level being searched.
+    level_boxes: usize,
+    level_decided: usize,
+    stopped: Option<Stop>,
 }
 
 impl Search {
@@ -734,7 +803,7 @@ impl Search {
         frontier.reverse();
         // Progress counts area within the cells searched, which start as frontier's.
         let share = frontier.len() as f64 * (-2.0 * level as f64).exp2();
-        Ok(Search {
+        let mut search = Search {
             params,
             options,
             frontier,
@@ -743,11 +812,37 @@ impl Search {
             evaluated: 0,
             settled: 0.0,
             share,
-        })
+            level_boxes: 0,
+            level_decided: 0,
+            stopped: None,
+        };
+        if holds_isotropic(&search.params) {
+            search.stop(Stop::Isotropic);
+        }
+        Ok(search)
     }
 
     pub fn is_done(&self) -> bool {
         self.frontier.is_empty() && self.next.is_empty()
+    }
+
+    /// Why the search stopped early, if it did.
+    pub fn stopped(&self) -> Option<Stop> {
+        self.stopped
+    }
+
+    /// End the search here: the cells not yet evaluated become undecided boxes with an
+    /// unbounded enclosure, so the boxes still tile the domain searched.
+    fn stop(&mut self, why: Stop) {
+        self.stopped = Some(why);
+        let pending = self.frontier.drain(..).chain(self.next.drain(..));
+        self.boxes.extend(pending.map(|cell| BoxVerdict {
+            cell,
+            columns: DET_L,
+            enclosure: Iv::ENTIRE,
+            decided: false,
+        }));
+        self.settled = 1.0;
     }
 
     pub fn progress(&self) -> Progress {
@@ -766,6 +861,19 @@ impl Search {
     /// its own, so the result does not depend on the thread count or the batch size.
     pub fn step(&mut self, batch: usize) -> Result<Progress> {
         if self.frontier.is_empty() {
+            // A level is complete: give up if it decided nothing.
+            if self.options.stop_when_a_level_decides_nothing
+                && self.level_boxes > 0
+                && self.level_decided == 0
+                && !self.next.is_empty()
+            {
+                let level = self.next[0].level - 1;
+                let boxes = self.level_boxes;
+                self.stop(Stop::LevelDecidedNothing { level, boxes });
+                return Ok(self.progress());
+            }
+            self.level_boxes = 0;
+            self.level_decided = 0;
             self.next.reverse();
             std::mem::swap(&mut self.frontier, &mut self.next);
         }
@@ -774,6 +882,8 @@ impl Search {
         let (p, o) = (&self.params, &self.options);
         let verdicts = crate::cancel::par_map(chunk.len(), |m| Ok(decide(p, chunk[m], o)))?;
         let area = |c: &Cell| (-2.0 * c.level as f64).exp2() / self.share;
+        self.level_boxes += verdicts.len();
+        self.level_decided += verdicts.iter().filter(|v| v.decided).count();
         for v in verdicts {
             if v.decided || v.cell.level >= o.max_level {
                 self.settled += area(&v.cell);
@@ -790,6 +900,13 @@ impl Search {
             }
         }
         self.evaluated += chunk.len();
+        if let Some(budget) = self.options.max_boxes {
+            if self.evaluated >= budget && !self.is_done() {
+                self.stop(Stop::Budget {
+                    boxes: self.evaluated,
+                });
+            }
+        }
         Ok(self.progress())
     }
 
@@ -800,7 +917,9 @@ impl Search {
 
     pub fn finish(mut self) -> Certificate {
         self.boxes.sort_by_key(|b| b.cell);
-        Certificate::from_boxes(self.boxes, self.options.symmetry)
+        let mut c = Certificate::from_boxes(self.boxes, self.options.symmetry);
+        c.stopped = self.stopped;
+        c
     }
 }
 
@@ -887,12 +1006,23 @@ pub fn enclose_slab(
     }
 }
 
-/// The initial slabs of [lo, hi] for [`certify_range`], in order (an error unless lo < hi).
+/// The initial slabs of [lo, hi] for [`certify_range`], in order (an error unless lo < hi and
+/// 1 is outside [lo, hi]).
 pub fn range_cuts(lo: &BigRational, hi: &BigRational) -> Result<Vec<(BigRational, BigRational)>> {
     if hi <= lo {
         return Err(Error::InvalidParameter {
             name: "nu_max",
             requirement: "above nu",
+            value: format!("{hi} (nu {lo})"),
+        });
+    }
+    let one = BigRational::one();
+    if lo <= &one && &one <= hi {
+        // Refused before any slab is searched: halving cannot help, one half always holds 1.
+        return Err(Error::InvalidParameter {
+            name: "nu_max",
+            requirement: "a range of nu that does not hold 1: no certificate exists there, since \
+                          at nu = 1 det L and every minor vanish identically",
             value: format!("{hi} (nu {lo})"),
         });
     }
@@ -906,7 +1036,6 @@ pub fn range_cuts(lo: &BigRational, hi: &BigRational) -> Result<Vec<(BigRational
     let mut cuts = Vec::new();
     let mut a = lo.clone();
     let grid = BigRational::new(BigInt::one(), BigInt::from(64));
-    let one = BigRational::one();
     let cap = BigRational::new(BigInt::one(), BigInt::from(8));
     while &a < hi {
         let near_one = num_traits::Signed::abs(&(&a - &one)) / BigRational::from_integer(16.into());
@@ -1020,18 +1149,23 @@ pub fn certify_range(
 }
 
 impl RangeCertificate {
-    /// The highest bracket degree any slab's decided boxes use: the range proves step <= this.
+    /// The highest bracket degree any slab's decided boxes use: the range proves step <= this
+    /// (0 when no box is decided).
     pub fn step(&self) -> u8 {
         self.slabs
             .iter()
             .map(|s| s.certificate.step())
             .max()
-            .unwrap_or(3)
+            .unwrap_or(0)
     }
 }
 
-/// The slabs, in order, tile [lo, hi]: each starts where the last ended.
+/// The slabs, in order, tile [lo, hi]: each starts where the last ended. An empty list, or a
+/// degenerate range lo >= hi, tiles nothing.
 pub fn tiles(slabs: &[Slab], lo: &BigRational, hi: &BigRational) -> bool {
+    if slabs.is_empty() || lo >= hi {
+        return false;
+    }
     let mut at = lo.clone();
     for s in slabs {
         if s.lo != at || s.hi <= s.lo {
@@ -1060,6 +1194,13 @@ pub fn verify(
     arithmetic: Arithmetic,
     symmetry: Symmetry,
 ) -> Result<Certificate> {
+    if claims.is_empty() {
+        return Err(Error::InvalidParameter {
+            name: "boxes",
+            requirement: "at least one box: an empty list proves nothing",
+            value: "[]".into(),
+        });
+    }
     let boxes = crate::cancel::par_map(claims.len(), |n| {
         let c = &claims[n];
         let enclosure = minor_enclosure(p, &c.cell.sides(), &c.columns, arithmetic);

@@ -40,6 +40,30 @@ pub fn det_l_with_gradient<S: Scalar>(p: &ParamsS<S>, alpha: &[S; 2]) -> Result<
     Ok((d.c[0].clone(), d.gradient()))
 }
 
+/// det L and its exact gradient in f64, with the checks of [`det_l`]: a value or gradient out
+/// of f64's range (an overflow inside the jets, as for ko = 1e40) is an error, never a NaN.
+pub fn det_l_gradient(p: &Params, alpha: [f64; 2]) -> Result<(f64, [f64; 2])> {
+    det_l(p, alpha)?;
+    let (d, g) = match det_l_with_gradient(&p.to_scalar::<f64>(), &alpha) {
+        Ok(v) => v,
+        Err(Error::OutOfRange(_)) => (f64::NAN, [f64::NAN; 2]),
+        Err(e) => return Err(e),
+    };
+    let d = in_range(Ok(d), p, alpha)?;
+    if g.iter().all(|v| v.is_finite()) {
+        return Ok((d, g));
+    }
+    Err(Error::OutOfRange(format!(
+        "the gradient of det L at alpha = ({:?}, {:?}) is outside the range of f64 for nu = {:?}, k = {:?}, \
+         ko = {:?} (det L scales like (k^2 + ko^2)^5); keep nu, k and ko within a few decades of 1",
+        alpha[0],
+        alpha[1],
+        p.nu(),
+        p.k(),
+        p.ko()
+    )))
+}
+
 /// det L in f64, by the generic code (as [`det_l_grid_reference`]).
 pub fn det_l(p: &Params, alpha: [f64; 2]) -> Result<f64> {
     for (name, a) in [("alpha_m1", alpha[0]), ("alpha_p1", alpha[1])] {

@@ -35,17 +35,37 @@ fn check_alpha(alpha: &[f64; 2]) -> Result<()> {
     Ok(())
 }
 
-/// Bracket columns out of f64's range: a non-finite entry, or a column that underflowed (its
-/// largest entry below 2^52 times the smallest normal number, where precision is lost). The
-/// families scale like powers of (k^2 + ko^2) and 1/nu, so extreme parameters reach either end.
+/// The bracket degree of family column `i` (COLUMN_NAMES, then the degree-5 brackets).
+fn column_degree(i: usize) -> i32 {
+    match i {
+        0 | 1 => 1,
+        2 => 2,
+        3 | 4 => 3,
+        5..=8 => 4,
+        _ => 5,
+    }
+}
+
+/// Bracket columns out of f64's range: a non-finite entry, or a column lost to underflow.
+/// The families scale like powers of (k^2 + ko^2) and 1/nu, so extreme parameters reach either
+/// end. A small column is not by itself a loss: at nu = 1, [f1,f2] is exactly zero. A degree-d
+/// bracket is a sum of products of d fields' jets, so its natural size is |f|^d, |f| the larger
+/// of f1 and f2; a column below 2^52 times the smallest normal number is underflow only where
+/// that natural size is too (or for f1, f2 themselves).
 pub fn check_columns(cols: &[[f64; 5]], params: &Params) -> Result<()> {
     let tiny = f64::MIN_POSITIVE / f64::EPSILON;
-    for (i, c) in cols.iter().enumerate() {
-        let m = c.iter().fold(
+    let largest = |c: &[f64; 5]| {
+        c.iter().fold(
             0.0f64,
             |m, v| if v.is_nan() { f64::NAN } else { m.max(v.abs()) },
-        );
-        if !m.is_finite() || m < tiny {
+        )
+    };
+    let field_size = cols.iter().take(2).map(largest).fold(0.0f64, f64::max);
+    for (i, c) in cols.iter().enumerate() {
+        let m = largest(c);
+        let natural_underflows =
+            i < 2 || f64::from(column_degree(i)) * field_size.log2() < tiny.log2();
+        if !m.is_finite() || (m < tiny && natural_underflows) {
             return Err(Error::OutOfRange(format!(
                 "the bracket column {} ({}) is outside the range of f64 for nu = {:?}, k = {:?}, ko = {:?}: \
                  its largest entry is {m:e}; bracket columns scale like powers of (k^2 + ko^2) and 1/nu, \

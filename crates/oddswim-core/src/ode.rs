@@ -288,7 +288,7 @@ pub fn dopri<const N: usize>(
         };
         if h < 1e-14 * span.abs().max(1.0) {
             return Err(Error::Numerical(format!(
-                "Dormand-Prince step size underflow at t = {t}: the right-hand side varies too fast \
+                "Dormand-Prince step size underflow at t = {t:e}: the right-hand side varies too fast \
                  (check the gait's amplitude and omega, and the tolerances)"
             )));
         }

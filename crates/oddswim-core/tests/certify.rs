@@ -272,23 +272,95 @@ fn an_enclosure_without_rounding_is_caught() {
 #[test]
 fn at_nu_one_nothing_is_certified() {
     // nu = 1 (isotropic drag): det L vanishes identically, and so must every minor the
-    // certifier could use. A certificate here would be wrong.
+    // certifier could use. A certificate here would be wrong. The search says so at once
+    // (the reason names the isotropic drag), and the enclosures themselves, box by box,
+    // decide nothing there either: the shortcut is not what keeps the answer right.
     let p = rational_params(1, 1);
     let options = Options {
         start_level: 2,
         max_level: 3,
         minors: 3,
         symmetry: Symmetry::None,
-        degree: 4,
+        degree: 5,
+        ..oddswim_core::certify::Options::default()
     };
     let cert = oddswim_core::certify::certify(&p, &options, &|_| {}).expect("runs");
     assert!(!cert.certified);
+    assert_eq!(cert.stopped, Some(oddswim_core::certify::Stop::Isotropic));
+    assert!(cert.stopped.unwrap().to_string().contains("isotropic"));
     assert!(
         cert.certified_area == BigRational::from_integer(0.into()),
         "{}",
         cert.certified_area
     );
+    assert_eq!(cert.boxes.len(), 16);
     assert_eq!(cert.undecided().count(), cert.boxes.len());
+    for level in [2u8, 3] {
+        let n = 1u64 << level;
+        for i in 0..n {
+            for j in 0..n {
+                let cell = oddswim_core::certify::Cell { level, i, j };
+                let v = oddswim_core::certify::decide(&p, cell, &options);
+                assert!(!v.decided, "{cell:?} decided at nu = 1: {:?}", v.enclosure);
+            }
+        }
+    }
+}
+
+#[test]
+fn near_nu_one_the_search_stops_once_a_level_decides_nothing() {
+    // The mechanics of the two early stops, on a small search: at start level 2 (boxes of
+    // side pi/2) no enclosure decides anything, and the search stops there, not certified,
+    // instead of splitting every box to the depth limit. With the option off it goes on; a
+    // budget of boxes stops it too.
+    let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+    let p = oddswim_core::certify::enclose(
+        &ParamsS::rational(q(257, 256), q(1, 1), q(0, 1)).expect("valid"),
+    );
+    let options = Options {
+        start_level: 2,
+        max_level: 4,
+        ..oddswim_core::certify::Options::default()
+    };
+    let cert = oddswim_core::certify::certify(&p, &options, &|_| {}).expect("runs");
+    assert!(!cert.certified);
+    assert_eq!(
+        cert.stopped,
+        Some(oddswim_core::certify::Stop::LevelDecidedNothing {
+            level: 2,
+            boxes: 16
+        })
+    );
+    // The 16 boxes' children, not evaluated, are undecided: the boxes still tile the torus.
+    assert_eq!(cert.boxes.len(), 64);
+    assert_eq!(
+        oddswim_core::certify::union_area(cert.boxes.iter().map(|b| b.cell)),
+        q(1, 1)
+    );
+    let on = Options {
+        stop_when_a_level_decides_nothing: false,
+        ..options
+    };
+    let full = oddswim_core::certify::certify(&p, &on, &|_| {}).expect("runs");
+    assert!(full.stopped.is_none() && !full.certified);
+    assert_eq!(full.boxes.len(), 256);
+    let budget = Options {
+        max_boxes: Some(20),
+        stop_when_a_level_decides_nothing: false,
+        ..options
+    };
+    let cut = oddswim_core::certify::certify(&p, &budget, &|_| {}).expect("runs");
+    assert!(matches!(
+        cut.stopped,
+        Some(oddswim_core::certify::Stop::Budget { boxes }) if boxes >= 20
+    ));
+    assert!(!cut.certified);
+    assert!(Options {
+        max_boxes: Some(0),
+        ..options
+    }
+    .validate()
+    .is_err());
 }
 
 #[test]
@@ -486,23 +558,33 @@ fn a_range_through_nu_one_is_not_certified() {
             minors: 2,
             symmetry: Symmetry::None,
             degree: 4,
+            ..oddswim_core::certify::Options::default()
         },
         halvings: 2,
     };
     let run = |lo: BigRational, hi: BigRational| {
         oddswim_core::certify::certify_range(&lo, &hi, &q(1, 1), &q(0, 1), &options, &|_| {})
     };
-    let range = run(q(1, 1), q(9, 8)).expect("runs");
-    assert!(!range.certified);
-    let first = &range.slabs[0];
-    assert_eq!(first.lo, q(1, 1));
-    assert!(!first.certificate.certified);
-    assert!(first.certificate.undecided().count() > 0);
-    assert!(oddswim_core::certify::tiles(
-        &range.slabs,
-        &q(1, 1),
-        &q(9, 8)
-    ));
+    // A range that holds nu = 1 is refused at once, with the reason: halving never helps.
+    for (lo, hi) in [(q(1, 1), q(9, 8)), (q(1, 2), q(2, 1)), (q(7, 8), q(1, 1))] {
+        let e = run(lo, hi)
+            .expect_err("a range through nu = 1 is refused")
+            .to_string();
+        assert!(
+            e.contains("nu = 1") && e.contains("vanish identically"),
+            "{e}"
+        );
+    }
+    // The enclosures over the slab [1, 9/8] decide no box either, however fine.
+    let p = oddswim_core::certify::enclose_slab(&q(1, 1), &q(9, 8), &q(1, 1), &q(0, 1));
+    assert!(oddswim_core::certify::holds_isotropic(&p));
+    for (level, i, j) in [(3u8, 2u64, 5u64), (5, 7, 20), (7, 100, 3)] {
+        let cell = oddswim_core::certify::Cell { level, i, j };
+        assert!(!oddswim_core::certify::decide(&p, cell, &options.boxes).decided);
+    }
+    // An empty list of slabs, or a degenerate range, tiles nothing.
+    assert!(!oddswim_core::certify::tiles(&[], &q(2, 1), &q(2, 1)));
+    assert!(!oddswim_core::certify::tiles(&[], &q(2, 1), &q(3, 1)));
     // Bad ranges are errors, not verdicts.
     assert!(run(q(2, 1), q(2, 1)).is_err());
     assert!(run(q(0, 1), q(2, 1)).is_err());
@@ -565,6 +647,11 @@ fn range_cuts_tile_and_follow_the_width_rule() {
         assert!(cuts.iter().all(|(a, b)| a < b && b - a <= widest));
     }
     assert!(range_cuts(&r(2, 1), &r(2, 1)).is_err());
+    // Ranges below 1 are cut too; one that holds 1 is refused before any slab.
+    assert!(range_cuts(&r(1, 2), &r(3, 4)).is_ok());
+    for (lo, hi) in [(r(1, 2), r(2, 1)), (r(1, 1), r(2, 1)), (r(1, 2), r(1, 1))] {
+        assert!(range_cuts(&lo, &hi).is_err(), "[{lo}, {hi}]");
+    }
 }
 
 /// The symmetries a certificate may use hold for the model, at the level of what the proof

@@ -82,8 +82,8 @@ fn paper_exact(nu: (i64, i64), k: (i64, i64), ko: (i64, i64)) -> ParamsS<BigRati
 
 #[test]
 fn straight_shape_fields_are_the_documented_rationals() {
-    // ARCHITECTURE.md (Appendix A sign): f1 = (0, -1/2, 21/5, -48/5, -33/5), f2 = (0, 1/2, 21/5,
-    // -33/5, -48/5) for nu = 2, k = 1, ko = 0. The physical sign used here flips both.
+    // docs/conventions.md, in the physical sign used here: f1 = (0, 1/2, -21/5, 48/5, 33/5),
+    // f2 = (0, -1/2, -21/5, 33/5, 48/5) for nu = 2, k = 1, ko = 0 (Appendix A's sign flips both).
     let p = paper_exact((2, 1), (1, 1), (0, 1));
     let z = <BigRational as Scalar>::zero();
     let g = local_fields(&p, &[z.clone(), z]).unwrap();
@@ -146,7 +146,7 @@ fn abnormal_covectors_annihilate_the_flag_at_the_straight_shape() {
 }
 
 #[test]
-fn det_l_straight_exact_matches_reading_md() {
+fn det_l_straight_exact_matches_the_documented_value() {
     // docs/conventions.md: nu = 2, k = 1, ko = 3/5 gives exactly 668046171592224/6103515625.
     let p = paper_exact((2, 1), (1, 1), (3, 5));
     let d = det_l_straight_exact(&p).unwrap();
@@ -446,4 +446,53 @@ fn bad_input_is_rejected_with_the_value_named() {
             }
         )
         .is_err());
+}
+
+#[test]
+fn an_exact_zero_column_is_a_value_not_an_underflow() {
+    // At nu = 1 (isotropic drag) the exact rational jets give [f1,f2] = 0 at the straight shape
+    // (the expected value, computed in exact arithmetic); the f64 path must return that zero,
+    // not call it underflow.
+    let r = |n: i64| BigRational::from_integer(n.into());
+    let exact = ParamsS::rational(r(1), r(1), r(1)).unwrap();
+    let zero = <BigRational as Scalar>::zero();
+    let cols = family(&exact, &[zero.clone(), zero], 3).unwrap();
+    assert!(cols[2]
+        .iter()
+        .all(|v| v == &<BigRational as Scalar>::zero()));
+    let s = Swimmer::new(1.0, 1.0, 1.0).unwrap();
+    let got = s.bracket_matrix([0.0, 0.0], 3, Method::Jet).unwrap();
+    assert_eq!(got[2], [0.0; 5]);
+    assert!(got[0].iter().any(|v| v.abs() > 0.1));
+    assert!(s.singular_values([0.0, 0.0], 4).is_ok());
+    // Far outside f64's range the guard still refuses (f1, f2 themselves underflow, or a
+    // column overflows).
+    for (nu, k, ko) in [
+        (1e300, 1.0, 0.0),
+        (1.0, 1.0, 1e300),
+        (1e-300, 1.0, 0.0),
+        (2.0, 1e-200, 0.0),
+    ] {
+        let s = Swimmer::new(nu, k, ko).unwrap();
+        assert!(
+            s.bracket_matrix([0.1, 0.2], 3, Method::Jet).is_err(),
+            "{nu} {k} {ko}"
+        );
+    }
+}
+
+#[test]
+fn det_l_gradient_out_of_range_is_an_error_not_a_nan() {
+    // ko = 1e40: det L ~ (k^2 + ko^2)^5 = 1e400 overflows; found by hypothesis (a NaN pair was
+    // returned by the binding). In range, the value is det L's to rounding.
+    let p = Params::new(2.0, 1.0, 1e40).unwrap();
+    for a in [[0.84765625, 0.84765625], [0.0, 0.0]] {
+        let e = oddswim_core::detl::det_l_gradient(&p, a).expect_err("out of range");
+        assert!(e.to_string().contains("outside the range of f64"), "{e}");
+    }
+    let p = Params::new(2.0, 1.0, 0.6).unwrap();
+    let (d, g) = oddswim_core::detl::det_l_gradient(&p, [0.3, -0.4]).unwrap();
+    let want = det_l(&p, [0.3, -0.4]).unwrap();
+    assert!((d - want).abs() <= 1e-13 * want.abs(), "{d} against {want}");
+    assert!(g.iter().all(|v| v.is_finite()));
 }

@@ -27,6 +27,7 @@ pub(crate) struct PySearch {
 #[pymethods]
 impl PySearch {
     #[new]
+    #[pyo3(signature = (nu, k, ko, start_level, max_level, minors, symmetry, degree, max_boxes=None, exhaustive=false))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         nu: String,
@@ -37,6 +38,8 @@ impl PySearch {
         minors: usize,
         symmetry: &str,
         degree: u8,
+        max_boxes: Option<usize>,
+        exhaustive: bool,
     ) -> CoreResult<Self> {
         let exact = Exact { nu, k, ko };
         let p = certify::enclose(&exact.params().map_err(value_error)?);
@@ -46,6 +49,8 @@ impl PySearch {
             minors,
             symmetry: Symmetry::named(symmetry)?,
             degree,
+            max_boxes,
+            stop_when_a_level_decides_nothing: !exhaustive,
         };
         Ok(PySearch {
             search: Some(Search::new(p, options)?),
@@ -147,6 +152,7 @@ fn certify_range<'py>(
             minors,
             symmetry: Symmetry::named(symmetry)?,
             degree,
+            ..Options::default()
         },
         halvings,
     };
@@ -253,6 +259,7 @@ fn certificate_dict<'py>(
     )?;
     d.set_item("overlaps", certify::overlaps(b))?;
     d.set_item("seconds", seconds)?;
+    d.set_item("stopped", cert.stopped.map(|s| s.to_string()))?;
     Ok(d)
 }
 

@@ -250,9 +250,7 @@ impl PySwimmer {
         alpha: PyReadonlyArray1<'py, f64>,
     ) -> CoreResult<(f64, Bound<'py, PyArray1<f64>>)> {
         let a = fixed::<2>("alpha", &alpha)?;
-        self.inner.det_l(a)?; // validates alpha
-        let (d, g) =
-            oddswim_core::detl::det_l_with_gradient(&self.inner.params.to_scalar::<f64>(), &a)?;
+        let (d, g) = oddswim_core::detl::det_l_gradient(&self.inner.params, a)?;
         Ok((d, g.to_vec().into_pyarray(py)))
     }
 

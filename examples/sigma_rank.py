@@ -19,4 +19,4 @@ ax.set(xlabel="arc length along Sigma", ylabel="s5 / s1",
        title=f"min s5/s1 (degree 4) = {curves.min_rel_sv4:.2e}; degree 3 (dotted) is rank 4 on Sigma")
 ax.legend(fontsize=8)
 print(f"degree-4 family: min s5/s1 = {curves.min_rel_sv4:.3e}, rank drops: {len(curves.rank_drops)}")
-fig.savefig(out_path("certificate.png"), dpi=120)
+fig.savefig(out_path("sigma_rank.png"), dpi=120)
