@@ -1,7 +1,7 @@
 """Point-to-point steering at least energy (Problem prob:opt): J*(chi)/J*(0) for a translation, a
 turn, a lateral shift and a move onto Sigma, each from rest in T = 2, by multiple shooting (20
-nodes here, to keep the example short; the documentation's table uses 40), and the optimal x
-control at chi = 0.6 re-simulated."""
+nodes and the two ends chi = 0 and 1 here, to keep the example short; the documentation's table
+uses 40 nodes), and the optimal x control at chi = 0.6 re-simulated."""
 
 import numpy as np
 from _common import out_path
@@ -10,7 +10,7 @@ import oddswim
 from oddswim import steer
 from oddswim.plot import _figure
 
-chis = np.array([0.0, 0.5, 1.0])
+chis = np.array([0.0, 1.0])
 curve = steer.cost_curve(2.0, 1.0, chis, T=2.0, nodes=20, starts=1, progress=False)
 print("manoeuvre  " + "  ".join(f"chi={c:.2f}" for c in chis))
 for name in curve.cost:
