@@ -107,6 +107,18 @@ def test_reproduce_rejects_bad_arguments():
         reproduce.reproduce("unused", grid=1)
 
 
+def test_a_failed_figure_still_leaves_the_report(tmp_path, monkeypatch):
+    def broken():
+        raise ModuleNotFoundError("No module named 'scipy'")
+
+    monkeypatch.setattr(report, "CLAIMS", [controllability.det_l_straight])
+    monkeypatch.setattr(reproduce, "figures", lambda grid: [("fig_bad.png", broken)])
+    with pytest.raises(reproduce.FiguresFailed, match="fig_bad.png"):
+        reproduce.reproduce(str(tmp_path), grid=2, progress=False)
+    text = (tmp_path / "REPORT.md").read_text()
+    assert "**reproduced**" in text and "Figures not drawn (an error): fig_bad.png" in text
+
+
 def test_a_row_that_raises_is_reported_as_an_error():
     def broken():
         raise ModuleNotFoundError("No module named 'scipy'")

@@ -23,9 +23,14 @@ def main(argv=None) -> int:
         return run_cli(args)
     if args.grid < 2:
         ap.error(f"--grid must be at least 2, got {args.grid}")
-    from .reproduce import reproduce
+    from .reproduce import FiguresFailed, reproduce
 
-    claims = reproduce(args.out, args.grid)
+    try:
+        claims = reproduce(args.out, args.grid)
+    except FiguresFailed as e:
+        print((pathlib.Path(args.out) / "REPORT.md").read_text())
+        print(f"error: {e}", file=sys.stderr)
+        return 1
     report = (pathlib.Path(args.out) / "REPORT.md").read_text()
     print(report)
     errors = [c.name for c in claims if c.verdict == "error"]

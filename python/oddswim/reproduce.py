@@ -13,12 +13,13 @@ import pathlib
 import time
 from typing import Callable, List, Optional, Tuple
 
-from . import Swimmer
-from .report import CLAIMS, Claim, render, run
-from .report import open_questions
+import sys
+
+from . import Swimmer, report
+from .report import CLAIMS, Claim, open_questions, render
 from .report._shared import clear
 
-__all__ = ["CLAIMS", "RANGE", "reproduce", "figures"]
+__all__ = ["CLAIMS", "RANGE", "reproduce", "figures", "FiguresFailed"]
 
 #: The range of nu the report certifies (its certificate_range.json).
 RANGE = open_questions.RANGE
@@ -45,7 +46,9 @@ def reproduce(out: str = "oddswim-report", grid: int = 512, progress: Optional[b
     """Run every claim and write ``out/REPORT.md``, the figures, and the certificates the rows
     prove (``certificate_nu2.json``, ``certificate_range.json``, ``certificate_nu_star.json``).
     ``grid`` is the det L heatmap's resolution; a progress bar counts the rows
-    (``progress=False`` turns it off). Returns the claims, in the report's order.
+    (``progress=False`` turns it off). Returns the claims, in the report's order. A figure that
+    fails is reported on stderr and in REPORT.md, and :class:`FiguresFailed` is raised once the
+    report is written.
 
     Example::
 
@@ -62,11 +65,29 @@ def reproduce(out: str = "oddswim-report", grid: int = 512, progress: Optional[b
     clear()
     open_questions.OUTPUT["dir"] = str(folder)
     t0 = time.perf_counter()
-    with tqdm(total=len(CLAIMS), desc="claims", unit="claim", disable=progress is False) as bar:
-        claims = run(workers=workers, progress=lambda c: bar.update(1))
-    made = figures(grid)
-    for name, make in tqdm(made, desc="figures", unit="fig", disable=progress is False):
-        make().savefig(folder / name, dpi=150)
-    (folder / "REPORT.md").write_text(render(claims, time.perf_counter() - t0))
+    rows = list(report.CLAIMS)
+    with tqdm(total=len(rows), desc="claims", unit="claim", disable=progress is False) as bar:
+        claims = report.run(rows, workers=workers, progress=lambda c: bar.update(1))
+    failed = []
+    for name, make in tqdm(figures(grid), desc="figures", unit="fig", disable=progress is False):
+        try:
+            make().savefig(folder / name, dpi=150)
+        except Exception as e:  # a figure that fails is reported; the report is still written
+            failed.append(name)
+            print(f"error: {name} was not drawn: {type(e).__name__}: {e}", file=sys.stderr)
+    text = render(claims, time.perf_counter() - t0)
+    if failed:
+        text += f"\nFigures not drawn (an error): {', '.join(failed)}.\n"
+    (folder / "REPORT.md").write_text(text)
     open_questions.OUTPUT["dir"] = None
+    if failed:
+        raise FiguresFailed(failed)
     return claims
+
+
+class FiguresFailed(RuntimeError):
+    """Raised by :func:`reproduce` after it has written REPORT.md, when a figure failed."""
+
+    def __init__(self, names: List[str]):
+        super().__init__(f"figures not drawn: {', '.join(names)}")
+        self.names = names
