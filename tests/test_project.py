@@ -93,7 +93,7 @@ def test_no_dangling_reference_and_none_outside_the_repository():
 def test_the_reference_guard_catches_a_planted_reference(tmp_path):
     planted = tmp_path / "planted.md"
     planted.write_text("See docs/nowhere.md, tests/test_project.py::test_that_is_not_there, "
-                       "ghost_module.py and ../" + "shared/paper; docs/conventions.md and REPORT.md are fine.")
+                       "ghost_module.py and ../" + "shar" + "ed/paper; docs/conventions.md and REPORT.md are fine.")
     got = {ref for _, ref in dangling([planted])}
     assert got == {"docs/nowhere.md", "tests/test_project.py::test_that_is_not_there", "ghost_module.py",
                    "shared" + "/"}, got
