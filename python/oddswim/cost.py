@@ -35,7 +35,7 @@ from ._args import RationalLike, as_fraction, fraction_pair, from_pair
 
 __all__ = ["phi", "phi_exact", "phi0_paper", "Curvature", "reconstruction_curvature", "curvature_exact",
            "closed_form", "closed_form_slope", "shape_block", "area_form_radius", "closed_form_full",
-           "SmallAmplitude", "small_amplitude", "table2", "TurnCost", "turn", "turn_table", "mirror_permutation",
+           "SmallAmplitude", "small_amplitude", "mu_extremes", "table2", "TurnCost", "turn", "turn_table", "mirror_permutation",
            "COMPONENTS"]
 
 #: The net motions whose quadratic forms :func:`small_amplitude` returns.
@@ -286,18 +286,23 @@ def small_amplitude(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: 
     return SmallAmplitude(s.nu, s.k, s.ko, omega, harmonics, bool(steady), d["period"], B, lin, Q, cubic)
 
 
+def mu_extremes(nu: float, k: float, omega: float, chis, component: str = "x", harmonics: int = 2,
+                steady: bool = False, **method) -> np.ndarray:
+    """(lowest, highest) eigenvalue of the restricted form of ``component`` (:meth:`SmallAmplitude.mu`)
+    at chi = 0 and at each of ``chis`` (k_o = chi k): shape (1 + len(chis), 2). One expansion per
+    chi serves a target of fixed sign and one of either sign (:func:`table2`)."""
+    axis = np.concatenate([[0.0], _chis(chis)])
+    return np.array(_map(lambda chi: small_amplitude(Swimmer(nu, k, chi * k), omega, harmonics, steady,
+                                                     **method).mu(component), axis))
+
+
 def table2(nu: float, k: float, omega: float, chis, component: str = "x", harmonics: int = 2,
            steady: bool = False, magnitude: bool = False, **method) -> np.ndarray:
     """J*(chi)/J*(0) = mu(0)/mu(chi) for a fixed small net motion ``component``, mu the highest
     eigenvalue of Q restricted to the admissible gaits (``magnitude=True``: the largest |eigenvalue|,
     a target of either sign). ``method`` keywords go to :func:`small_amplitude`."""
-    chis = _chis(chis)
-
-    def mu(chi):
-        lo, hi = small_amplitude(Swimmer(nu, k, chi * k), omega, harmonics, steady, **method).mu(component)
-        return max(abs(lo), abs(hi)) if magnitude else hi
-
-    mus = np.array(_map(mu, np.concatenate([[0.0], chis])))
+    ext = mu_extremes(nu, k, omega, chis, component, harmonics, steady, **method)
+    mus = np.abs(ext).max(axis=1) if magnitude else ext[:, 1]
     if mus[0] <= 0:
         raise ValueError(f"the {component} form has no positive direction at chi = 0 (mu = {mus[0]:.3g}); "
                          "use magnitude=True or another component")

@@ -157,8 +157,7 @@ def cost_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Optio
     fig = _figure(figsize=(7.2, 4.8))
     ax = fig.add_subplot()
     # One expansion per chi serves both curves: mu(chi) for +x, the largest |eigenvalue| for |x|.
-    mus = np.array(cost._map(lambda chi: cost.small_amplitude(Swimmer(nu, k, chi * k), omega).mu("x"),
-                             np.concatenate([[0.0], axis])))
+    mus = cost.mu_extremes(nu, k, omega, axis)
     signed, either = mus[:, 1], np.abs(mus).max(axis=1)
     ax.plot(axis, signed[0] / signed[1:], color="C0", lw=2, label="full model, fixed +x (from rest, ker B)")
     ax.plot(axis, either[0] / either[1:], color="C0", lw=1.2, ls="--",

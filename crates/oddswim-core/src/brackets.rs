@@ -61,6 +61,18 @@ pub const COLUMN_NAMES: [&str; 9] = [
     "[f2,[f2,[f1,f2]]]",
 ];
 
+/// The bracket degree of family column `i`: COLUMN_NAMES (f1, f2; [f1,f2]; two of degree 3;
+/// four of degree 4), then the degree-5 brackets of [`degree_five`].
+pub fn column_degree(i: usize) -> u8 {
+    match i {
+        0 | 1 => 1,
+        2 => 2,
+        3 | 4 => 3,
+        5..=8 => 4,
+        _ => 5,
+    }
+}
+
 /// Labels of the eight right-nested degree-5 brackets [f_i, c] that [`degree_five`] appends,
 /// for c the degree-4 columns 5-8 in turn and i = 1, 2: columns 9-16 of the degree-5 family.
 pub const DEGREE_FIVE_NAMES: [&str; 8] = [

@@ -267,11 +267,10 @@ pub enum Arithmetic {
 
 /// The bracket degree a minor needs: 3 for det L's columns, 4 up to column 8, 5 beyond.
 pub fn degree_of(columns: &[u8; 5]) -> u8 {
-    match columns.iter().max() {
-        Some(&c) if c >= 9 => 5,
-        Some(&c) if c >= 5 => 4,
-        _ => 3,
-    }
+    columns
+        .iter()
+        .map(|&c| crate::brackets::column_degree(c as usize))
+        .fold(3, u8::max)
 }
 
 /// A rigorous enclosure, over the box x, of the 5 x 5 minor of the bracket family with these

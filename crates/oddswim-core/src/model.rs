@@ -35,17 +35,6 @@ fn check_alpha(alpha: &[f64; 2]) -> Result<()> {
     Ok(())
 }
 
-/// The bracket degree of family column `i` (COLUMN_NAMES, then the degree-5 brackets).
-fn column_degree(i: usize) -> i32 {
-    match i {
-        0 | 1 => 1,
-        2 => 2,
-        3 | 4 => 3,
-        5..=8 => 4,
-        _ => 5,
-    }
-}
-
 /// Bracket columns out of f64's range: a non-finite entry, or a column lost to underflow.
 /// The families scale like powers of (k^2 + ko^2) and 1/nu, so extreme parameters reach either
 /// end. A small column is not by itself a loss: at nu = 1, [f1,f2] is exactly zero. A degree-d
@@ -64,7 +53,7 @@ pub fn check_columns(cols: &[[f64; 5]], params: &Params) -> Result<()> {
     for (i, c) in cols.iter().enumerate() {
         let m = largest(c);
         let natural_underflows =
-            i < 2 || f64::from(column_degree(i)) * field_size.log2() < tiny.log2();
+            i < 2 || f64::from(brackets::column_degree(i)) * field_size.log2() < tiny.log2();
         if !m.is_finite() || (m < tiny && natural_underflows) {
             return Err(Error::OutOfRange(format!(
                 "the bracket column {} ({}) is outside the range of f64 for nu = {:?}, k = {:?}, ko = {:?}: \
