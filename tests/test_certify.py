@@ -2,7 +2,7 @@
 det L vanishes identically) nothing is certified, and bad input is refused. The full nu = 2
 certificate is written by the main job, and tests/test_reproduce.py checks it (one search, not
 two, in CI). The enclosures themselves are tested against double-double values in
-crates/oddswim-core/tests/certify.rs."""
+crates/oddswim-core/tests/suite/certify.rs."""
 
 import json
 import re

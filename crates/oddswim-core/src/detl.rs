@@ -2,8 +2,9 @@
 //! depend on theta: every column carries the same T(theta), and det T = 1.
 
 use crate::brackets::family_from_jets;
-use crate::detl_kernel::{angle_trig, det_l_row, KernelParams};
+use crate::detl_kernel::det_l_row;
 use crate::error::{Error, Result};
+use crate::field_kernel::{angle_trig, KernelParams};
 use crate::fields::field_jets;
 use crate::linalg::det;
 use crate::params::{Params, ParamsS};
@@ -129,7 +130,7 @@ pub fn det_l_straight_exact(p: &ParamsS<BigRational>) -> Result<BigRational> {
 
 /// det L on the grid alpha_m1 x alpha_p1, row-major with shape (len(alpha_p1), len(alpha_m1)):
 /// entry [i][j] is at (alpha_m1[j], alpha_p1[i]). Points are independent, so the result does
-/// not depend on the number of threads. This is the fast kernel (`detl_kernel`);
+/// not depend on the number of threads. This is the fast kernel (`detl_kernel`, on `field_kernel`);
 /// [`det_l_grid_reference`] is the generic code it is tested against.
 pub fn det_l_grid(p: &Params, alpha_m1: &[f64], alpha_p1: &[f64]) -> Result<Vec<f64>> {
     let kp = KernelParams::of(&p.to_scalar::<f64>());

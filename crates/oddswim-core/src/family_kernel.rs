@@ -2,11 +2,11 @@
 //!
 //! `brackets::family` is the reference: generic in the scalar and the jet order, its products
 //! loop over tables of monomial pairs. Here the order is fixed (fields to order 3, brackets down
-//! to order 0), so every product is a short straight-line sum, and the fields come from the det
-//! L kernel's series solve carried to order 3 (A = -R_loc has no mixed terms). The two agree to
+//! to order 0), so every product is a short straight-line sum, and the fields come from the f64
+//! field kernel's series solve (`field_kernel`) carried to order 3 (A = -R_loc has no mixed terms). The two agree to
 //! rounding (tests below, and against finite differences in tests/).
 
-use crate::detl_kernel::{fields_at, KernelParams};
+use crate::field_kernel::{fields_at, KernelParams};
 
 /// A field as a jet in the shape offsets (x, y) to order 3, graded: coefficients of 1, x, y,
 /// x^2, xy, y^2, x^3, x^2 y, x y^2, y^3, each a 5-vector.

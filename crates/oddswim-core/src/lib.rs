@@ -16,6 +16,7 @@ pub mod detl_kernel;
 pub mod error;
 pub mod family_kernel;
 pub mod fd;
+pub mod field_kernel;
 pub mod fields;
 pub mod gait;
 pub mod interval;

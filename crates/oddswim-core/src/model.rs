@@ -119,7 +119,7 @@ impl Swimmer {
             // The f64 kernel; `brackets::family` is its reference (the kernel's tests).
             Method::Jet => {
                 let n = brackets::family_size(degree)?;
-                let p = crate::detl_kernel::KernelParams::of(&self.params.to_scalar::<f64>());
+                let p = crate::field_kernel::KernelParams::of(&self.params.to_scalar::<f64>());
                 Ok(crate::family_kernel::family(&p, alpha)[..n].to_vec())
             }
             Method::FiniteDifference { order, step } => crate::fd::family_fd(

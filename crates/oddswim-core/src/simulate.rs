@@ -5,15 +5,15 @@
 //! the placement, so the steady periodic orbit is a fixed point of a 2-D map, found by Newton
 //! with the Jacobian from the variational equations (D S from order-1 jets).
 
-use crate::detl_kernel::{fields_f64, KernelParams};
 use crate::error::{check_finite, check_positive, Error, Result};
+use crate::field_kernel::{fields_f64, KernelParams};
 use crate::fields::local_fields;
 use crate::gait::{Control, Gait};
 use crate::ode::{dopri, rk4, DenseStep, Integrator};
 use crate::params::{Params, ParamsS};
 
 /// g1, g2 at a shape (and their alpha-derivatives if asked) by the f64 kernel of
-/// `detl_kernel`. A non-finite result (a shape or nu outside the model's range) is an error,
+/// `field_kernel`. A non-finite result (a shape or nu outside the model's range) is an error,
 /// with the generic code's message.
 fn fields(p: &ParamsS<f64>, alpha: [f64; 2], derivatives: bool) -> Result<[[[f64; 5]; 3]; 2]> {
     let g = fields_f64(&KernelParams::of(p), alpha, derivatives);
@@ -74,10 +74,15 @@ fn qdot<C: Control + ?Sized>(p: &ParamsS<f64>, gait: &C, t: f64, q: &[f64; 5]) -
     ])
 }
 
+/// A fallible right-hand side y' = f(t, y).
+type Field<'a, const N: usize> = dyn FnMut(f64, &[f64; N]) -> Result<[f64; N]> + 'a;
+/// Sees every accepted step: its end time and state, and its dense output if the method has one.
+type Observer<'a, const N: usize> = dyn FnMut(f64, &[f64; N], Option<&DenseStep<N>>) + 'a;
+
 /// Wraps a fallible right-hand side for the integrators: the first error is kept and the
 /// state derivative is NaN from then on, which stops the adaptive integrator at once.
 struct Rhs<'a, const N: usize> {
-    f: Box<dyn FnMut(f64, &[f64; N]) -> Result<[f64; N]> + 'a>,
+    f: Box<Field<'a, N>>,
     error: Option<Error>,
     cancel: crate::cancel::Flag,
 }
@@ -122,7 +127,7 @@ fn integrate<const N: usize>(
     t0: f64,
     y0: [f64; N],
     t1: f64,
-    observe: &mut dyn FnMut(f64, &[f64; N], Option<&DenseStep<N>>),
+    observe: &mut Observer<'_, N>,
 ) -> Result<[f64; N]> {
     method.validate()?;
     let mut f = |t: f64, y: &[f64; N]| rhs.call(t, y);

@@ -109,11 +109,12 @@ pub fn segment(
     )?))
 }
 
-/// [`segment`] with the Hessians (5 x 9 x 9) of the end state as well: the second-order
-/// information an SQP solver needs for the exact Hessian of the Lagrangian.
+/// A segment's end state and Jacobian, with the Hessians (5 x 9 x 9) of the end state.
 pub type SegmentHessians = (Segment, [[[f64; 9]; 9]; 5]);
 
-pub fn segment2(
+/// [`segment`] with the Hessians of the end state as well: the second-order information an
+/// SQP solver needs for the exact Hessian of the Lagrangian.
+pub fn segment_with_hessians(
     p: &Params,
     q0: [f64; 5],
     ua: [f64; 2],
@@ -128,7 +129,7 @@ pub fn segment2(
 
 /// Every segment k of a multiple-shooting grid, from the node states q[k] under the linear
 /// control from u[k] to u[k + 1]: `segment_fn(q[k], u[k], u[k + 1])` (for instance [`segment`] or
-/// [`segment2`]) in parallel; independent segments, so thread-count independent.
+/// [`segment_with_hessians`]) in parallel; independent segments, so thread-count independent.
 pub fn on_grid<R: Send>(
     q: &[[f64; 5]],
     u: &[[f64; 2]],

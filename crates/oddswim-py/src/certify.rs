@@ -1,7 +1,7 @@
 //! The certificate: a search the Python side steps (for its progress bar and Ctrl-C between
 //! batches), and the check of a certificate file. The file format is the CLI crate's.
 
-use crate::{interruptible, CoreError, CoreResult};
+use crate::errors::{interruptible, CoreError, CoreResult};
 use numpy::ndarray::{Array1, Array2};
 use numpy::IntoPyArray;
 use oddswim_cli::certificate::{self, Exact};

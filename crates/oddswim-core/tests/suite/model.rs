@@ -1,6 +1,6 @@
 //! The model against the paper, docs/conventions.md, exact arithmetic and independent methods.
 
-mod common;
+use crate::common;
 use common::*;
 use num_rational::BigRational;
 use oddswim_core::brackets::family;
@@ -404,7 +404,7 @@ fn grid_equals_pointwise_and_is_thread_count_independent() {
                 let (got, point) = (one[i * am.len() + j], det_l(&p, [a, b]).unwrap());
                 // The reference grid is the pointwise code itself; the fast kernel rounds
                 // differently, by about 1e-13 of det L's scale near Sigma, where det L cancels
-                // (tests/detl_kernel.rs bounds both against double-double).
+                // (tests/suite/detl_kernel.rs bounds both against double-double).
                 if reference {
                     assert_eq!(got, point);
                 } else {

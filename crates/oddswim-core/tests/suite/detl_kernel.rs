@@ -89,7 +89,7 @@ fn the_last_partial_block_and_a_single_point_are_right() {
 
 #[test]
 fn f64_fields_match_the_generic_jets() {
-    use oddswim_core::detl_kernel::{fields_f64, KernelParams};
+    use oddswim_core::field_kernel::{fields_f64, KernelParams};
     use oddswim_core::fields::field_jets;
     for (nu, k, ko) in CASES {
         let p = Params::new(nu, k, ko).unwrap().to_scalar::<f64>();

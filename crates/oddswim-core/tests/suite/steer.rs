@@ -3,7 +3,7 @@
 //! method, on the integrator's own f64 path).
 
 use oddswim_core::ode::Integrator;
-use oddswim_core::steer::{extremal, extremal_flow, segment, segment2};
+use oddswim_core::steer::{extremal, extremal_flow, segment, segment_with_hessians};
 use oddswim_core::{Params, Result};
 
 const TIGHT: Integrator = Integrator::Dopri {
@@ -15,7 +15,7 @@ const TIGHT: Integrator = Integrator::Dopri {
 fn segment_hessian_matches_differences_of_its_jacobian() -> Result<()> {
     let p = Params::new(2.0, 1.0, 0.6)?;
     let (q0, ua, ub) = ([0.01, -0.02, 0.3, 0.4, -0.2], [0.5, -0.1], [0.2, 0.6]);
-    let ((end, jac), hess) = segment2(&p, q0, ua, ub, 0.3, TIGHT)?;
+    let ((end, jac), hess) = segment_with_hessians(&p, q0, ua, ub, 0.3, TIGHT)?;
     let (end1, jac1) = segment(&p, q0, ua, ub, 0.3, TIGHT)?;
     for k in 0..5 {
         assert!((end[k] - end1[k]).abs() < 1e-12);

@@ -3,8 +3,8 @@
 
 use oddswim_core::brackets::family;
 use oddswim_core::dd::DD;
-use oddswim_core::detl_kernel::KernelParams;
 use oddswim_core::family_kernel;
+use oddswim_core::field_kernel::KernelParams;
 use oddswim_core::scalar::Scalar;
 use oddswim_core::{Method, Params, Swimmer};
 use proptest::prelude::*;

@@ -2,7 +2,7 @@
 //! integrator). Expected values: the paper's v1, v2; exact rational arithmetic; central
 //! differences of the plain f64 one-period map.
 
-mod common;
+use crate::common;
 
 use common::q;
 use num_rational::BigRational;

@@ -1,0 +1,161 @@
+//! Dyadic cells of the torus [-pi, pi]^2, and the exact area of a set of them.
+
+use super::MAX_LEVEL;
+use crate::error::{Error, Result};
+use crate::interval::Iv;
+use inari::Interval;
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::One;
+use std::collections::HashSet;
+
+/// A dyadic box of the torus: side 2 pi / 2^level, numbered (i, j) from (-pi, -pi) in
+/// (alpha_-1, alpha_+1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Cell {
+    pub level: u8,
+    pub i: u64,
+    pub j: u64,
+}
+
+impl Cell {
+    pub fn new(level: u8, i: u64, j: u64) -> Result<Cell> {
+        if level > MAX_LEVEL {
+            return Err(Error::InvalidParameter {
+                name: "level",
+                requirement: "at most 30",
+                value: level.to_string(),
+            });
+        }
+        let n = 1u64 << level;
+        for (name, v) in [("i", i), ("j", j)] {
+            if v >= n {
+                return Err(Error::InvalidParameter {
+                    name,
+                    requirement: "below 2^level",
+                    value: format!("{v} at level {level}"),
+                });
+            }
+        }
+        Ok(Cell { level, i, j })
+    }
+
+    /// Enclosures of the two sides [-pi + 2 pi i / 2^level, -pi + 2 pi (i + 1) / 2^level].
+    pub fn sides(&self) -> [Iv; 2] {
+        let scale = (-(self.level as f64)).exp2();
+        let at = |n: u64| Iv(Interval::TAU) * Iv::point(n as f64 * scale) - Iv(Interval::PI);
+        [
+            at(self.i).hull(at(self.i + 1)),
+            at(self.j).hull(at(self.j + 1)),
+        ]
+    }
+
+    pub fn children(&self) -> [Cell; 4] {
+        let (l, i, j) = (self.level + 1, 2 * self.i, 2 * self.j);
+        [
+            Cell { level: l, i, j },
+            Cell {
+                level: l,
+                i: i + 1,
+                j,
+            },
+            Cell {
+                level: l,
+                i,
+                j: j + 1,
+            },
+            Cell {
+                level: l,
+                i: i + 1,
+                j: j + 1,
+            },
+        ]
+    }
+
+    pub fn parent(&self) -> Option<Cell> {
+        (self.level > 0).then(|| Cell {
+            level: self.level - 1,
+            i: self.i / 2,
+            j: self.j / 2,
+        })
+    }
+
+    /// The area as a fraction of the torus, 4^-level.
+    pub fn area(&self) -> BigRational {
+        BigRational::new(
+            BigInt::one(),
+            BigInt::from(1u8) << (2 * self.level as usize),
+        )
+    }
+}
+
+/// The area of the union of dyadic cells, as a fraction of the torus, exactly: cells inside
+/// another of the set, and repeats, are left out, and the rest have disjoint interiors.
+pub fn union_area(cells: impl IntoIterator<Item = Cell>) -> BigRational {
+    let set: HashSet<Cell> = cells.into_iter().collect();
+    let deepest = set.iter().map(|c| c.level).max().unwrap_or(0);
+    // In cells of the deepest level: at most 4^30 per cell, so fewer than 2^64 cells cannot
+    // overflow the sum.
+    let mut count = 0u128;
+    for c in &set {
+        let mut up = c.parent();
+        let inside = std::iter::from_fn(|| {
+            let p = up?;
+            up = p.parent();
+            Some(p)
+        })
+        .any(|p| set.contains(&p));
+        if !inside {
+            count += 1u128 << (2 * (deepest - c.level) as u32);
+        }
+    }
+    BigRational::new(BigInt::from(count), BigInt::one() << (2 * deepest as usize))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn union_area_is_exact_with_repeats_and_nesting() {
+        // A level-1 cell, its own child, a repeat of it and a level-3 cell elsewhere:
+        // 1/4 + 1/64 (by hand).
+        let cells = [
+            Cell {
+                level: 1,
+                i: 0,
+                j: 0,
+            },
+            Cell {
+                level: 2,
+                i: 1,
+                j: 1,
+            },
+            Cell {
+                level: 1,
+                i: 0,
+                j: 0,
+            },
+            Cell {
+                level: 3,
+                i: 7,
+                j: 7,
+            },
+        ];
+        assert_eq!(union_area(cells), BigRational::new(17.into(), 64.into()));
+        assert_eq!(union_area([]), BigRational::new(0.into(), 1.into()));
+    }
+
+    #[test]
+    fn cell_sides_enclose_the_dyadic_box() {
+        // Level 2, i = 1: [-pi + pi/2, 0] exactly; the enclosure must contain both ends.
+        let x = Cell::new(2, 1, 3).expect("valid").sides();
+        let pi = std::f64::consts::PI;
+        assert!(x[0].inf() <= -pi / 2.0 && x[0].sup() >= 0.0 && x[0].sup() < 1e-15);
+        assert!(x[1].inf() <= pi / 2.0 && x[1].sup() >= pi);
+        assert_eq!(
+            Cell::new(3, 5, 6).expect("valid").children()[3].parent(),
+            Cell::new(3, 5, 6).ok()
+        );
+    }
+}

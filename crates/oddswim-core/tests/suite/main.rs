@@ -1,0 +1,16 @@
+//! The core's integration tests, as one test binary: one link of the optimised core instead of
+//! ten (each binary was linked with thin LTO, most of `cargo test --release`'s time), and the
+//! generic code the tests instantiate is compiled once. One module per concern.
+
+mod common;
+
+mod certify;
+mod detl_kernel;
+mod family_kernel;
+mod model;
+mod properties;
+mod reflection;
+mod sigma;
+mod simulate;
+mod steer;
+mod structure_cost;
