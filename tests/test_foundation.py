@@ -11,20 +11,13 @@ import pytest
 
 import baselines
 import oddswim
-from oddswim import Swimmer
+from oddswim import Swimmer, paper
 
 RNG = np.random.default_rng(20261213)
 
 
 def random_q(n):
     return np.column_stack([RNG.uniform(-2, 2, n), RNG.uniform(-2, 2, n), RNG.uniform(-np.pi, np.pi, (n, 3))])
-
-
-def paper_det_l(nu, k, ko):
-    """Eq. (detL) with xi = 1, in exact Fractions."""
-    nu, k, ko = Fraction(nu), Fraction(k), Fraction(ko)
-    return (26873856 * (nu - 1) ** 2 * (19 * nu + 45) * (11 * nu**2 - 14 * nu + 11) * (k**2 + ko**2) ** 5
-            / (625 * nu**12))
 
 
 # ------------------------------------------------------------------ resistance matrix
@@ -134,7 +127,7 @@ def test_det_l_exact_documented_value():
 def test_det_l_exact_matches_eq_detl(nu, k, ko):
     got = oddswim.det_l_straight_exact(nu, k, ko)
     assert isinstance(got, Fraction)
-    assert got == paper_det_l(Fraction(nu), Fraction(k), Fraction(ko))
+    assert got == paper.det_l(Fraction(nu), Fraction(k), Fraction(ko))
     if Fraction(nu) == 1:
         assert got == 0
 

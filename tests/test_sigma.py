@@ -15,6 +15,7 @@ from scipy import ndimage
 import baselines
 import oddswim
 from oddswim import Swimmer
+from oddswim.report.controllability import components
 
 A_CONVENTIONS = 1.05346493555732  # docs/conventions.md, nu = 2, Appendix A coordinates, on the anti-diagonal
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -103,24 +104,23 @@ def test_sign_pattern_and_lobes():
     labels, count = ndimage.label(neg)
     sizes = np.bincount(labels.ravel())[1:] / neg.size
     assert np.sum(sizes > 0.01) == 4  # the figure's four lobes
-    assert torus_components(neg) == 3
-    assert torus_components(~neg) == 1
+    assert components(neg, periodic=True) == 3
+    assert components(~neg, periodic=True) == 1
 
 
-def torus_components(mask):
-    """Connected components of a periodic boolean grid (4-connectivity)."""
-    labels, count = ndimage.label(mask)
-    parent = list(range(count + 1))
-
-    def find(x):
-        while parent[x] != x:
-            x = parent[x]
-        return x
-
-    for u, v in list(zip(labels[0], labels[-1])) + list(zip(labels[:, 0], labels[:, -1])):
-        if u and v:
-            parent[find(u)] = find(v)
-    return len({find(x) for x in range(1, count + 1)})
+def test_the_component_count_by_hand():
+    # Masks whose components are counted by hand: two blocks on a 6 x 6 grid that meet only
+    # across the wrapped edge are one component on the torus, two in the plane; a diagonal
+    # touch does not connect (4-neighbours).
+    m = np.zeros((6, 6), dtype=bool)
+    m[0:2, 0:2] = True
+    m[4:6, 0:2] = True
+    assert components(m, periodic=False) == 2 and components(m, periodic=True) == 1
+    d = np.zeros((4, 4), dtype=bool)
+    d[0, 0] = d[1, 1] = True
+    assert components(d, periodic=False) == 2
+    assert components(np.zeros((3, 3), dtype=bool), periodic=True) == 0
+    assert components(m, periodic=True, min_fraction=0.25) == 0  # 8 of 36 cells
 
 
 def test_heatmap_draws_with_traced_curves(traced, tmp_path):

@@ -26,7 +26,7 @@ def as_fraction(name: str, value: RationalLike) -> Fraction:
     raise ValueError(f"{name} must be an int, a Fraction or a string like '3/5', got {value!r}")
 
 
-def fraction_pair(*values: Fraction) -> Tuple[str, ...]:
+def fraction_strings(*values: Fraction) -> Tuple[str, ...]:
     """Fractions as the 'n/d' strings the extension parses."""
     return tuple(f"{v.numerator}/{v.denominator}" for v in values)
 

@@ -24,7 +24,7 @@ from typing import Optional
 import numpy as np
 
 from . import _core
-from ._args import RationalLike, as_fraction, fraction_pair
+from ._args import RationalLike, as_fraction, fraction_strings
 
 __all__ = ["SYMMETRIES", "Certificate", "RangeCertificate", "certify", "certify_range", "check", "check_range"]
 
@@ -95,14 +95,37 @@ class Certificate:
         return 2 * np.pi / 2.0**self.deepest_level
 
     def bounds(self) -> np.ndarray:
-        """Box sides, shape (n, 2, 2): ``[n, 0] = (lo, hi)`` in alpha_m1, ``[n, 1]`` in alpha_p1."""
+        """The boxes' sides. It raises nothing.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 2, 2)
+            ``[n, 0] = (lo, hi)`` in alpha_m1, ``[n, 1]`` in alpha_p1.
+
+        Examples
+        --------
+        >>> c = certify(2, start_level=1, max_level=1, minors=0, progress=False)
+        >>> c.bounds().shape
+        (4, 2, 2)
+        """
         side = 2 * np.pi / 2.0**self.level
         lo = np.stack([self.i, self.j], axis=1) * side[:, None] - np.pi
         return np.stack([lo, lo + side[:, None]], axis=2)
 
     def images(self) -> np.ndarray:
-        """The boxes' images under the symmetry (not the boxes themselves), as (level, i, j)
-        rows: the mirror (n-1-i, n-1-j), and with the swap also (j, i) and (n-1-j, n-1-i)."""
+        """The boxes' images under the symmetry (not the boxes themselves), as (level, i, j) rows: the
+        mirror (n-1-i, n-1-j), and with the swap also (j, i) and (n-1-j, n-1-i). It raises nothing.
+
+        Returns
+        -------
+        numpy.ndarray of int, shape (m, 3)
+
+        Examples
+        --------
+        >>> c = certify(2, start_level=1, max_level=1, minors=0, symmetry="reflection", progress=False)
+        >>> c.n_boxes, c.images().shape      # two boxes cover the half alpha_m1 >= 0
+        (2, (2, 3))
+        """
         last = 2**self.level - 1
         maps = {"none": [], "reflection": [(last - self.i, last - self.j)],
                 "reflection-and-swap": [(last - self.i, last - self.j), (self.j, self.i),
@@ -111,7 +134,20 @@ class Certificate:
         return np.concatenate(rows) if rows else np.zeros((0, 3), dtype=np.int64)
 
     def verdicts(self) -> np.ndarray:
-        """Per box, the index in :data:`VERDICTS`."""
+        """Per box, the index in ``VERDICTS``: det L > 0, det L < 0, a degree-4 minor, undecided, or a
+        degree-5 minor. It raises nothing.
+
+        Returns
+        -------
+        numpy.ndarray of int, shape (n,)
+
+        Examples
+        --------
+        >>> from oddswim.certify import VERDICTS
+        >>> c = certify(2, start_level=1, max_level=1, minors=0, progress=False)
+        >>> [VERDICTS[v] for v in c.verdicts()] == ["undecided"] * 4   # boxes of side pi decide nothing
+        True
+        """
         det_l = (self.columns == np.arange(5)).all(axis=1)
         five = (self.columns >= 9).any(axis=1)
         out = np.full(self.n_boxes, 3)
@@ -122,6 +158,18 @@ class Certificate:
         return out
 
     def summary(self) -> str:
+        """One line: the boxes by verdict, the smallest side, the area certified and the verdict. It
+        raises nothing.
+
+        Returns
+        -------
+        str
+
+        Examples
+        --------
+        >>> certify(1, progress=False).summary().startswith("nu = 1: ")
+        True
+        """
         counts = np.bincount(self.verdicts(), minlength=len(VERDICTS))
         parts = ", ".join(f"{c} {v}" for c, v in zip(counts, VERDICTS) if c)
         verdict = (f"bracket-generating of step <= {self.step} on the whole torus (any k, ko)"
@@ -131,7 +179,32 @@ class Certificate:
                 f"{self.seconds:.1f} s: {verdict}")
 
     def plot(self, ax=None, grid: int = 256):
-        """The boxes over the det L map (at k = 1, ko = 0), coloured by verdict."""
+        """The boxes over the det L map (at k = 1, ko = 0), coloured by verdict.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Where to draw (default: a new figure).
+        grid : int
+            The det L map's size per axis.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Raises
+        ------
+        ValueError
+            If grid is not a positive integer.
+
+        Examples
+        --------
+        >>> import matplotlib
+        >>> matplotlib.use("Agg")
+        >>> fig = certify(2, start_level=1, max_level=1, minors=0, progress=False).plot(grid=16)
+        >>> type(fig).__name__
+        'Figure'
+        """
         import matplotlib.pyplot as plt
         from matplotlib.collections import PatchCollection
         from matplotlib.patches import Patch, Rectangle
@@ -192,20 +265,18 @@ def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, star
             max_level: int = 12, minors: int = 3, symmetry: str = "none", degree: int = 4,
             max_boxes: Optional[int] = None, exhaustive: bool = False,
             out: Optional[str] = None, progress: Optional[bool] = None) -> Certificate:
-    """Search for a certificate of bracket generation at exact parameters.
+    """Search for a certificate of bracket generation on the whole shape torus, at exact parameters.
 
-    ``nu``, ``k`` and ``ko`` are exact: an int, a :class:`fractions.Fraction` or a string like
-    ``'2'``, ``'3/2'``. The search starts from the uniform grid of ``4**start_level`` boxes and
-    splits every undecided box, down to ``max_level``; ``minors`` degree-4 minors are tried
-    where det L changes sign in a box. ``out`` writes the certificate as JSON (the format of
-    ``oddswim certify --out``), which :func:`check` re-verifies. A progress bar shows the area
-    settled (``progress=False`` turns it off). The result does not depend on the thread count.
+    The search starts from the uniform grid of ``4**start_level`` boxes and splits every
+    undecided box, down to ``max_level``; ``minors`` degree-4 minors are tried where det L
+    changes sign in a box. A progress bar shows the area settled. The result does not depend on
+    the thread count.
 
-    ``symmetry`` (one of :data:`SYMMETRIES`) lets the boxes cover only a fundamental domain:
-    ``"reflection"`` the half alpha_m1 >= 0, ``"reflection-and-swap"`` the quarter
-    |alpha_p1| <= alpha_m1, about 4 times less work. The rank of the bracket family is the
-    same at a shape and at its images (the model's reflection and front-back symmetries, with
-    the K-scaling lemma), so the images of the boxes carry the proof to the whole torus.
+    ``symmetry`` lets the boxes cover only a fundamental domain: ``"reflection"`` the half
+    alpha_m1 >= 0, ``"reflection-and-swap"`` the quarter |alpha_p1| <= alpha_m1, about 4 times
+    less work. The rank of the bracket family is the same at a shape and at its images (the
+    model's reflection and front-back symmetries, with the K-scaling lemma), so the images of
+    the boxes carry the proof to the whole torus.
 
     ``degree=5`` lets the minors of the family with the eight degree-5 brackets decide a box
     where the degree-4 ones fail; the certificate then proves step <= 5 (``step`` says which).
@@ -213,14 +284,49 @@ def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, star
 
     The search stops early, not certified, with the reason in ``stopped``: at once at nu = 1,
     where det L and every minor vanish identically; once a whole level of boxes has decided
-    nothing (near nu = 1 it would otherwise split every box to ``max_level``; ``exhaustive=True``
-    goes on); and after ``max_boxes`` boxes, if given. The boxes not reached are undecided.
+    nothing (near nu = 1 it would otherwise split every box to ``max_level``;
+    ``exhaustive=True`` goes on); and after ``max_boxes`` boxes, if given. The boxes not reached
+    are undecided.
 
-    Example::
+    Parameters
+    ----------
+    nu, k, ko : int, Fraction or str
+        Exact parameters, such as ``2``, ``Fraction(3, 2)`` or ``"3/2"``.
+    start_level : int
+        The first grid, 0-12.
+    max_level : int
+        The deepest level, from start_level to 30.
+    minors : int
+        Degree-4 minors tried on a box, 0-125.
+    symmetry : {"none", "reflection", "reflection-and-swap"}
+        The fundamental domain the boxes cover.
+    degree : int
+        4, or 5 to allow degree-5 minors.
+    max_boxes : int, optional
+        Stop, not certified, after this many boxes.
+    exhaustive : bool
+        Search to max_level even when a level decides nothing.
+    out : str, optional
+        Write the certificate as JSON (the format of ``oddswim certify --out``), which
+        :func:`check` re-verifies.
+    progress : bool, optional
+        Show the progress bar (default: yes).
 
-        >>> c = certify("1", "1", progress=False)
-        >>> c.certified, c.stopped.startswith("at nu = 1 (isotropic drag)")
-        (False, True)
+    Returns
+    -------
+    Certificate
+
+    Raises
+    ------
+    ValueError
+        For a float or malformed rational, nu <= 0 or k <= 0, levels, minors, degree or
+        max_boxes out of range, or an unknown symmetry.
+
+    Examples
+    --------
+    >>> c = certify("1", "1", progress=False)
+    >>> c.certified, c.stopped.startswith("at nu = 1 (isotropic drag)")
+    (False, True)
     """
     fr = [as_fraction(n, v) for n, v in (("nu", nu), ("k", k), ("ko", ko))]
     if max_boxes is not None:
@@ -230,7 +336,7 @@ def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, star
     start_level = _level("start_level", start_level, 0, 12)
     max_level = _level("max_level", max_level, start_level, 30)
     minors = _level("minors", minors, 0, 125)
-    nu_s, k_s, ko_s = fraction_pair(*fr)
+    nu_s, k_s, ko_s = fraction_strings(*fr)
     degree = _level("degree", degree, 4, 5)
     search = _core.CertifySearch(nu_s, k_s, ko_s, start_level, max_level, minors, _symmetry(symmetry),
                                  degree, max_boxes, exhaustive)
@@ -245,9 +351,35 @@ def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, star
 
 
 def check(path: str) -> Certificate:
-    """Re-verify a certificate file, independently of the search that wrote it: every box's
-    minor is enclosed afresh and must keep the claimed sign, and the boxes must cover the torus
-    without overlap. ``certified`` is the verdict; ``failed`` lists the boxes that fail."""
+    """Re-verify a certificate file, independently of the search that wrote it.
+
+    Every box's minor is enclosed afresh (in interval arithmetic) and must keep the claimed
+    sign, and the boxes, with their images under the symmetry, must cover the torus without
+    overlap. ``certified`` is the verdict; ``failed`` lists the boxes that fail.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A file written by :func:`certify` or ``oddswim certify --out``.
+
+    Returns
+    -------
+    Certificate
+
+    Raises
+    ------
+    ValueError
+        If the file is missing, is not a certificate, or holds no box (an empty list proves
+        nothing).
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> path = os.path.join(tempfile.mkdtemp(), "c.json")
+    >>> c = certify(2, start_level=2, max_level=3, progress=False, out=path)
+    >>> check(path).certified == c.certified
+    True
+    """
     d = _core.check_certificate(str(path))
     fr = [as_fraction(n, d[n]) for n in ("nu", "k", "ko")]
     return _from_dict(d, fr[0], fr[1], fr[2], str(path))
@@ -271,7 +403,18 @@ class RangeCertificate:
     step: int = 0
 
     def failed(self) -> list:
-        """The slabs not certified, as (lo, hi) fractions."""
+        """The slabs not certified, as (lo, hi) fractions. It raises nothing.
+
+        Returns
+        -------
+        list of tuple of Fraction
+
+        Examples
+        --------
+        >>> r = certify_range("9/8", "5/4", start_level=2, max_level=3, minors=2, halvings=0)
+        >>> r.failed()[0][0]      # boxes of side pi/4 decide nothing over a slab
+        Fraction(9, 8)
+        """
         return [(lo, hi) for lo, hi, ok, _, _ in self.slabs if not ok]
 
 
@@ -287,15 +430,42 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
                   out: Optional[str] = None) -> RangeCertificate:
     """Certify bracket generation at every nu in ``[nu, nu_max]`` (exact ends), for all shapes.
 
-    The range is cut into slabs of width min(nu/32, |nu - 1|/16, 1/8); on each slab nu is a third
-    variable of the Taylor models, and the torus is searched as by :func:`certify`. A slab that
-    fails is halved, at most ``halvings`` times; one that still fails stays in the result,
-    uncertified. ``out`` writes the range certificate as JSON (the format of
-    ``oddswim certify --nu-max``), which :func:`check_range` re-verifies. Ctrl-C stops it.
-    Long: about 40 s per slab near nu = 2 on two cores, a quarter of that with
-    ``symmetry="reflection-and-swap"`` (see :func:`certify`). With ``degree=5`` a slab that
-    still fails at degree 4 after its halvings is searched again with degree-5 minors, so
-    step <= 4 is proved wherever it holds and step <= 5 where it does not (``step``).
+    The range is cut into slabs of width min(nu/32, |nu - 1|/16, 1/8); on each slab nu is a
+    third variable of the Taylor models, and the torus is searched as by :func:`certify`. A slab
+    that fails is halved, at most ``halvings`` times; one that still fails stays in the result,
+    uncertified. Ctrl-C stops it. Long: about 40 s per slab near nu = 2 on two cores, a quarter
+    of that with ``symmetry="reflection-and-swap"``. With ``degree=5`` a slab that still fails
+    at degree 4 after its halvings is searched again with degree-5 minors, so step <= 4 is
+    proved wherever it holds and step <= 5 where it does not (``step``).
+
+    Parameters
+    ----------
+    nu, nu_max : int, Fraction or str
+        The range's exact ends; it must not hold 1.
+    k, ko : int, Fraction or str
+        Stiffness and odd modulus (the answer does not depend on them).
+    start_level, max_level, minors, symmetry, degree
+        As for :func:`certify`.
+    halvings : int
+        How often a failing slab may be halved, 0-30.
+    out : str, optional
+        Write the range certificate as JSON, which :func:`check_range` re-verifies.
+
+    Returns
+    -------
+    RangeCertificate
+
+    Raises
+    ------
+    ValueError
+        If nu_max <= nu, the range holds nu = 1 (no certificate exists there), or for bad
+        options.
+
+    Examples
+    --------
+    >>> r = certify_range("9/8", "5/4", start_level=2, max_level=3, minors=2, halvings=0)
+    >>> r.certified, r.slabs[0][0], r.slabs[-1][1]
+    (False, Fraction(9, 8), Fraction(5, 4))
     """
     lo, hi = as_fraction("nu", nu), as_fraction("nu_max", nu_max)
     if hi <= lo:
@@ -306,17 +476,42 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
     minors = _level("minors", minors, 0, 125)
     halvings = _level("halvings", halvings, 0, 30)
     degree = _level("degree", degree, 4, 5)
-    lo_s, hi_s, k_s, ko_s = fraction_pair(lo, hi, *fr)
+    lo_s, hi_s, k_s, ko_s = fraction_strings(lo, hi, *fr)
     d = _core.certify_range(lo_s, hi_s, k_s, ko_s, start_level, max_level, minors, halvings,
                             _symmetry(symmetry), degree, None if out is None else str(out))
     return _range_from_dict(d, lo, hi, out)
 
 
 def check_range(path: str, *, reference: bool = True) -> RangeCertificate:
-    """Re-verify a range certificate file: every slab's boxes are enclosed afresh with nu over
-    the slab, and the slabs must tile the range. ``reference=True`` (the default, and the
-    proof) encloses with interval coefficients; ``False`` uses the search's fast arithmetic,
-    about 5 times faster over slabs, whose rounding bound is then part of what is trusted."""
+    """Re-verify a range certificate file: every slab's boxes are enclosed afresh with nu over the
+    slab, and the slabs must tile the range.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A file written by :func:`certify_range` or ``oddswim certify --nu-max``.
+    reference : bool
+        Enclose with interval coefficients (the default, and the proof); False uses the
+        search's fast arithmetic, about 5 times faster over slabs, whose rounding bound is then
+        part of what is trusted.
+
+    Returns
+    -------
+    RangeCertificate
+
+    Raises
+    ------
+    ValueError
+        If the file is missing or malformed, holds no slab, or reference is not a bool.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> path = os.path.join(tempfile.mkdtemp(), "r.json")
+    >>> r = certify_range("9/8", "5/4", start_level=2, max_level=3, minors=2, halvings=0, out=path)
+    >>> check_range(path).certified
+    False
+    """
     if not isinstance(reference, bool):
         raise ValueError(f"reference must be True or False, got {reference!r}")
     d = _core.check_certificate_range(str(path), reference)

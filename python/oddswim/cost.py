@@ -31,7 +31,7 @@ from typing import Dict, Optional, Sequence, Tuple
 import numpy as np
 
 from . import Swimmer, _core, _count, _floats, _real, _vector
-from ._args import RationalLike, as_fraction, fraction_pair, from_pair
+from ._args import RationalLike, as_fraction, fraction_strings, from_pair
 
 __all__ = ["phi", "phi_exact", "phi0_paper", "Curvature", "reconstruction_curvature", "curvature_exact",
            "closed_form", "closed_form_slope", "shape_block", "area_form_radius", "closed_form_full",
@@ -76,19 +76,85 @@ def _chis(chis) -> np.ndarray:
 # ----------------------------------------------------------------------------------------- Phi
 
 def phi(swimmer: Swimmer, alpha) -> float:
-    """Phi(alpha) = d_{alpha_-1} w_2 - d_{alpha_+1} w_1 for w = alpha^T J S(alpha)^-1 d alpha, from
-    exact jets (physical sign; S is the shape block of the control fields)."""
+    """Phi(alpha) = d_(alpha_-1) w_2 - d_(alpha_+1) w_1 for w = alpha^T J S(alpha)^-1 d alpha.
+
+    From exact jets, in the physical sign; S is the shape block of the control fields.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+    alpha : array_like, shape (2,)
+        The shape (alpha_m1, alpha_p1).
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If alpha is not two finite numbers.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> abs(phi(Swimmer(nu=2.0), [0.0, 0.0]) - float(phi_exact(2, 1, 0))) < 1e-13
+    True
+    """
     return _core.phi(_swimmer(swimmer)._core, _vector("alpha", alpha, 2))
 
 
 def phi_exact(nu: RationalLike, k: RationalLike, ko: RationalLike) -> Fraction:
-    """Phi at the straight shape, exactly. It equals tr S0^-1 = 16 nu k / (81 (k^2 + ko^2))."""
+    """Phi at the straight shape, exactly: tr S0^-1 = 16 nu k / (81 (k^2 + ko^2)).
+
+    Parameters
+    ----------
+    nu, k, ko : int, Fraction or str
+        Rationals, nu > 0 and k > 0.
+
+    Returns
+    -------
+    fractions.Fraction
+
+    Raises
+    ------
+    ValueError
+        For a float or a malformed rational, nu <= 0 or k <= 0.
+
+    Examples
+    --------
+    >>> phi_exact(2, 1, 0)
+    Fraction(32, 81)
+    """
     fr = [as_fraction(n, v) for n, v in (("nu", nu), ("k", k), ("ko", ko))]
-    return from_pair(_core.phi_exact(*fraction_pair(*fr)))
+    return from_pair(_core.phi_exact(*fraction_strings(*fr)))
 
 
 def phi0_paper(nu: RationalLike, k: RationalLike) -> Fraction:
-    """The paper's printed Phi(0) = -16 eta / (81 xi k) (xi = 1), in its negative-definite sign."""
+    """The paper's printed Phi(0) = -16 eta / (81 xi k) (xi = 1), in its negative-definite sign.
+
+    Parameters
+    ----------
+    nu, k : int, Fraction or str
+        Rationals.
+
+    Returns
+    -------
+    fractions.Fraction
+
+    Raises
+    ------
+    ValueError
+        For a float or a malformed rational.
+
+    Examples
+    --------
+    >>> phi0_paper(2, 1) == -phi_exact(2, 1, 0)    # the same number in the other sign
+    True
+    """
     return -16 * as_fraction("nu", nu) / (81 * as_fraction("k", k))
 
 
@@ -109,23 +175,94 @@ class Curvature:
 
 
 def reconstruction_curvature(swimmer: Swimmer, alpha) -> Curvature:
-    """The reconstruction curvature at the shape ``alpha`` in f64."""
+    """The curvature of the reconstruction connection at the shape ``alpha``, in f64.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+    alpha : array_like, shape (2,)
+        The shape (alpha_m1, alpha_p1).
+
+    Returns
+    -------
+    Curvature
+
+    Raises
+    ------
+    ValueError
+        If alpha is not two finite numbers.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> c = reconstruction_curvature(Swimmer(nu=2.0), [0.0, 0.0])
+    >>> exact = curvature_exact(2, 1, 0)
+    >>> abs(c.total[2] - float(exact.total[2])) < 1e-13
+    True
+    """
     d = _core.reconstruction_curvature(_swimmer(swimmer)._core, _vector("alpha", alpha, 2))
     return Curvature(tuple(d["d_a"]), tuple(d["bracket"]), tuple(d["total"]))
 
 
 def curvature_exact(nu: RationalLike, k: RationalLike, ko: RationalLike) -> Curvature:
-    """The reconstruction curvature at the straight shape, exactly (Fractions). Its theta part is
-    the F of Theorem thm:cost's eq. (phase)."""
+    """The reconstruction curvature at the straight shape, exactly. Its theta part is the F of the
+    paper's eq. (phase).
+
+    Parameters
+    ----------
+    nu, k, ko : int, Fraction or str
+        Rationals, nu > 0 and k > 0.
+
+    Returns
+    -------
+    Curvature
+        With Fraction components.
+
+    Raises
+    ------
+    ValueError
+        For a float or a malformed rational, nu <= 0 or k <= 0.
+
+    Examples
+    --------
+    >>> c = curvature_exact(2, 1, 0)
+    >>> c.total[1]      # no lateral part at the straight shape, by the reflection
+    Fraction(0, 1)
+    """
     fr = [as_fraction(n, v) for n, v in (("nu", nu), ("k", k), ("ko", ko))]
-    rows = _core.curvature_exact(*fraction_pair(*fr))
+    rows = _core.curvature_exact(*fraction_strings(*fr))
     return Curvature(*(tuple(from_pair(p) for p in row) for row in rows))
 
 
 # --------------------------------------------------------------------------------- closed forms
 
 def closed_form(chi, a: float, omega: float):
-    """Eq. (closedform): J*(chi)/J*(0) = (a^2 + (omega - a|chi|)^2) / ((1 + chi^2)(a^2 + omega^2))."""
+    """Eq. (closedform): J*(chi)/J*(0) = (a^2 + (omega - a|chi|)^2) / ((1 + chi^2)(a^2 + omega^2)).
+
+    Parameters
+    ----------
+    chi : float or array_like
+        Odd ratios.
+    a, omega : float
+        The relaxation rate c0 k and the gait's frequency, positive.
+
+    Returns
+    -------
+    float or numpy.ndarray
+
+    Raises
+    ------
+    ValueError
+        If a or omega is not positive and finite, or chi is not finite.
+
+    Examples
+    --------
+    >>> closed_form([0.0, 1.0], 1.0, 1.0).tolist()
+    [1.0, 0.25]
+    """
     a, omega = _positive("a", a), _positive("omega", omega)
     c = np.abs(_floats("chi", chi))
     if not np.all(np.isfinite(c)):
@@ -138,14 +275,58 @@ def closed_form(chi, a: float, omega: float):
 
 
 def closed_form_slope(a: float, omega: float) -> float:
-    """dJ*/dchi at 0+ of eq. (closedform): -2 a omega / (a^2 + omega^2)."""
+    """dJ*/dchi at 0+ of eq. (closedform): -2 a omega / (a^2 + omega^2).
+
+    Parameters
+    ----------
+    a, omega : float
+        Positive.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If a or omega is not positive and finite.
+
+    Examples
+    --------
+    >>> closed_form_slope(1.0, 1.0)
+    -1.0
+    """
     a, omega = _positive("a", a), _positive("omega", omega)
     return -2 * a * omega / (a**2 + omega**2)
 
 
 def shape_block(swimmer: Swimmer) -> np.ndarray:
-    """C0: the shape block of (-R)^-1 at the straight shape (symmetric positive definite), so
-    that the linearised shape dynamics is alphadot = C0 K (u - alpha)."""
+    """C0: the shape block of (-R)^-1 at the straight shape, so that the linearised shape dynamics
+    is alphadot = C0 K (u - alpha).
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+
+    Returns
+    -------
+    numpy.ndarray, shape (2, 2)
+        Symmetric positive definite.
+
+    Raises
+    ------
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from oddswim import Swimmer
+    >>> c0 = shape_block(Swimmer(nu=2.0))
+    >>> bool(np.allclose(c0, c0.T)), bool(np.all(np.linalg.eigvalsh(c0) > 0))
+    (True, True)
+    """
     s = _swimmer(swimmer)
     f = Swimmer(s.nu, s.k, 0.0).control_fields(np.zeros(5))
     return f[3:, :] / s.k
@@ -153,7 +334,36 @@ def shape_block(swimmer: Swimmer) -> np.ndarray:
 
 def area_form_radius(c0, k: float, chi: float, omega: float) -> float:
     """Lambda(chi): the spectral radius of H = M^dagger J M / 2i with M = (i omega + C0 K)^-1 C0 K,
-    the reorientation (area) per unit energy of a harmonic gait in Remark rem:isotropiccost."""
+    the reorientation (area) per unit energy of a harmonic gait (Remark rem:isotropiccost).
+
+    Parameters
+    ----------
+    c0 : array_like, shape (2, 2)
+        A shape block of (-R)^-1, symmetric positive definite.
+    k : float
+        Stiffness, positive.
+    chi : float
+        Odd ratio.
+    omega : float
+        The gait's frequency, positive.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If c0 is not symmetric positive definite, k or omega is not positive, or omega is so
+        large that Lambda underflows.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> lam0 = area_form_radius(np.eye(2), 1.0, 0.0, 1.0)
+    >>> round(lam0 / area_form_radius(np.eye(2), 1.0, 1.0, 1.0), 12)   # closed_form(1, 1, 1)
+    0.25
+    """
     c0 = _floats("c0", c0)
     if c0.shape != (2, 2) or not np.all(np.isfinite(c0)):
         raise ValueError(f"c0 must be a finite 2 x 2 matrix, got {c0.tolist()}")
@@ -174,7 +384,35 @@ def area_form_radius(c0, k: float, chi: float, omega: float) -> float:
 
 def closed_form_full(swimmer: Swimmer, omega: float, chis) -> np.ndarray:
     """The ratio J*(chi)/J*(0) = Lambda(0)/Lambda(chi) of Remark rem:isotropiccost with the model's
-    full (non-isotropic) C0 instead of c0 I; ``swimmer`` supplies nu and k."""
+    full (non-isotropic) C0 in place of c0 I.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+        It supplies nu and k.
+    omega : float
+        The gait's frequency, positive.
+    chis : array_like
+        Odd ratios, non-empty and finite.
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(chis),)
+
+    Raises
+    ------
+    ValueError
+        For bad chis or omega.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> closed_form_full(Swimmer(nu=2.0), 1.0, [0.0]).tolist()
+    [1.0]
+    """
     s = _swimmer(swimmer)
     c0 = shape_block(s)
     base = area_form_radius(c0, s.k, 0.0, omega)
@@ -184,9 +422,24 @@ def closed_form_full(swimmer: Swimmer, omega: float, chis) -> np.ndarray:
 # ------------------------------------------------------------------------ small-amplitude forms
 
 def mirror_permutation(harmonics: int) -> np.ndarray:
-    """The front-back mirror on the coefficients: it swaps the joints, index 4n + 2j + s goes to
-    4n + 2(1 - j) + s. With it, swimmer(chi) under c is swimmer(-chi) under c[perm], with x, y and
-    the area reversed and theta kept."""
+    """The front-back mirror on the gait coefficients: it swaps the joints, index 4n + 2j + s goes
+    to 4n + 2(1 - j) + s. With it, swimmer(chi) under c is swimmer(-chi) under c[perm], with x,
+    y and the area reversed and theta kept. It raises nothing.
+
+    Parameters
+    ----------
+    harmonics : int
+        Harmonics per joint.
+
+    Returns
+    -------
+    numpy.ndarray of int, shape (4 harmonics,)
+
+    Examples
+    --------
+    >>> mirror_permutation(1).tolist()
+    [2, 3, 0, 1]
+    """
     idx = np.arange(4 * int(harmonics))
     n, j, s = idx // 4, (idx // 2) % 2, idx % 2
     return 4 * n + 2 * (1 - j) + s
@@ -232,8 +485,20 @@ class SmallAmplitude:
         return self.period / 4
 
     def constraint_basis(self) -> np.ndarray:
-        """Orthonormal columns spanning the admissible c: ker B from rest (closed gaits to first
-        order), every c on the steady orbit."""
+        """Orthonormal columns spanning the admissible coefficients: ker B from rest (gaits closed to
+        first order), every c on the steady orbit. It raises nothing.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, dim)
+
+        Examples
+        --------
+        >>> from oddswim import Swimmer
+        >>> sa = small_amplitude(Swimmer(nu=2.0), 1.0, harmonics=1)
+        >>> sa.constraint_basis().shape     # B has rank 2 on the 4 coefficients
+        (4, 2)
+        """
         if self.steady:
             return np.eye(self.n)
         _, s, vt = np.linalg.svd(self.B)
@@ -241,6 +506,28 @@ class SmallAmplitude:
         return vt[rank:].T.copy()
 
     def restricted(self, component: str) -> np.ndarray:
+        """The quadratic form of ``component`` restricted to the admissible coefficients.
+
+        Parameters
+        ----------
+        component : str
+            One of ``COMPONENTS`` (or ``"alpha_m1"``, ``"alpha_p1"``).
+
+        Returns
+        -------
+        numpy.ndarray, shape (dim, dim)
+
+        Raises
+        ------
+        ValueError
+            For an unknown component.
+
+        Examples
+        --------
+        >>> from oddswim import Swimmer
+        >>> small_amplitude(Swimmer(nu=2.0), 1.0, harmonics=1).restricted("x").shape
+        (2, 2)
+        """
         z = self.constraint_basis()
         return z.T @ self._q(component) @ z
 
@@ -250,24 +537,103 @@ class SmallAmplitude:
         return self.Q[component]
 
     def mu(self, component: str = "x") -> Tuple[float, float]:
-        """(lowest, highest) eigenvalue of Q restricted to the admissible subspace: the extreme
-        net motion per |c|^2 of a closed gait (per unit energy: divide by T/4)."""
+        """(lowest, highest) eigenvalue of Q restricted to the admissible subspace: the extreme net
+        motion per |c|^2 of a closed gait (per unit energy: divide by T/4).
+
+        Parameters
+        ----------
+        component : str
+            One of ``COMPONENTS``.
+
+        Returns
+        -------
+        lowest, highest : float
+
+        Raises
+        ------
+        ValueError
+            For an unknown component.
+
+        Examples
+        --------
+        >>> from oddswim import Swimmer
+        >>> lo, hi = small_amplitude(Swimmer(nu=2.0), 1.0, harmonics=1).mu("x")
+        >>> lo <= hi
+        True
+        """
         ev = np.linalg.eigvalsh(self.restricted(component))
         return float(ev[0]), float(ev[-1])
 
     def optimal_coefficients(self, component: str = "x") -> np.ndarray:
-        """The unit coefficient vector attaining the highest eigenvalue of :meth:`mu`."""
+        """The unit coefficient vector attaining the highest eigenvalue of :meth:`mu`.
+
+        Parameters
+        ----------
+        component : str
+            One of ``COMPONENTS``.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n,)
+
+        Raises
+        ------
+        ValueError
+            For an unknown component.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from oddswim import Swimmer
+        >>> c = small_amplitude(Swimmer(nu=2.0), 1.0, harmonics=1).optimal_coefficients("x")
+        >>> round(float(np.linalg.norm(c)), 12)
+        1.0
+        """
         w, v = np.linalg.eigh(self.restricted(component))
         return self.constraint_basis() @ v[:, -1]
 
 
 def small_amplitude(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: bool = False, order: int = 2,
                     method: str = "dopri", steps: int = 2000, rtol: float = 1e-12, atol: float = 1e-12) -> SmallAmplitude:
-    """Expand the one-period map in the gait coefficients c to ``order`` (2, or 3 for the cubic
-    forms), with jets in c carried through the integrator (``method`` ``"dopri"`` with
-    ``rtol``/``atol`` or ``"rk4"`` with ``steps`` per period). See :class:`SmallAmplitude`.
+    """Expand the one-period map in the gait coefficients c to ``order``, by jets in c carried
+    through the integrator. Runs with the GIL released.
 
-    ``harmonics`` is 1-3 at order 2 and 1-2 at order 3. Runs with the GIL released.
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+    omega : float
+        The gaits' angular frequency, positive.
+    harmonics : int
+        Harmonics per joint in the coefficients c (1-3 at order 2, 1-2 at order 3).
+    steady : bool
+        Expand the steady orbit's per-cycle motion (True) or one period from rest (False).
+    order : int
+        2 (quadratic forms), or 3 (with the cubic forms).
+    method : {"dopri", "rk4"}
+        The integrator the jets are carried through.
+    steps : int
+        RK4's steps per period.
+    rtol, atol : float
+        Dormand-Prince's tolerances.
+
+    Returns
+    -------
+    SmallAmplitude
+
+    Raises
+    ------
+    ValueError
+        For omega not positive, harmonics outside 1-3, order below 2, or a bad method.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> sa = small_amplitude(Swimmer(nu=2.0), 1.0, harmonics=1)
+    >>> sa.B.shape, sa.Q["x"].shape
+    ((2, 4), (4, 4))
     """
     s = _swimmer(swimmer)
     omega = _positive("omega", omega)
@@ -288,9 +654,41 @@ def small_amplitude(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: 
 
 def mu_extremes(nu: float, k: float, omega: float, chis, component: str = "x", harmonics: int = 2,
                 steady: bool = False, **method) -> np.ndarray:
-    """(lowest, highest) eigenvalue of the restricted form of ``component`` (:meth:`SmallAmplitude.mu`)
-    at chi = 0 and at each of ``chis`` (k_o = chi k): shape (1 + len(chis), 2). One expansion per
-    chi serves a target of fixed sign and one of either sign (:func:`table2`)."""
+    """(lowest, highest) eigenvalue of the restricted form of ``component`` at chi = 0 and at each
+    of ``chis`` (ko = chi k). One expansion per chi serves a target of fixed sign and one of
+    either sign (:func:`table2`).
+
+    Parameters
+    ----------
+    nu, k : float
+        Drag ratio and stiffness.
+    chis : array_like
+        Odd ratios, non-empty and finite.
+    component : str
+        One of ``COMPONENTS``.
+    omega : float
+        The gaits' angular frequency, positive.
+    harmonics : int
+        Harmonics per joint in the coefficients c (1-3 at order 2, 1-2 at order 3).
+    steady : bool
+        Expand the steady orbit's per-cycle motion (True) or one period from rest (False).
+    **method
+        Keywords of :func:`small_amplitude`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (1 + len(chis), 2)
+
+    Raises
+    ------
+    ValueError
+        For bad chis, component or expansion arguments.
+
+    Examples
+    --------
+    >>> mu_extremes(2.0, 1.0, 1.0, [0.3], harmonics=1).shape
+    (2, 2)
+    """
     axis = np.concatenate([[0.0], _chis(chis)])
     return np.array(_map(lambda chi: small_amplitude(Swimmer(nu, k, chi * k), omega, harmonics, steady,
                                                      **method).mu(component), axis))
@@ -298,9 +696,46 @@ def mu_extremes(nu: float, k: float, omega: float, chis, component: str = "x", h
 
 def table2(nu: float, k: float, omega: float, chis, component: str = "x", harmonics: int = 2,
            steady: bool = False, magnitude: bool = False, **method) -> np.ndarray:
-    """J*(chi)/J*(0) = mu(0)/mu(chi) for a fixed small net motion ``component``, mu the highest
-    eigenvalue of Q restricted to the admissible gaits (``magnitude=True``: the largest |eigenvalue|,
-    a target of either sign). ``method`` keywords go to :func:`small_amplitude`."""
+    """J*(chi)/J*(0) = mu(0)/mu(chi) for a fixed small net motion ``component`` (Table 2).
+
+    mu is the highest eigenvalue of Q restricted to the admissible gaits (``magnitude=True``:
+    the largest absolute eigenvalue, a target of either sign).
+
+    Parameters
+    ----------
+    nu, k : float
+        Drag ratio and stiffness.
+    omega : float
+        The gaits' frequency, positive.
+    chis : array_like
+        Odd ratios, non-empty and finite.
+    component : str
+        One of ``COMPONENTS``.
+    harmonics : int
+        Harmonics per joint.
+    steady : bool
+        Per cycle on the steady orbit (True) or one period from rest.
+    magnitude : bool
+        A target of either sign.
+    **method
+        Keywords of :func:`small_amplitude`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(chis),)
+
+    Raises
+    ------
+    ValueError
+        If the form has no positive direction at chi = 0 (use magnitude=True), or for bad
+        arguments.
+
+    Examples
+    --------
+    >>> ratio = table2(2.0, 1.0, 4.0, [0.3])
+    >>> bool(0 < ratio[0] < 1)      # odd elasticity lowers the cost of a translation
+    True
+    """
     ext = mu_extremes(nu, k, omega, chis, component, harmonics, steady, **method)
     mus = np.abs(ext).max(axis=1) if magnitude else ext[:, 1]
     if mus[0] <= 0:
@@ -330,6 +765,29 @@ class TurnCost:
     optimiser_agreeing: int
 
     def energy(self, dtheta: float) -> float:
+        """The minimal energy of a turn by dtheta: (T/4) (|dtheta| / tau)^(2/3).
+
+        Parameters
+        ----------
+        dtheta : float
+            The turn, in radians.
+
+        Returns
+        -------
+        float
+
+        Raises
+        ------
+        TypeError
+            If dtheta is not a real number.
+
+        Examples
+        --------
+        >>> from oddswim import Swimmer
+        >>> t = turn(Swimmer(nu=2.0, ko=0.5), 1.0, harmonics=1, steady=True, starts=4)
+        >>> t.energy(-0.01) == t.energy(0.01)     # the cubic form is odd
+        True
+        """
         return self.period / 4 * (abs(float(dtheta)) / self.tau) ** (2.0 / 3.0)
 
 
@@ -361,13 +819,49 @@ def _max_on_sphere(t: np.ndarray, starts: int, seed: int):
 
 def turn(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: bool = False, starts: int = 24,
          seed: int = 0, **method) -> TurnCost:
-    """The cubic reorientation form of closed gaits and the cheapest turn.
+    """The cubic reorientation form of closed gaits, and the cheapest turn.
 
     On the steady orbit every cycle is closed and theta per cycle is the cubic form over all c.
     From rest the gait must close exactly: alpha(T) = B c + B3[c] (odd in c by the reflection
     symmetry), and a closing correction of order |c|^3 shifts theta by the linear part
     lambda . B; so the turn of a closed gait is the cubic part of theta - lambda . alpha(T) on
-    ker B, with lambda solving B^T lambda = linear['theta'].
+    ker B, with lambda solving B^T lambda = linear['theta']. The maximum on the sphere is found
+    by BFGS (scipy) from several random starts.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+    omega : float
+        The gaits' angular frequency, positive.
+    harmonics : int
+        Harmonics per joint in the coefficients c (1-3 at order 2, 1-2 at order 3).
+    steady : bool
+        Expand the steady orbit's per-cycle motion (True) or one period from rest (False).
+    starts : int
+        Random starts of the maximisation.
+    seed : int
+        Their seed.
+    **method
+        Keywords of :func:`small_amplitude`.
+
+    Returns
+    -------
+    TurnCost
+
+    Raises
+    ------
+    ValueError
+        For bad expansion arguments.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> t = turn(Swimmer(nu=2.0, ko=0.5), 1.0, harmonics=1, steady=True, starts=4)
+    >>> t.tau > 0 and t.optimiser_agreeing >= 1
+    True
     """
     sa = small_amplitude(swimmer, omega, harmonics, steady, order=3, **method)
     if sa.cubic is None:  # order 3 always carries them; a guard that survives python -O
@@ -383,7 +877,37 @@ def turn(swimmer: Swimmer, omega: float, harmonics: int = 2, steady: bool = Fals
 
 
 def turn_table(nu: float, k: float, omega: float, chis, harmonics: int = 2, steady: bool = False, **kw) -> np.ndarray:
-    """J*(chi)/J*(0) for a fixed small turn: (tau(0)/tau(chi))^(2/3)."""
+    """J*(chi)/J*(0) for a fixed small turn: (tau(0)/tau(chi))^(2/3).
+
+    Parameters
+    ----------
+    nu, k : float
+        Drag ratio and stiffness.
+    omega : float
+        The gaits' frequency, positive.
+    chis : array_like
+        Odd ratios, non-empty and finite.
+    harmonics : int
+        Harmonics per joint.
+    steady : bool
+        Per cycle on the steady orbit (True) or from rest.
+    **kw
+        Keywords of :func:`turn`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(chis),)
+
+    Raises
+    ------
+    ValueError
+        For bad chis or expansion arguments.
+
+    Examples
+    --------
+    >>> turn_table(2.0, 1.0, 1.0, [0.5], harmonics=1, steady=True, starts=4).shape
+    (1,)
+    """
     taus = _map(lambda chi: turn(Swimmer(nu, k, chi * k), omega, harmonics, steady, **kw).tau,
                 np.concatenate([[0.0], _chis(chis)]))
     return np.array([(taus[0] / t) ** (2.0 / 3.0) for t in taus[1:]])

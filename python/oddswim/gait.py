@@ -49,7 +49,32 @@ class Gait:
 
     @classmethod
     def reciprocal(cls, eps: float, omega: float, direction: Sequence[float] = (1.0, -1.0)) -> "Gait":
-        """The single reciprocal input u = eps sin(omega t) d (Table 1 uses d = (1, -1))."""
+        """The single reciprocal input u = eps sin(omega t) d (Table 1 uses d = (1, -1)).
+
+        Parameters
+        ----------
+        eps : float
+            The amplitude, in radians.
+        omega : float
+            The angular frequency, positive.
+        direction : sequence of two floats
+            The direction d in the shape plane.
+
+        Returns
+        -------
+        Gait
+
+        Raises
+        ------
+        ValueError
+            If direction does not have two entries, or omega is not positive and finite.
+
+        Examples
+        --------
+        >>> g = Gait.reciprocal(eps=0.3, omega=4.0)
+        >>> g.u(g.period / 4).round(12).tolist()
+        [[0.3, -0.3]]
+        """
         d = np.asarray(direction, dtype=np.float64)
         if d.shape != (2,):
             raise ValueError(f"direction must have two entries, got {direction!r}")
@@ -57,12 +82,59 @@ class Gait:
 
     @classmethod
     def phase_shifted(cls, eps: float, omega: float) -> "Gait":
-        """Two phase-shifted inputs u = eps (sin omega t, cos omega t)."""
+        """Two phase-shifted inputs u = eps (sin omega t, cos omega t): a circle in the shape plane.
+
+        Parameters
+        ----------
+        eps : float
+            The radius, in radians.
+        omega : float
+            The angular frequency, positive.
+
+        Returns
+        -------
+        Gait
+
+        Raises
+        ------
+        ValueError
+            If omega is not positive and finite.
+
+        Examples
+        --------
+        >>> Gait.phase_shifted(eps=0.3, omega=4.0).u(0.0).tolist()
+        [[0.0, 0.3]]
+        """
         return cls(omega, np.array([[[0.0, eps], [eps, 0.0]]]))
 
     @classmethod
     def fourier(cls, omega: float, coeffs, mean: Sequence[float] = (0.0, 0.0)) -> "Gait":
-        """A truncated Fourier series; ``coeffs[n-1, j] = (cos, sin)`` coefficients of harmonic n."""
+        """A truncated Fourier series of rest angles.
+
+        Parameters
+        ----------
+        omega : float
+            The angular frequency, positive.
+        coeffs : array_like, shape (H, 2, 2)
+            ``coeffs[n-1, j] = (c, s)``: the cosine and sine coefficients of harmonic n of joint j.
+        mean : sequence of two floats
+            The constant part.
+
+        Returns
+        -------
+        Gait
+
+        Raises
+        ------
+        ValueError
+            If coeffs has another shape, or any value is not finite.
+
+        Examples
+        --------
+        >>> g = Gait.fourier(2.0, [[[0.0, 0.2], [0.2, 0.0]]], mean=[0.1, 0.0])
+        >>> g.u(0.0).tolist()
+        [[0.1, 0.2]]
+        """
         return cls(omega, _floats("coeffs", coeffs), _floats("mean", mean))
 
     @property
@@ -70,11 +142,47 @@ class Gait:
         return 2 * np.pi / self.omega
 
     def u(self, t) -> np.ndarray:
-        """u at the times t: shape (len(t), 2)."""
+        """The rest angles at the times t.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+
+        Returns
+        -------
+        numpy.ndarray, shape (len(t), 2)
+
+        Raises
+        ------
+        ValueError
+            If t is not real.
+
+        Examples
+        --------
+        >>> Gait.phase_shifted(eps=0.5, omega=1.0).u([0.0, 1.0]).shape
+        (2, 2)
+        """
         return _core.gait_u(self._args(), np.atleast_1d(np.asarray(t, np.float64)))
 
     def mirrored(self) -> "Gait":
-        """The mirror gait -u(t)."""
+        """The mirror gait -u(t): by the reflection of the model it swims the mirror image.
+
+        Returns
+        -------
+        Gait
+
+        Raises
+        ------
+        ValueError
+            Never for a valid gait (the same checks as the constructor).
+
+        Examples
+        --------
+        >>> g = Gait.phase_shifted(eps=0.3, omega=4.0)
+        >>> g.mirrored().u(0.0).tolist()
+        [[-0.0, -0.3]]
+        """
         return Gait(self.omega, -self.harmonics, -self.mean)
 
     @property
@@ -116,7 +224,31 @@ class SteadyCycle:
     method: str = ""
 
     def lab_displacement(self, theta: float) -> np.ndarray:
-        """The per-cycle displacement in the lab frame of a cycle that starts at orientation theta."""
+        """The per-cycle displacement in the lab frame, for a cycle that starts at orientation theta.
+
+        Parameters
+        ----------
+        theta : float
+            The lab orientation at the cycle's start.
+
+        Returns
+        -------
+        numpy.ndarray, shape (2,)
+            R(theta) (dx, dy).
+
+        Raises
+        ------
+        ValueError
+            Never: theta may be any float.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from oddswim import Swimmer
+        >>> c = Swimmer().steady_cycle(Gait.phase_shifted(eps=0.3, omega=4.0))
+        >>> bool(np.isclose(np.hypot(*c.lab_displacement(1.0)), c.displacement))
+        True
+        """
         c, s = np.cos(theta), np.sin(theta)
         return np.array([c * self.dx - s * self.dy, s * self.dx + c * self.dy])
 
@@ -177,6 +309,27 @@ class PiecewiseLinear:
         return float(self.times[-1] - self.times[0])
 
     def u(self, t) -> np.ndarray:
-        """u at the times t, shape (len(t), 2)."""
+        """The control at the times t: linear between the nodes, constant outside them.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+
+        Returns
+        -------
+        numpy.ndarray, shape (len(t), 2)
+
+        Raises
+        ------
+        ValueError
+            If t is not real.
+
+        Examples
+        --------
+        >>> p = PiecewiseLinear([0.0, 1.0], [[0.0, 0.0], [1.0, -1.0]])
+        >>> p.u([0.5, 2.0]).tolist()
+        [[0.5, -0.5], [1.0, -1.0]]
+        """
         t = np.atleast_1d(_floats("t", t))
         return np.stack([np.interp(t, self.times, self.values[:, j]) for j in range(2)], axis=1)

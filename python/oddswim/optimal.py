@@ -52,10 +52,46 @@ def _coeffs(c) -> np.ndarray:
 
 def cycle_gradient(swimmer: Swimmer, omega: float, coeffs, steady: bool = True,
                    guess: Optional[Tuple[float, float]] = None) -> Dict[str, Tuple[float, np.ndarray]]:
-    """Per-cycle (value, exact gradient in c) of x, y, theta, area, and of the shape alpha_m1,
-    alpha_p1 after one period, on the steady orbit (``steady=True``: there the shape after one
-    period is the orbit's start) or from rest at the straight shape. ``guess`` is a start for the
-    steady orbit's Newton iteration, for instance the one of a nearby gait."""
+    """Per-cycle values and exact gradients in the gait coefficients c.
+
+    Of x, y, theta and the shape area per cycle, and of the shape alpha_m1, alpha_p1 after one
+    period: on the steady orbit (where the shape after one period is the orbit's start) or from
+    rest at the straight shape.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+    omega : float
+        The gait's angular frequency, positive.
+    coeffs : array_like, shape (H, 2, 2) or (4 H,)
+        The gait's Fourier coefficients (:meth:`oddswim.Gait.fourier`'s layout).
+    steady : bool
+        On the steady orbit (True) or from rest.
+    guess : tuple of two floats, optional
+        A start for the steady orbit's Newton iteration, for instance a nearby gait's.
+
+    Returns
+    -------
+    dict
+        ``{name: (value, gradient)}`` for x, y, theta, area, alpha_m1 and alpha_p1.
+
+    Raises
+    ------
+    ValueError
+        For omega not positive, malformed coefficients, or a steady orbit that is not found.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from oddswim import Gait, Swimmer
+    >>> sw, c = Swimmer(nu=2.0), np.array([0.0, 0.3, 0.3, 0.0])
+    >>> g = cycle_gradient(sw, 4.0, c)
+    >>> cycle = sw.steady_cycle(Gait.fourier(4.0, c.reshape(1, 2, 2)))
+    >>> bool(abs(g["x"][0] - cycle.dx) < 1e-10 * abs(cycle.dx)), g["x"][1].shape
+    (True, (4,))
+    """
     s = _swimmer(swimmer)
     omega = _real("omega", omega)
     g = None if guess is None else (float(guess[0]), float(guess[1]))
@@ -151,13 +187,50 @@ def _maximise_on_sphere(ev: "_Evaluator", c0: np.ndarray, radius2: float, maxite
 
 def stroke(swimmer: Swimmer, omega: float, harmonics: int = 2, objective: str = "x", energy: float = 0.07,
            starts: int = 4, seed: int = 0, maxiter: int = 200) -> Stroke:
-    """Maximise the per-cycle ``objective`` on the steady orbit over Fourier gaits with
-    ``harmonics`` harmonics at control energy ``energy``.
+    """The energy-optimal stroke: maximise a per-cycle objective on the steady orbit over Fourier
+    gaits at fixed control energy.
 
     The optimiser is scipy's SLSQP with the exact gradient (:func:`cycle_gradient`) and the exact
-    constraint (T/4)|c|^2 = energy. The global optimum is sought from the small-amplitude optimum
-    (the top eigenvector of the steady quadratic form, or the cubic turn's maximiser), its
-    reversal, and seeded random directions, ``starts`` runs in all; the best converged run wins.
+    constraint (T/4)|c|^2 = energy. The global optimum is sought from the small-amplitude
+    optimum (the top eigenvector of the steady quadratic form, or the cubic turn's maximiser),
+    its reversal, and seeded random directions, ``starts`` runs in all; the best converged run
+    wins.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+    omega : float
+        The gaits' angular frequency, positive.
+    harmonics : int
+        Harmonics per joint, 1-3.
+    objective : str
+        One of ``OBJECTIVES``: "x", "y", "theta", "area" or "speed".
+    energy : float
+        The control energy (1/2) int |u|^2 dt, positive.
+    starts : int
+        Optimiser runs, at least 1.
+    seed : int
+        The random starts' seed.
+    maxiter : int
+        SLSQP's iterations per run.
+
+    Returns
+    -------
+    Stroke
+
+    Raises
+    ------
+    ValueError
+        For an unknown objective, harmonics outside 1-3, or energy or omega not positive.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> s = stroke(Swimmer(nu=2.0), 4.0, harmonics=1, energy=0.01, starts=2)
+    >>> s.converged, bool(abs(s.energy - 0.01) < 1e-8)
+    (True, True)
     """
     s = _swimmer(swimmer)
     omega = _real("omega", omega)
@@ -209,11 +282,49 @@ class CostCurve:
 def cost_curve(nu: float, k: float, omega: float, chis, objective: str = "x",
                energies=(1e-4, 1e-3, 1e-2, 0.07), harmonics: int = 2, starts: int = 4,
                seed: int = 0, tol: float = 1e-10) -> CostCurve:
-    """Finite-amplitude optimal cost ratios. For each energy J0 the target is the best per-cycle
-    ``objective`` at chi = 0 with energy J0 (:func:`stroke`). At each chi the least energy that
-    reaches the target is the J with D*(J) = target, D*(J) the best objective at energy J: a
-    fixed-point iteration J <- J target / D*(J) (exact where D* is linear in J, as at small
-    amplitude), each D* a warm-started SLSQP run, until the target is met to ``tol``."""
+    """Finite-amplitude optimal cost ratios J*(chi)/J*(0).
+
+    For each energy J0 the target is the best per-cycle ``objective`` at chi = 0 with energy J0
+    (:func:`stroke`). At each chi the least energy that reaches the target is the J with
+    D*(J) = target, D*(J) the best objective at energy J: a fixed-point iteration
+    J <- J target / D*(J) (exact where D* is linear in J, as at small amplitude), each D* a
+    warm-started SLSQP run, until the target is met to ``tol``.
+
+    Parameters
+    ----------
+    nu, k : float
+        Drag ratio and stiffness.
+    omega : float
+        The gaits' angular frequency, positive.
+    chis : array_like
+        Odd ratios ko / k, finite.
+    objective : {"x", "area", "speed"}
+    energies : array_like
+        The energies J0 at chi = 0, positive.
+    harmonics : int
+        Harmonics per joint, 1-3.
+    starts : int
+        Optimiser runs per stroke.
+    seed : int
+        The random starts' seed.
+    tol : float
+        The relative tolerance on the target.
+
+    Returns
+    -------
+    CostCurve
+
+    Raises
+    ------
+    ValueError
+        For another objective, or chis or energies that are not finite (and positive).
+
+    Examples
+    --------
+    >>> curve = cost_curve(2.0, 1.0, 4.0, [0.3], energies=[1e-3], harmonics=1, starts=1)
+    >>> curve.ratio.shape, bool(curve.converged.all())
+    ((1, 1), True)
+    """
     if objective not in ("x", "area", "speed"):
         raise ValueError(f"objective must be 'x', 'area' or 'speed' for a cost curve, got {objective!r}")
     chi_axis = np.atleast_1d(_floats("chis", chis))

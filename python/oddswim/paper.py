@@ -16,7 +16,27 @@ F = Fraction
 
 
 def det_l(nu, k, ko) -> Fraction:
-    """Eq. (detL) with xi = 1."""
+    """Eq. (detL) with xi = 1: det L at the straight shape, as printed.
+
+    Parameters
+    ----------
+    nu, k, ko : int, Fraction or str
+        Rationals (anything Fraction accepts).
+
+    Returns
+    -------
+    Fraction
+
+    Raises
+    ------
+    ZeroDivisionError
+        At nu = 0.
+
+    Examples
+    --------
+    >>> det_l(2, 1, "3/5")      # the engine's det_l_straight_exact gives the same
+    Fraction(668046171592224, 6103515625)
+    """
     nu, k, ko = F(nu), F(k), F(ko)
     return 26873856 * (nu - 1) ** 2 * (19 * nu + 45) * (11 * nu**2 - 14 * nu + 11) * (k**2 + ko**2) ** 5 / (625 * nu**12)
 
@@ -38,16 +58,97 @@ def _den45(e, x, k, o):
 
 
 def f1hat3(y1, y2, e, x, k, o):
+    """Eq. (f1hat3) as printed: a component of Appendix B's nilpotent fields.
+
+    Parameters
+    ----------
+    y1, y2 : Fraction
+        The adapted coordinates the printed component depends on.
+    e, x : Fraction
+        The drag coefficients eta and xi (the package's units: x = 1, e = nu).
+    k, o : Fraction
+        The stiffness k and the odd modulus ko.
+
+    Returns
+    -------
+    Fraction
+        (A float if any argument is one.)
+
+    Raises
+    ------
+    ZeroDivisionError
+        Where a printed denominator vanishes (e = x, isotropic drag, among them).
+
+    Examples
+    --------
+    >>> from fractions import Fraction as F
+    >>> f1hat3(F(1), F(0), F(2), F(1), F(1), F(0))
+    Fraction(-17, 10)
+    """
     return (y2 * e * (-5 * k**2 + 8 * k * o - 5 * o**2) + y2 * (5 * k**2 + 18 * k * o + 5 * o**2) * x
             - y1 * (k - o) * (k + o) * (4 * e + 9 * x)) / _den3(e, x, k, o)
 
 
 def f2hat3(y1, y2, e, x, k, o):
+    """Eq. (f2hat3) as printed: a component of Appendix B's nilpotent fields.
+
+    Parameters
+    ----------
+    y1, y2 : Fraction
+        The adapted coordinates the printed component depends on.
+    e, x : Fraction
+        The drag coefficients eta and xi (the package's units: x = 1, e = nu).
+    k, o : Fraction
+        The stiffness k and the odd modulus ko.
+
+    Returns
+    -------
+    Fraction
+        (A float if any argument is one.)
+
+    Raises
+    ------
+    ZeroDivisionError
+        Where a printed denominator vanishes (e = x, isotropic drag, among them).
+
+    Examples
+    --------
+    >>> from fractions import Fraction as F
+    >>> f2hat3(F(1), F(0), F(2), F(1), F(1), F(0))
+    Fraction(1, 2)
+    """
     return (y1 * e * (5 * k**2 + 8 * k * o + 5 * o**2) + y1 * (-5 * k**2 + 18 * k * o - 5 * o**2) * x
             + y2 * (k - o) * (k + o) * (4 * e + 9 * x)) / _den3(e, x, k, o)
 
 
 def f1hat4(y1, y2, e, x, k, o):
+    """Eq. (f1hat4) as printed: a component of Appendix B's nilpotent fields.
+
+    Parameters
+    ----------
+    y1, y2 : Fraction
+        The adapted coordinates the printed component depends on.
+    e, x : Fraction
+        The drag coefficients eta and xi (the package's units: x = 1, e = nu).
+    k, o : Fraction
+        The stiffness k and the odd modulus ko.
+
+    Returns
+    -------
+    Fraction
+        (A float if any argument is one.)
+
+    Raises
+    ------
+    ZeroDivisionError
+        Where a printed denominator vanishes (e = x, isotropic drag, among them).
+
+    Examples
+    --------
+    >>> from fractions import Fraction as F
+    >>> f1hat4(F(1), F(0), F(2), F(1), F(1), F(0))
+    Fraction(13273, 4980)
+    """
     kk = (k - o) * (k + o)
     t1 = -y1**2 * kk * (2400 * e**4 * (15 * k**2 - 8 * k * o + 15 * o**2)
                         - e**3 * (1083359 * k**2 + 2249018 * k * o + 1083359 * o**2) * x
@@ -72,6 +173,33 @@ def f1hat4(y1, y2, e, x, k, o):
 
 
 def f1hat5(y1, y2, e, x, k, o):
+    """Eq. (f1hat5) as printed: a component of Appendix B's nilpotent fields (it disagrees with the engine where ko != 0: see :func:`f1hat5_corrected`).
+
+    Parameters
+    ----------
+    y1, y2 : Fraction
+        The adapted coordinates the printed component depends on.
+    e, x : Fraction
+        The drag coefficients eta and xi (the package's units: x = 1, e = nu).
+    k, o : Fraction
+        The stiffness k and the odd modulus ko.
+
+    Returns
+    -------
+    Fraction
+        (A float if any argument is one.)
+
+    Raises
+    ------
+    ZeroDivisionError
+        Where a printed denominator vanishes (e = x, isotropic drag, among them).
+
+    Examples
+    --------
+    >>> from fractions import Fraction as F
+    >>> f1hat5(F(1), F(0), F(2), F(1), F(1), F(0))
+    Fraction(-12623, 4980)
+    """
     kk = (k - o) * (k + o)
     t0 = 600 * e**4 * (4 * y1 * kk + y2 * (5 * k**2 - 8 * k * o + 5 * o**2)) * (
         4 * y1 * kk - y2 * (15 * k**2 - 8 * k * o + 15 * o**2))
@@ -99,8 +227,36 @@ def f1hat5(y1, y2, e, x, k, o):
 
 def f1hat5_corrected(y1, y2, e, x, k, o):
     """Eq. (f1hat5) with one sign changed, not as printed: the factor (15k^2 - 8 k k_o + 15 k_o^2)
-    of its eta^4 term read as (15k^2 + 8 k k_o + 15 k_o^2). With this change, and k_o -> -k_o as
-    for every other component, it equals the engine's truncation exactly (tests)."""
+    of its eta^4 term read as (15k^2 + 8 k k_o + 15 k_o^2). With this change, and k_o -> -k_o
+    as for every other component, it equals the engine's truncation exactly (tests).
+
+    Parameters
+    ----------
+    y1, y2 : Fraction
+        The adapted coordinates.
+    e, x : Fraction
+        eta and xi.
+    k, o : Fraction
+        The stiffness and the odd modulus.
+
+    Returns
+    -------
+    Fraction
+
+    Raises
+    ------
+    ZeroDivisionError
+        Where a printed denominator vanishes.
+
+    Examples
+    --------
+    >>> from fractions import Fraction as F
+    >>> args = (F(0), F(1), F(2), F(1), F(1))
+    >>> f1hat5_corrected(*args, F(0)) == f1hat5(*args, F(0))     # the change is odd in ko
+    True
+    >>> f1hat5_corrected(*args, F(1, 2)) == f1hat5(*args, F(1, 2))
+    False
+    """
     kk = (k - o) * (k + o)
     wrong = 600 * e**4 * (4 * y1 * kk + y2 * (5 * k**2 - 8 * k * o + 5 * o**2)) * (
         4 * y1 * kk - y2 * (15 * k**2 - 8 * k * o + 15 * o**2))
@@ -110,6 +266,33 @@ def f1hat5_corrected(y1, y2, e, x, k, o):
 
 
 def f2hat4(y1, y2, e, x, k, o):
+    """Eq. (f2hat4) as printed: a component of Appendix B's nilpotent fields.
+
+    Parameters
+    ----------
+    y1, y2 : Fraction
+        The adapted coordinates the printed component depends on.
+    e, x : Fraction
+        The drag coefficients eta and xi (the package's units: x = 1, e = nu).
+    k, o : Fraction
+        The stiffness k and the odd modulus ko.
+
+    Returns
+    -------
+    Fraction
+        (A float if any argument is one.)
+
+    Raises
+    ------
+    ZeroDivisionError
+        Where a printed denominator vanishes (e = x, isotropic drag, among them).
+
+    Examples
+    --------
+    >>> from fractions import Fraction as F
+    >>> f2hat4(F(1), F(0), F(2), F(1), F(1), F(0))
+    Fraction(17663, 4980)
+    """
     kk = (k - o) * (k + o)
     t0 = 600 * e**4 * ((5 * y1 + 4 * y2) * k**2 + 8 * y1 * k * o + (5 * y1 - 4 * y2) * o**2) * (
         (15 * y1 - 4 * y2) * k**2 - 8 * y1 * k * o + (15 * y1 + 4 * y2) * o**2)
@@ -136,6 +319,33 @@ def f2hat4(y1, y2, e, x, k, o):
 
 
 def f2hat5(y1, y2, e, x, k, o):
+    """Eq. (f2hat5) as printed: a component of Appendix B's nilpotent fields.
+
+    Parameters
+    ----------
+    y1, y2 : Fraction
+        The adapted coordinates the printed component depends on.
+    e, x : Fraction
+        The drag coefficients eta and xi (the package's units: x = 1, e = nu).
+    k, o : Fraction
+        The stiffness k and the odd modulus ko.
+
+    Returns
+    -------
+    Fraction
+        (A float if any argument is one.)
+
+    Raises
+    ------
+    ZeroDivisionError
+        Where a printed denominator vanishes (e = x, isotropic drag, among them).
+
+    Examples
+    --------
+    >>> from fractions import Fraction as F
+    >>> f2hat5(F(1), F(0), F(2), F(1), F(1), F(0))
+    Fraction(-15703, 4980)
+    """
     kk = (k - o) * (k + o)
     t1 = y2**2 * kk * (2400 * e**4 * (15 * k**2 + 8 * k * o + 15 * o**2)
                        + e**3 * (-1083359 * k**2 + 2249018 * k * o - 1083359 * o**2) * x
@@ -175,11 +385,38 @@ APPENDIX_B: Dict[Tuple[int, int], Callable] = {
 
 
 def appendix_b_coefficients(i: int, j: int, nu, k, ko, f: Optional[Callable] = None) -> Dict[Tuple[int, ...], Fraction]:
-    """The printed f_i-hat^(j) at (eta, xi) = (nu, 1) as {exponents of (y1..y5): coefficient}
-    (or the polynomial ``f`` in its place, same signature as the printed ones).
+    """A printed component of Appendix B as its coefficients: {exponents of (y1..y5): coefficient}
+    at (eta, xi) = (nu, 1).
 
     The printed components are polynomials in y1, y2 only (constant, linear or quadratic), so
     their coefficients follow exactly from values at a few points.
+
+    Parameters
+    ----------
+    i : int
+        The field, 1 or 2.
+    j : int
+        The component, 3, 4 or 5.
+    nu, k, ko : int, Fraction or str
+        Rationals.
+    f : callable, optional
+        A polynomial in place of the printed one, with the same signature (such as
+        :func:`f1hat5_corrected`).
+
+    Returns
+    -------
+    dict
+        The non-zero coefficients.
+
+    Raises
+    ------
+    KeyError
+        For (i, j) outside Appendix B.
+
+    Examples
+    --------
+    >>> appendix_b_coefficients(1, 3, 2, 1, 0)
+    {(1, 0, 0, 0, 0): Fraction(-17, 10), (0, 1, 0, 0, 0): Fraction(-1, 2)}
     """
     f = APPENDIX_B[(i, j)] if f is None else f
     args = (F(nu), F(1), F(k), F(ko))
@@ -199,6 +436,27 @@ def appendix_b_coefficients(i: int, j: int, nu, k, ko, f: Optional[Callable] = N
 
 
 def closed_form(chi, a, omega):
-    """Eq. (closedform), as printed: J*(chi)/J*(0) = (a^2 + (omega - a|chi|)^2) / ((1 + chi^2)(a^2 + omega^2))."""
+    """Eq. (closedform), as printed: J*(chi)/J*(0) = (a^2 + (omega - a|chi|)^2) / ((1 + chi^2)(a^2 + omega^2)).
+
+    Parameters
+    ----------
+    chi, a, omega : float or Fraction
+        The odd ratio, the relaxation rate and the frequency.
+
+    Returns
+    -------
+    float or Fraction
+
+    Raises
+    ------
+    ZeroDivisionError
+        At a = omega = 0.
+
+    Examples
+    --------
+    >>> from fractions import Fraction as F
+    >>> closed_form(F(1), F(1), F(1))
+    Fraction(1, 4)
+    """
     c = abs(chi)
     return (a**2 + (omega - a * c) ** 2) / ((1 + chi**2) * (a**2 + omega**2))

@@ -23,17 +23,47 @@ def det_l_heatmap(swimmer: "Swimmer", n: int = 256, curves: Optional[Sequence] =
                   weak_drift=None) -> "Figure":
     """det L over the shape torus [-pi, pi)^2, like the paper's fig:detL.
 
-    The colour scale is symmetric-logarithmic over ``decades`` decades below the maximum: red for
-    det L > 0, blue for det L < 0. ``curves`` (a list of (m, 2) arrays of (alpha_m1, alpha_p1), or
-    of objects with a ``points`` attribute) are drawn in black; by default they are Sigma as traced
-    by :meth:`Swimmer.trace_sigma` when available, never a contour of the grid. ``weak_drift``
-    (a 2 x 2 weight W, or True for W = I) draws the boundary alpha^T W alpha = 1 of the weak-drift
-    domain of Proposition prop:indicatrix, dashed.
+    The colour scale is symmetric-logarithmic over ``decades`` decades below the maximum: red
+    for det L > 0, blue for det L < 0. Curves are drawn in black: by default Sigma as traced by
+    :meth:`oddswim.Swimmer.trace_sigma`, never a contour of the grid.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+    n : int
+        Grid points per axis.
+    curves : sequence, optional
+        (m, 2) arrays of (alpha_m1, alpha_p1), or objects with a ``points`` attribute.
+    decades : float
+        The decades of the colour scale.
+    weak_drift : array_like or bool, optional
+        A 2 x 2 weight W (or True for W = I): draw the boundary alpha^T W alpha = 1 of the
+        weak-drift domain of Proposition prop:indicatrix, dashed.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        For n < 2, decades not positive, or a bad weight.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from oddswim import Swimmer
+    >>> fig = det_l_heatmap(Swimmer(nu=2.0), n=32, curves=[], weak_drift=True)
+    >>> len(fig.axes) >= 1
+    True
     """
     from matplotlib.colors import SymLogNorm
 
     if int(n) < 2:
         raise ValueError(f"n must be at least 2, got {n}")
+    if not (np.isfinite(decades) and decades > 0):
+        raise ValueError(f"decades must be positive and finite, got {decades!r}")
     n = int(n)
     axis = -np.pi + 2 * np.pi * np.arange(n) / n
     grid = swimmer.det_l_grid(axis, axis)
@@ -76,10 +106,40 @@ def simulation_figure(nu: float = 2.0, eps: float = 0.3, omega: float = 4.0, chi
     """Like the paper's fig:num, for the single reciprocal input eps sin(omega t) (1, -1).
 
     Left: steady shape orbits for each chi in ``chis``. Centre: lab trajectories of the midpoint
-    from the straight shape at rest over ``cycles`` periods. Right: steady per-cycle displacement
-    and area, and the one-time (transient) rotation, against chi in ``growth``. The steady
-    per-cycle rotation of this half-wave-symmetric gait is zero by the reflection symmetry, so it is
-    not plotted (docs/conventions.md).
+    from the straight shape at rest over ``cycles`` periods. Right: steady per-cycle
+    displacement and area, and the one-time (transient) rotation, against chi in ``growth``. The
+    steady per-cycle rotation of this half-wave-symmetric gait is zero by the reflection
+    symmetry, so it is not plotted.
+
+    Parameters
+    ----------
+    nu : float
+        Drag ratio.
+    eps, omega : float
+        The input's amplitude and frequency.
+    chis : sequence of float
+        Odd ratios for the orbits and trajectories.
+    growth : sequence of float, optional
+        Odd ratios for the right panel (default: 0 to 1).
+    cycles : int
+        Periods of the trajectories.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        For bad model or gait parameters.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> fig = simulation_figure(chis=(0.0,), growth=(0.0, 0.5), cycles=2)
+    >>> len(fig.axes)
+    3
     """
     from . import Gait, Swimmer
 
@@ -118,9 +178,36 @@ def rotator_figure(chi: float = 0.6, eps: float = 0.3, omega: float = 4.0, cycle
                    gait=None) -> "Figure":
     """Like the paper's fig:rotator: nu = 1 against nu = 2 at the given chi.
 
-    Left: net centroid displacement |X(t) - X(0)|; right: orientation theta(t). The default gait is
-    the single reciprocal input of Table 1; pass another :class:`oddswim.Gait` (for instance one
-    with a second harmonic, which is not half-wave symmetric) to compare.
+    Left: net centroid displacement |X(t) - X(0)|; right: orientation theta(t). The default gait
+    is the single reciprocal input of Table 1; pass another :class:`oddswim.Gait` (for instance
+    one with a second harmonic, which is not half-wave symmetric) to compare.
+
+    Parameters
+    ----------
+    chi : float
+        The odd ratio.
+    eps, omega : float
+        The default gait's amplitude and frequency.
+    cycles : int
+        Periods integrated.
+    gait : Gait, optional
+        Another gait.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        For bad gait parameters.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> len(rotator_figure(cycles=2).axes)
+    2
     """
     from . import Gait, Swimmer
 
@@ -146,13 +233,46 @@ def cost_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Optio
 
     Curves: a fixed forward displacement (+x) and a displacement of either sign (|x|) from rest
     on closed gaits; a fixed turn (cubic order, steady orbit and from rest, at ``turn_chis`` and
-    their negatives, since the turn's cost is even in chi); eq. (closedform) with a = 9.6 and the
-    spectral-radius form with the model's full C0. Markers: Table 2 and its caption.
-    ``turn_ratios`` maps ``steady`` (True, False) to the turn's ratios at ``turn_chis``, where a
-    caller has them already (the main job's Table 2 row); otherwise they are computed.
+    their negatives, since the turn's cost is even in chi); eq. (closedform) with a = 9.6 and
+    the spectral-radius form with the model's full C0. Markers: Table 2 and its caption.
+
+    Parameters
+    ----------
+    nu, k, omega : float
+        Drag ratio, stiffness and the gaits' frequency.
+    chis : sequence of float, optional
+        The curves' odd ratios (default: -1 to 1).
+    turn_chis : sequence of float
+        The turn's odd ratios, non-negative.
+    turn_ratios : dict, optional
+        ``{True: ratios, False: ratios}`` of the turn at ``turn_chis`` on the steady orbit and
+        from rest, where a caller has them already (the main job's Table 2 row).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        For bad parameters, or turn ratios of the wrong length.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> fig = cost_figure(chis=[0.0, 0.5], turn_chis=(0.0, 0.5), turn_ratios={True: [1.0, 0.8], False: [1.0, 0.8]})
+    >>> len(fig.axes) >= 1
+    True
     """
     from . import Swimmer, cost, paper
 
+    if turn_ratios is not None:
+        want = len(turn_chis)
+        for steady in (True, False):
+            if steady not in turn_ratios or len(turn_ratios[steady]) != want:
+                raise ValueError(f"turn_ratios must map True and False to {want} ratios (one per turn_chis), "
+                                 f"got {turn_ratios!r}")
     axis = np.linspace(-1, 1, 21) if chis is None else np.asarray(chis, dtype=float)
     fig = _figure(figsize=(7.2, 4.8))
     ax = fig.add_subplot()
@@ -192,9 +312,40 @@ def optimal_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Se
 
     Left: the steady shape loops of the optimal +x stroke at control energy ``energy`` for each
     chi, over the det L map (chi = 0.6). Right: the finite-amplitude cost ratio J*(chi)/J*(0) at
-    that energy and at 1e-4, beside the small-amplitude limit and the paper's Table 2.
-    ``curve``: that :func:`oddswim.optimal.cost_curve` at the positive ``chis``, if the caller
-    has it already (the main job's row); otherwise it is computed. The strokes run two at a time.
+    that energy and at 1e-4, beside the small-amplitude limit and the paper's Table 2. The
+    strokes run two at a time.
+
+    Parameters
+    ----------
+    nu, k, omega : float
+        Drag ratio, stiffness and the gaits' frequency.
+    chis : sequence of float
+        Odd ratios, the first 0.
+    energy : float
+        The strokes' control energy.
+    n : int
+        Points per drawn loop.
+    curve : oddswim.optimal.CostCurve, optional
+        :func:`oddswim.optimal.cost_curve` at the positive ``chis``, if the caller has it
+        already (the main job's row); otherwise it is computed.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        For bad parameters.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from oddswim.optimal import cost_curve
+    >>> curve = cost_curve(2.0, 1.0, 4.0, [0.3], energies=[1e-4, 0.01], harmonics=2, starts=1)
+    >>> len(optimal_figure(chis=(0.0, 0.3), energy=0.01, n=32, curve=curve).axes)
+    2
     """
     from matplotlib.colors import SymLogNorm
 

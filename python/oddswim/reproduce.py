@@ -26,7 +26,24 @@ RANGE = open_questions.RANGE
 
 
 def figures(grid: int = 512) -> List[Tuple[str, Callable[[], object]]]:
-    """The report's figures as (file name, function drawing it), reusing what the rows computed."""
+    """The report's figures as (file name, function drawing it), reusing what the rows computed.
+
+    Parameters
+    ----------
+    grid : int
+        The det L heatmap's resolution.
+
+    Returns
+    -------
+    list of (str, callable)
+        Each callable returns a matplotlib Figure; nothing is computed until it is called, so
+        it raises nothing itself (a bad grid is refused when the heatmap is drawn).
+
+    Examples
+    --------
+    >>> [name for name, _ in figures()][:3]
+    ['fig_detL.png', 'fig_num.png', 'fig_rotator.png']
+    """
     from . import plot
     from .report import energy
 
@@ -43,18 +60,44 @@ def figures(grid: int = 512) -> List[Tuple[str, Callable[[], object]]]:
 
 def reproduce(out: str = "oddswim-report", grid: int = 512, progress: Optional[bool] = None,
               workers: int = 2) -> List[Claim]:
-    """Run every claim and write ``out/REPORT.md``, the figures, and the certificates the rows
-    prove (``certificate_nu2.json``, ``certificate_range.json``, ``certificate_nu_star.json``).
-    ``grid`` is the det L heatmap's resolution; a progress bar counts the rows
-    (``progress=False`` turns it off). Returns the claims, in the report's order. A figure that
+    """The main job: run every claim and write ``out/REPORT.md``, the figures, and the certificates
+    the rows prove (``certificate_nu2.json``, ``certificate_range.json``,
+    ``certificate_nu_star.json``).
+
+    A progress bar counts the rows. A row that raises becomes an "error" row; a figure that
     fails is reported on stderr and in REPORT.md, and :class:`FiguresFailed` is raised once the
-    report is written.
+    report is written. About two minutes on two cores.
 
-    Example::
+    Parameters
+    ----------
+    out : str
+        The folder written.
+    grid : int
+        The det L heatmap's resolution, at least 2.
+    progress : bool, optional
+        Show the progress bars (default: yes).
+    workers : int
+        Rows run side by side.
 
-        >>> claims = reproduce("oddswim-report")        # doctest: +SKIP
-        >>> "differs" in {c.verdict for c in claims}       # doctest: +SKIP
-        False
+    Returns
+    -------
+    list of Claim
+        In the report's order.
+
+    Raises
+    ------
+    ValueError
+        If grid is not an integer of at least 2.
+    FiguresFailed
+        After REPORT.md is written, if a figure could not be drawn.
+
+    Examples
+    --------
+    The whole job takes minutes, so it is not run here:
+
+    >>> claims = reproduce("oddswim-report")             # doctest: +SKIP
+    >>> "differs" in {c.verdict for c in claims}          # doctest: +SKIP
+    False
     """
     if isinstance(grid, bool) or not isinstance(grid, int) or grid < 2:
         raise ValueError(f"grid must be an integer of at least 2, got {grid!r}")

@@ -250,16 +250,51 @@ def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
 
 def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40, starts: int = 1,
           maxiter: int = 1000, check: bool = True, guess: Optional[PiecewiseLinear] = None) -> Steering:
-    """The least-energy control from ``q_start`` to ``q_target`` in time ``T``: minimise
-    (1/2) int_0^T u^T W u dt (``W`` symmetric positive definite, default the identity) under the
-    full nonlinear dynamics, by multiple shooting on ``nodes`` nodes with exact derivatives and
-    scipy's ``trust-constr``. The states are (x, y, theta, alpha_m1, alpha_p1), as in
-    :meth:`Swimmer.simulate`.
+    """The least-energy control from ``q_start`` to ``q_target`` in time ``T``.
 
-    ``starts`` initial controls are tried (two circular loops of either sense, then more loops);
-    the cheapest converged run wins. A ``guess`` (a :class:`PiecewiseLinear` control on [0, T],
-    for instance a nearby solution's) replaces them. ``check=True`` runs the Pontryagin check of eq. (H) (see
-    :mod:`oddswim.steer`).
+    Minimise (1/2) int_0^T u^T W u dt under the full nonlinear dynamics, by multiple shooting on
+    ``nodes`` nodes with exact derivatives and scipy's ``trust-constr``. ``starts`` initial
+    controls are tried (two circular loops of either sense, then more loops); the cheapest
+    converged run wins. A ``guess`` replaces them.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+    q_start, q_target : array_like, shape (5,)
+        States (x, y, theta, alpha_m1, alpha_p1), as in :meth:`oddswim.Swimmer.simulate`.
+    T : float
+        The horizon, positive.
+    W : array_like, shape (2, 2), optional
+        The control weight, symmetric positive definite (default: the identity).
+    nodes : int
+        Shooting nodes, at least 4.
+    starts : int
+        Initial controls tried, at least 1.
+    maxiter : int
+        trust-constr's iterations per grid.
+    check : bool
+        Run the Pontryagin check of eq. (H): the costates, and the extremal they generate.
+    guess : PiecewiseLinear, optional
+        An initial control on [0, T], for instance a nearby solution's.
+
+    Returns
+    -------
+    Steering
+
+    Raises
+    ------
+    ValueError
+        For states that are not five finite numbers, T not positive, a bad W, or too few nodes.
+    TypeError
+        If swimmer is not a Swimmer or guess not a PiecewiseLinear.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from oddswim import Swimmer
+    >>> s = steer(Swimmer(nu=2.0), np.zeros(5), [0.01, 0, 0, 0, 0], T=2.0, nodes=8, check=False)
+    >>> s.converged and s.target_miss < 1e-8
+    True
     """
     if not isinstance(swimmer, Swimmer):
         raise TypeError(f"swimmer must be an oddswim.Swimmer, got {type(swimmer).__name__}")
@@ -315,7 +350,28 @@ def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40
 def manoeuvres(swimmer: Swimmer) -> Dict[str, np.ndarray]:
     """The four test manoeuvres from rest: a translation along x, a pure turn, a lateral shift
     along y, and a small x-displacement ending on Sigma = {det L = 0} (the point of Sigma on the
-    diagonal alpha_m1 = alpha_p1 between 0.5 and 1.5; Sigma does not depend on k_o)."""
+    diagonal alpha_m1 = alpha_p1 between 0.5 and 1.5; Sigma does not depend on ko).
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+
+    Returns
+    -------
+    dict
+        ``{"x", "turn", "y", "sigma"}`` to target states, shape (5,).
+
+    Raises
+    ------
+    ValueError
+        If Sigma does not cross that diagonal segment (det L of one sign along it).
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> sorted(manoeuvres(Swimmer(nu=2.0)))
+    ['sigma', 'turn', 'x', 'y']
+    """
     sigma = swimmer.sigma_point([0.5, 0.5], [1.5, 1.5])
     return {"x": np.array([0.02, 0, 0, 0, 0.0]), "turn": np.array([0, 0, 0.05, 0, 0.0]),
             "y": np.array([0, 0.01, 0, 0, 0.0]), "sigma": np.r_[0.005, 0.0, 0.0, sigma]}
@@ -334,14 +390,68 @@ class SteeringCurve:
     refined: Dict[str, np.ndarray]
 
     def ratio(self, name: str) -> np.ndarray:
-        """J*(chi) / J*(chi_0), chi_0 the first chi."""
+        """J*(chi) / J*(chi_0) of a manoeuvre, chi_0 the first chi.
+
+        Parameters
+        ----------
+        name : str
+            A manoeuvre of the curve.
+
+        Returns
+        -------
+        numpy.ndarray, shape (len(chis),)
+
+        Raises
+        ------
+        KeyError
+            For a manoeuvre the curve does not hold.
+
+        Examples
+        --------
+        >>> curve = cost_curve(2.0, 1.0, [0.0, 0.5], names=("x",), nodes=8, starts=1, progress=False)
+        >>> float(curve.ratio("x")[0])
+        1.0
+        """
         return self.cost[name] / self.cost[name][0]
 
 
 def cost_curve(nu: float, k: float, chis, T: float = 2.0, names=("x", "turn", "y", "sigma"), nodes: int = 40,
                starts: int = 2, progress: Optional[bool] = None) -> SteeringCurve:
-    """J*(chi) of each manoeuvre of :func:`manoeuvres` over ``chis`` (k_o = chi k), by
-    continuation: ``starts`` starts at the first chi, then each solution starts the next chi."""
+    """J*(chi) of each manoeuvre of :func:`manoeuvres` over ``chis`` (ko = chi k), by continuation:
+    ``starts`` starts at the first chi, then each solution starts the next chi.
+
+    Parameters
+    ----------
+    nu, k : float
+        Drag ratio and stiffness.
+    chis : array_like
+        Odd ratios, finite.
+    T : float
+        The horizon, positive.
+    names : sequence of str
+        Manoeuvres of :func:`manoeuvres`.
+    nodes : int
+        Shooting nodes.
+    starts : int
+        Initial controls at the first chi.
+    progress : bool, optional
+        Show a progress bar (default: yes).
+
+    Returns
+    -------
+    SteeringCurve
+
+    Raises
+    ------
+    ValueError
+        For an unknown manoeuvre, chis that are not finite, or bad solver arguments.
+
+    Examples
+    --------
+    >>> curve = cost_curve(2.0, 1.0, [0.0, 0.5], names=("x",), nodes=8, starts=1, progress=False)
+    >>> bool(curve.converged["x"].all())
+    True
+    """
     chi_axis = np.atleast_1d(_floats("chis", chis))
     if chi_axis.ndim != 1 or chi_axis.size == 0 or not np.all(np.isfinite(chi_axis)):
         raise ValueError(f"chis must be a non-empty 1-D array of finite numbers, got {chis!r}")

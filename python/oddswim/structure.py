@@ -27,7 +27,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from . import Swimmer, _core, _floats, _vector
-from ._args import RationalLike, as_fraction, fraction_pair
+from ._args import RationalLike, as_fraction, fraction_strings
 
 __all__ = ["Growth", "growth_vector", "AbnormalBasis", "abnormal_basis", "annihilator", "drift_brackets",
            "leibniz_residual", "Nilpotent", "nilpotent", "WEIGHTS", "metric_scaling", "weak_drift",
@@ -76,11 +76,37 @@ class Growth:
 
 
 def growth_vector(swimmer: Swimmer, alpha, rel_tol: float = 1e-9) -> Growth:
-    """The growth vector of D at the shape ``alpha`` (theta plays no role).
+    """The growth vector of the distribution D = span(f1, f2) at the shape ``alpha``.
 
     A singular value counts towards the rank when it exceeds ``rel_tol`` times the largest
     singular value of its family. On Sigma the degree-3 family has s5/s1 at rounding level
-    (about 1e-16), off Sigma at least about 1e-4 on the paper's parameters.
+    (about 1e-16), off Sigma at least about 1e-4 on the paper's parameters. Theta plays no role.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+    alpha : array_like, shape (2,)
+        The shape (alpha_m1, alpha_p1).
+    rel_tol : float
+        The relative rank threshold, in (0, 1).
+
+    Returns
+    -------
+    Growth
+
+    Raises
+    ------
+    ValueError
+        If rel_tol is outside (0, 1) or alpha is not two finite numbers.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> growth_vector(Swimmer(nu=2.0), [0.0, 0.0]).vector     # the straight shape (Section 3)
+    (2, 3, 5)
     """
     rel_tol = float(rel_tol)
     if not 0 < rel_tol < 1:
@@ -107,17 +133,39 @@ class AbnormalBasis:
 
 
 def _basis_exact(nu: Fraction, k: Fraction, ko: Fraction):
-    rows = _core.abnormal_basis_exact(*fraction_pair(nu, k, ko))
+    rows = _core.abnormal_basis_exact(*fraction_strings(nu, k, ko))
     return tuple(tuple(Fraction(int(n), int(d)) for n, d in row) for row in rows)
 
 
 def abnormal_basis(nu: RationalLike, k: RationalLike, ko: RationalLike,
                    check_ko: Sequence[RationalLike] = (0, 1, "-7/3")) -> AbnormalBasis:
-    """The exact abnormal covectors at the straight shape, for rational ``nu > 0``, ``k > 0``, ``ko``.
+    """The exact abnormal covectors at the straight shape: the annihilator of span{f1, f2, [f1, f2]}.
 
-    Computed from the exact rational jets of f1, f2 and [f1, f2] at q_e. The basis is
-    recomputed at every ``ko`` of ``check_ko`` to show that it does not depend on the odd
-    modulus (Theorem thm:rigidity).
+    Computed from the exact rational jets of f1, f2 and [f1, f2] at q_e. The basis is computed
+    again at every ``ko`` of ``check_ko``, to show that it does not depend on the odd modulus
+    (the paper's rigidity theorem).
+
+    Parameters
+    ----------
+    nu, k, ko : int, Fraction or str
+        Rationals, nu > 0 and k > 0.
+    check_ko : sequence of rationals
+        The odd moduli at which the basis is compared.
+
+    Returns
+    -------
+    AbnormalBasis
+
+    Raises
+    ------
+    ValueError
+        For a float or a malformed rational, nu <= 0 or k <= 0.
+
+    Examples
+    --------
+    >>> b = abnormal_basis(2, 1, 0)
+    >>> b.ko_independent, b.v1[3:], b.v2[3:]
+    (True, (Fraction(0, 1), Fraction(1, 1)), (Fraction(1, 1), Fraction(0, 1)))
     """
     nu_f, k_f, ko_f = as_fraction("nu", nu), as_fraction("k", k), as_fraction("ko", ko)
     v1, v2 = _basis_exact(nu_f, k_f, ko_f)
@@ -130,6 +178,35 @@ def annihilator(swimmer: Swimmer, alpha, rel_tol: float = 1e-9) -> np.ndarray:
     """An orthonormal basis (rows) of the annihilator of span{f1, f2, [f1, f2]} at ``alpha``.
 
     Its dimension is 5 minus the rank of the flag: 2 wherever the flag has rank 3.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+    alpha : array_like, shape (2,)
+        The shape (alpha_m1, alpha_p1).
+    rel_tol : float
+        The relative rank threshold for the flag's singular values.
+
+    Returns
+    -------
+    numpy.ndarray, shape (5 - rank, 5)
+
+    Raises
+    ------
+    ValueError
+        If alpha is not two finite numbers.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from oddswim import Swimmer
+    >>> sw = Swimmer(nu=2.0)
+    >>> a = annihilator(sw, [0.2, 0.1])
+    >>> a.shape, bool(np.abs(a @ sw.bracket_matrix([0.2, 0.1], degree=2)).max() < 1e-12)
+    ((2, 5), True)
     """
     cols = _swimmer(swimmer).bracket_matrix(alpha, degree=2)
     u, s, _ = np.linalg.svd(cols)
@@ -145,13 +222,66 @@ def subspace_distance(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def drift_brackets(swimmer: Swimmer, alpha) -> np.ndarray:
-    """[f0, f1] and [f0, f2] at the shape ``alpha``: the columns of a (5, 2) array."""
+    """The brackets [f0, f1] and [f0, f2] of the drift with the control fields at ``alpha``.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+    alpha : array_like, shape (2,)
+        The shape (alpha_m1, alpha_p1).
+
+    Returns
+    -------
+    numpy.ndarray, shape (5, 2)
+
+    Raises
+    ------
+    ValueError
+        If alpha is not two finite numbers.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> drift_brackets(Swimmer(), [0.3, -0.1]).shape
+    (5, 2)
+    """
     return _core.drift_brackets(_swimmer(swimmer)._core, _vector("alpha", alpha, 2))
 
 
 def leibniz_residual(swimmer: Swimmer, alpha) -> float:
     """How far [f0, f1] and [f0, f2] are from span{f1, f2, [f1, f2]}: the largest norm of the
-    component orthogonal to the flag, relative to the bracket's own norm."""
+    component orthogonal to the flag, relative to the bracket's own norm.
+
+    The Leibniz step of the paper puts both drift brackets in the flag, so this is at rounding
+    level at every shape.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+    alpha : array_like, shape (2,)
+        The shape (alpha_m1, alpha_p1).
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If alpha is not two finite numbers.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> leibniz_residual(Swimmer(nu=2.0, ko=0.5), [0.7, -1.2]) < 1e-12
+    True
+    """
     flag = _swimmer(swimmer).bracket_matrix(alpha, degree=2)
     q, _ = np.linalg.qr(flag)
     out = 0.0
@@ -172,25 +302,6 @@ def _poly_field(terms) -> Dict[int, Polynomial]:
 
 def _weight(mono: Monomial) -> int:
     return sum(e * w for e, w in zip(mono, WEIGHTS))
-
-
-def _rank(vectors: List[List[Fraction]]) -> int:
-    """Exact rank by Gaussian elimination over the rationals."""
-    rows = [list(v) for v in vectors]
-    rank, col, n = 0, 0, len(rows[0]) if rows else 0
-    while rank < len(rows) and col < n:
-        pivot = next((r for r in range(rank, len(rows)) if rows[r][col] != 0), None)
-        if pivot is None:
-            col += 1
-            continue
-        rows[rank], rows[pivot] = rows[pivot], rows[rank]
-        for r in range(len(rows)):
-            if r != rank and rows[r][col] != 0:
-                f = rows[r][col] / rows[rank][col]
-                rows[r] = [a - f * b for a, b in zip(rows[r], rows[rank])]
-        rank += 1
-        col += 1
-    return rank
 
 
 #: Right-normed words of the free algebra up to length 3 (L's columns) and all of length 4.
@@ -218,16 +329,41 @@ class Nilpotent:
     hat: Dict[int, Dict[int, Polynomial]]
     brackets: Dict[Tuple[int, ...], Dict[int, Polynomial]]
     det_at_origin: Fraction
+    #: Exact ranks at y = 0 of {f1hat, f2hat}, with [f1hat, f2hat], with the degree-3 brackets
+    #: (Gaussian elimination over the rationals, in the engine).
+    growth_at_origin: Tuple[int, int, int]
 
     def value_at_origin(self, word: Tuple[int, ...]) -> List[Fraction]:
+        """The value at y = 0 of the bracket of the nilpotent fields named by ``word``.
+
+        Parameters
+        ----------
+        word : tuple of int
+            A right-normed word in the letters 1 and 2: (1, 2) is [f1hat, f2hat].
+
+        Returns
+        -------
+        list of Fraction
+            Five components.
+
+        Raises
+        ------
+        KeyError
+            If the word is not among those computed (lengths 1 to 4).
+
+        Examples
+        --------
+        >>> n = nilpotent(2, 1, 0)
+        >>> n.value_at_origin((1,))
+        [Fraction(1, 1), Fraction(0, 1), Fraction(0, 1), Fraction(0, 1), Fraction(0, 1)]
+        """
         field = self.brackets[tuple(word)]
         return [field[j].get((0, 0, 0, 0, 0), Fraction(0)) for j in range(1, 6)]
 
     @property
     def growth(self) -> Tuple[int, int, int]:
         """Exact ranks at y = 0 of {f1hat, f2hat}, with [f1hat, f2hat], with the degree-3 brackets."""
-        vals = [self.value_at_origin(w) for w in _FREE_WORDS]
-        return (_rank(vals[:2]), _rank(vals[:3]), _rank(vals[:5]))
+        return self.growth_at_origin
 
     @property
     def length4_vanish(self) -> bool:
@@ -235,8 +371,21 @@ class Nilpotent:
         return all(not any(self.brackets[w][j] for j in range(1, 6)) for w in _LENGTH4)
 
     def lower_weight_terms(self) -> Dict[Tuple[int, int], Polynomial]:
-        """Terms of the adapted fields below the homogeneous weight (w_j - 1 in component j):
-        they are what makes linearly adapted coordinates non-privileged. Empty if privileged."""
+        """Terms of the adapted fields below the homogeneous weight (w_j - 1 in component j).
+
+        They are what makes linearly adapted coordinates non-privileged; the result is empty if the
+        coordinates are privileged. It raises nothing.
+
+        Returns
+        -------
+        dict
+            ``{(i, j): {monomial: coefficient}}`` for field i, component j.
+
+        Examples
+        --------
+        >>> isinstance(nilpotent(2, 1, 0).lower_weight_terms(), dict)
+        True
+        """
         out: Dict[Tuple[int, int], Polynomial] = {}
         for i in (1, 2):
             for j in range(1, 6):
@@ -247,10 +396,35 @@ class Nilpotent:
 
 
 def nilpotent(nu: RationalLike = 2, k: RationalLike = 1, ko: RationalLike = 0) -> Nilpotent:
-    """The nilpotent approximation at the straight shape, for rational parameters (exact)."""
+    """The nilpotent approximation at the straight shape, exactly, for rational parameters.
+
+    Linearly adapted coordinates y = L^-1 (q - q_e), the fields' expansions in them, their
+    homogeneous parts of weight -1 (the nilpotent fields f1hat, f2hat), and every bracket of
+    those up to length 4.
+
+    Parameters
+    ----------
+    nu, k, ko : int, Fraction or str
+        Rationals, nu > 0, nu != 1 and k > 0.
+
+    Returns
+    -------
+    Nilpotent
+
+    Raises
+    ------
+    ValueError
+        For a float or a malformed rational, nu <= 0, nu = 1 (no adapted frame) or k <= 0.
+
+    Examples
+    --------
+    >>> n = nilpotent(2, 1, 0)
+    >>> n.growth, n.length4_vanish     # the (2, 3, 5) model of Section 5
+    ((2, 3, 5), True)
+    """
     nu_f, k_f, ko_f = as_fraction("nu", nu), as_fraction("k", k), as_fraction("ko", ko)
     words = _FREE_WORDS[2:] + _LENGTH4
-    nu_s, k_s, ko_s = fraction_pair(nu_f, k_f, ko_f)
+    nu_s, k_s, ko_s = fraction_strings(nu_f, k_f, ko_f)
     d = _core.nilpotent_exact(nu_s, k_s, ko_s, [list(w) for w in words])
     hat = {i + 1: _poly_field(t) for i, t in enumerate(d["hat"])}
     adapted = {i + 1: _poly_field(t) for i, t in enumerate(d["adapted"])}
@@ -258,18 +432,44 @@ def nilpotent(nu: RationalLike = 2, k: RationalLike = 1, ko: RationalLike = 0) -
     brackets.update({w: _poly_field(t) for w, t in zip(words, d["brackets"])})
     L = tuple(tuple(Fraction(int(n), int(dd)) for n, dd in row) for row in d["L"])
     num, den = d["det_at_origin"]
-    return Nilpotent(nu_f, k_f, ko_f, L, adapted, hat, brackets, Fraction(int(num), int(den)))
+    r2, r3, r5 = (int(r) for r in d["growth_at_origin"])
+    growth = (r2, r3, r5)
+    return Nilpotent(nu_f, k_f, ko_f, L, adapted, hat, brackets, Fraction(int(num), int(den)), growth)
 
 
 # ------------------------------------------------------------------------------- metric scaling
 
 def metric_scaling(nu: float, k: float, chi: float, alpha) -> Tuple[float, float, float]:
-    """How the sub-Riemannian structure at ``alpha`` scales between odd modulus ``chi k`` and 0.
+    """How the sub-Riemannian structure at ``alpha`` scales between odd modulus chi k and 0.
 
-    Returns ``(g, h, residual)``: the metric that makes f1, f2 orthonormal, written in the
-    chi = 0 frame, is ``g`` times the identity; the co-metric ``F F^T`` (the quadratic part of the
-    Hamiltonian, eq. (H) with W = I) is ``h`` times its chi = 0 value; ``residual`` is the largest
-    deviation from exact proportionality. The model gives g = 1/(1 + chi^2), h = 1 + chi^2.
+    The metric that makes f1, f2 orthonormal, written in the chi = 0 frame, is ``g`` times the
+    identity; the co-metric F F^T (the quadratic part of the Hamiltonian, eq. (H) with W = I) is
+    ``h`` times its chi = 0 value. The model gives g = 1/(1 + chi^2) and h = 1 + chi^2.
+
+    Parameters
+    ----------
+    nu, k : float
+        Drag ratio and stiffness.
+    chi : float
+        The odd ratio ko / k.
+    alpha : array_like, shape (2,)
+        The shape.
+
+    Returns
+    -------
+    g, h, residual : float
+        ``residual`` is the largest deviation from exact proportionality.
+
+    Raises
+    ------
+    ValueError
+        If chi is too large for the metric to fit in f64, or alpha is not two finite numbers.
+
+    Examples
+    --------
+    >>> g, h, residual = metric_scaling(2.0, 1.0, 0.5, [0.3, -0.4])
+    >>> round(g, 12), round(h, 12), residual < 1e-12
+    (0.8, 1.25, True)
     """
     a = _vector("alpha", alpha, 2)
     q = np.array([0.0, 0.0, 0.0, a[0], a[1]])
@@ -294,8 +494,26 @@ def metric_scaling(nu: float, k: float, chi: float, alpha) -> Tuple[float, float
 def weak_drift(alpha, W=None):
     """Whether shapes lie in the weak-drift domain U = {alpha^T W alpha < 1} (eq. (weakdrift)).
 
-    ``alpha`` is one shape (2,) or an array of shapes (..., 2); ``W`` a symmetric positive-definite
-    2 x 2 weight (default: the identity). Returns a bool or a boolean array of shape ``alpha.shape[:-1]``.
+    Parameters
+    ----------
+    alpha : array_like, shape (2,) or (..., 2)
+        One shape or an array of shapes.
+    W : array_like, shape (2, 2), optional
+        A symmetric positive-definite weight (default: the identity).
+
+    Returns
+    -------
+    bool or numpy.ndarray of bool, shape alpha.shape[:-1]
+
+    Raises
+    ------
+    ValueError
+        If alpha has the wrong shape or is not finite, or W is not symmetric positive definite.
+
+    Examples
+    --------
+    >>> weak_drift([0.5, 0.5]), weak_drift([[0.5, 0.5], [1.0, 0.5]]).tolist()
+    (True, [True, False])
     """
     a = _floats("alpha", alpha)
     if a.ndim == 0 or a.shape[-1] != 2:
@@ -323,10 +541,36 @@ FIXED_SHAPES: Tuple[Tuple[int, int], ...] = ((0, 0), (0, 1), (1, 0), (1, 1))
 
 
 def degree_five_singular_values(swimmer: Swimmer, alpha) -> Tuple[np.ndarray, np.ndarray]:
-    """Singular values, largest first, of the bracket family up to degree 4 (9 columns) and of
-    the same with the eight right-nested degree-5 brackets [f_i,[f_j,[f_k,[f1,f2]]]] (17
-    columns), from double-double jets of order 4. The step at ``alpha`` is 5 where the first has
-    rank 4 and the second rank 5."""
+    """Singular values, largest first, of the bracket family up to degree 4 (9 columns) and of the
+    same with the eight right-nested degree-5 brackets (17 columns), from double-double jets.
+
+    The step at ``alpha`` is 5 where the first has rank 4 and the second rank 5.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The model.
+    alpha : array_like, shape (2,)
+        The shape (alpha_m1, alpha_p1).
+
+    Returns
+    -------
+    degree4, degree5 : numpy.ndarray, shape (5,)
+
+    Raises
+    ------
+    ValueError
+        If alpha is not two finite numbers.
+    TypeError
+        If swimmer is not a Swimmer.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> s4, s5 = degree_five_singular_values(Swimmer(nu=2.0), [0.0, 0.0])
+    >>> bool(s5[4] >= s4[4])     # more columns never lower a singular value
+    True
+    """
     return _core.degree_five_singular_values(_swimmer(swimmer)._core, _vector("alpha", alpha, 2))
 
 
@@ -356,14 +600,41 @@ class FixedShapeCrossing:
 def sigma_through_fixed_shapes(k: RationalLike = 1, ko: RationalLike = 0, nu_min: float = 1.01,
                                nu_max: float = 50.0, samples: int = 2000,
                                width: float = 1e-9) -> List[FixedShapeCrossing]:
-    """Every nu in [nu_min, nu_max] where det L at one of the four reflection-fixed shapes
-    changes sign, found on ``samples`` geometrically spaced values of nu, located by bisection in
-    double-double, and proved by enclosures of det L at nu -/+ ``width`` (as exact fractions).
+    """Every nu in [nu_min, nu_max] where det L at a reflection-fixed shape changes sign.
 
-    At those shapes the reflection splits the brackets by the parity of their degree, so det L = 0
-    there means the degree-4 family has rank 4: the step is at least 5 (docs/structure-and-cost.md). By
-    the K-scaling lemma the crossings do not depend on k and ko. A crossing is only reported if
-    its sign change is proved; a sign change closer than the sampling step is not seen."""
+    Found on ``samples`` geometrically spaced values of nu, located by bisection in
+    double-double, and proved by enclosures of det L at nu -/+ ``width`` (exact fractions). At
+    those shapes the reflection splits the brackets by the parity of their degree, so det L = 0
+    there means the degree-4 family has rank 4: the step is at least 5. By the K-scaling lemma
+    the crossings do not depend on k and ko. A crossing is reported only if its sign change is
+    proved; a sign change closer than the sampling step is not seen.
+
+    Parameters
+    ----------
+    k, ko : int, Fraction or str
+        Stiffness and odd modulus, rationals.
+    nu_min, nu_max : float
+        The range of drag ratios, 0 < nu_min < nu_max.
+    samples : int
+        Values of nu sampled, at least 2.
+    width : float
+        The half-width of the proved interval, in (0, 1e-3).
+
+    Returns
+    -------
+    list of FixedShapeCrossing
+
+    Raises
+    ------
+    ValueError
+        For a bad range, sample count or width, or malformed rationals.
+
+    Examples
+    --------
+    >>> crossings = sigma_through_fixed_shapes(nu_min=1.1, nu_max=1.3, samples=50)
+    >>> [(c.shape, round(c.nu, 5), c.step) for c in crossings]    # nu* of the paper, step 5
+    [((0, 1), 1.19845, 5), ((1, 0), 1.19845, 5)]
+    """
     kf, kof = as_fraction("k", k), as_fraction("ko", ko)
     if not (0 < nu_min < nu_max) or not np.isfinite(nu_max):
         raise ValueError(f"need 0 < nu_min < nu_max (finite), got nu_min={nu_min!r}, nu_max={nu_max!r}")

@@ -52,15 +52,50 @@ class Claim:
 
 
 def judge(matches: bool, explained: bool = False) -> str:
-    """The verdict of a comparison with a printed value: reproduced when it matches; where it
-    does not, "model disagrees" when the row's computed reason holds, and "differs" otherwise."""
+    """The verdict of a comparison with a printed value: "reproduced" when it matches; where it
+    does not, "model disagrees" when the row's computed reason holds, and "differs" otherwise.
+    It raises nothing.
+
+    Parameters
+    ----------
+    matches : bool
+        The engine matches the printed value within the row's tolerance.
+    explained : bool
+        The row's computed reason for a mismatch holds.
+
+    Returns
+    -------
+    str
+        One of ``VERDICTS``.
+
+    Examples
+    --------
+    >>> judge(True), judge(False, explained=True), judge(False)
+    ('reproduced', 'model disagrees', 'differs')
+    """
     if matches:
         return "reproduced"
     return "model disagrees" if explained else "differs"
 
 
 def beyond(checked: bool) -> str:
-    """The verdict of an open question answered by the engine: its check must pass."""
+    """The verdict of an open question answered by the engine: its check must pass. It raises
+    nothing.
+
+    Parameters
+    ----------
+    checked : bool
+        The row's check of the engine's answer passed.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> beyond(True), beyond(False)
+    ('beyond the paper', 'differs')
+    """
     return "beyond the paper" if checked else "differs"
 
 
@@ -71,7 +106,24 @@ _COST: Dict[str, float] = {}
 
 
 def claim(cost: float = 0.1) -> Callable[[Callable[[], Claim]], Callable[[], Claim]]:
-    """Register a row; ``cost`` is its rough time, used to start the long rows first."""
+    """A decorator that registers a row of the report. It raises nothing.
+
+    Parameters
+    ----------
+    cost : float
+        The row's rough time in seconds, used to start the long rows first.
+
+    Returns
+    -------
+    callable
+        The decorator: it adds the function to ``CLAIMS`` and returns it unchanged.
+
+    Examples
+    --------
+    >>> register = claim(cost=1.0)      # nothing is registered until it is applied
+    >>> callable(register)
+    True
+    """
 
     def register(fn: Callable[[], Claim]) -> Callable[[], Claim]:
         CLAIMS.append(fn)
@@ -94,9 +146,36 @@ def _timed(fn: Callable[[], Claim]) -> Claim:
 
 def run(rows: Optional[Sequence[Callable[[], Claim]]] = None, workers: int = 2,
         progress: Optional[Callable[[Claim], None]] = None) -> List[Claim]:
-    """Run the rows side by side on ``workers`` threads (the engine releases the GIL), the
-    longest first; the result is in the rows' order. Each row computes on its own or through
-    :mod:`._shared`, so the result does not depend on the order or the number of workers."""
+    """Run the rows side by side on ``workers`` threads (the engine releases the GIL), the longest
+    first. Each row computes on its own or through the report's memo, so the result does not
+    depend on the order or the number of workers. A row that raises becomes an "error" claim.
+
+    Parameters
+    ----------
+    rows : sequence of callable, optional
+        Functions returning a :class:`Claim` (default: every registered row).
+    workers : int
+        Threads.
+    progress : callable, optional
+        Called with each claim as it finishes.
+
+    Returns
+    -------
+    list of Claim
+        In the rows' order, each with its name and time filled in.
+
+    Raises
+    ------
+    KeyboardInterrupt
+        If interrupted; nothing else escapes a row.
+
+    Examples
+    --------
+    >>> def row():
+    ...     return Claim("eq. (1)", "one is one", "1", "1", "exact", judge(1 == 1))
+    >>> [c.verdict for c in run([row], workers=1)]
+    ['reproduced']
+    """
     rows = list(CLAIMS if rows is None else rows)
     order = sorted(range(len(rows)), key=lambda i: -_COST.get(rows[i].__name__, 0.1))
     out: List[Optional[Claim]] = [None] * len(rows)
@@ -110,7 +189,27 @@ def run(rows: Optional[Sequence[Callable[[], Claim]]] = None, workers: int = 2,
 
 
 def render(claims: List[Claim], seconds: float) -> str:
-    """REPORT.md: one table row a claim, with its verdict and time, and a summary."""
+    """REPORT.md: one table row a claim, with its verdict and time, and a summary. It raises
+    nothing.
+
+    Parameters
+    ----------
+    claims : list of Claim
+        The claims, as :func:`run` returns them.
+    seconds : float
+        The job's wall time.
+
+    Returns
+    -------
+    str
+        Markdown.
+
+    Examples
+    --------
+    >>> c = Claim("eq. (1)", "one is one", "1", "1", "exact", "reproduced")
+    >>> render([c], 1.0).splitlines()[-1]
+    'Summary: 1 reproduced.'
+    """
     lines = ["# oddswim reproduction report", "",
              "Every numerical claim of the paper set against what the engine computes. Appendix A coordinates;",
              "units xi = L0 = L = 1; fields in the physical sign (-R) qdot = B K (u - alpha). Each verdict",

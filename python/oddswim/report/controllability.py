@@ -147,30 +147,28 @@ def sigma_certificate() -> Claim:
 
 
 def components(mask: np.ndarray, periodic: bool, min_fraction: float = 0.0) -> int:
-    """Connected components (4-neighbour) of a boolean grid, optionally periodic, of at least
-    ``min_fraction`` of the grid."""
-    n0, n1 = mask.shape
-    label = -np.ones(mask.shape, dtype=np.int64)
-    sizes: List[int] = []
-    for start in zip(*np.nonzero(mask)):
-        if label[start] >= 0:
-            continue
-        stack, count = [start], 0
-        label[start] = len(sizes)
-        while stack:
-            i, j = stack.pop()
-            count += 1
-            for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-                u, v = i + di, j + dj
-                if periodic:
-                    u, v = u % n0, v % n1
-                elif not (0 <= u < n0 and 0 <= v < n1):
-                    continue
-                if mask[u, v] and label[u, v] < 0:
-                    label[u, v] = len(sizes)
-                    stack.append((u, v))
-        sizes.append(count)
-    return sum(1 for c in sizes if c >= min_fraction * mask.size)
+    """Connected components (4-neighbour) of a boolean grid, optionally periodic (a torus), of
+    at least ``min_fraction`` of the grid: scipy's labelling, with the labels that meet across
+    the wrapped edges merged."""
+    from scipy import ndimage
+
+    labels, count = ndimage.label(mask)
+    parent = list(range(count + 1))
+
+    def find(x: int) -> int:
+        while parent[x] != x:
+            x = parent[x]
+        return x
+
+    if periodic:
+        for u, v in list(zip(labels[0], labels[-1])) + list(zip(labels[:, 0], labels[:, -1])):
+            if u and v:
+                parent[find(int(u))] = find(int(v))
+    sizes: dict = {}
+    for lab, n in enumerate(np.bincount(labels.ravel())[1:], start=1):
+        root = find(lab)
+        sizes[root] = sizes.get(root, 0) + int(n)
+    return sum(1 for c in sizes.values() if c >= min_fraction * mask.size)
 
 
 @claim(cost=0.3)
