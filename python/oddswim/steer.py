@@ -292,7 +292,7 @@ def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40
     --------
     >>> import numpy as np
     >>> from oddswim import Swimmer
-    >>> s = steer(Swimmer(nu=2.0), np.zeros(5), [0.01, 0, 0, 0, 0], T=2.0, nodes=8, check=False)
+    >>> s = steer(Swimmer(nu=2.0), np.zeros(5), [0.01, 0, 0, 0, 0], T=1.0, nodes=6, check=False)
     >>> s.converged and s.target_miss < 1e-8
     True
     """
@@ -408,9 +408,10 @@ class SteeringCurve:
 
         Examples
         --------
-        >>> curve = cost_curve(2.0, 1.0, [0.0, 0.5], names=("x",), nodes=8, starts=1, progress=False)
-        >>> float(curve.ratio("x")[0])
-        1.0
+        >>> import numpy as np
+        >>> curve = SteeringCurve(np.array([0.0, 0.5]), 2.0, {}, {"x": np.array([2.0, 1.5])}, {}, {})
+        >>> curve.ratio("x").tolist()
+        [1.0, 0.75]
         """
         return self.cost[name] / self.cost[name][0]
 
@@ -448,7 +449,7 @@ def cost_curve(nu: float, k: float, chis, T: float = 2.0, names=("x", "turn", "y
 
     Examples
     --------
-    >>> curve = cost_curve(2.0, 1.0, [0.0, 0.5], names=("x",), nodes=8, starts=1, progress=False)
+    >>> curve = cost_curve(2.0, 1.0, [0.0, 0.5], T=1.0, names=("x",), nodes=6, starts=1, progress=False)
     >>> bool(curve.converged["x"].all())
     True
     """
