@@ -123,9 +123,8 @@ def test_the_docstring_examples_run():
         mod = importlib.import_module(modname)
         finder = doctest.DocTestFinder(exclude_empty=True)
         runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+        # The finder keeps to objects the module defines, so no example runs twice.
         for test in finder.find(mod, modname, globs=dict(vars(mod))):
-            if test.name.split(".")[:-1] and not test.name.startswith(modname):
-                continue
             result = runner.run(test, out=lambda s: None)
             assert result.failed == 0, f"{test.name}: {result.failed} of {result.attempted} examples fail"
             attempted += result.attempted

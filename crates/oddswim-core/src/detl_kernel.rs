@@ -8,7 +8,7 @@
 //! not depend on its lane, the instruction set or the number of threads.
 
 use crate::field_kernel::lanes::{trig, Lanes, Mat5, Vec5, LANES_AVX2, LANES_AVX512};
-use crate::field_kernel::series::{field_series, ldl, minus_resistance, ORDER};
+use crate::field_kernel::series::{field_series, ldl, minus_resistance, stiffness_column};
 use crate::field_kernel::KernelParams;
 
 /// A field as an order-2 jet: coefficients of 1, x, y, x^2, xy, y^2, each a 5-vector.
@@ -152,18 +152,8 @@ fn columns<const W: usize>(
     minus_resistance(p.nu, &ta, &tb, am);
     let (l, inv) = ldl(&am[0]);
     let k = p.stiffness;
-    // B K's column c, (0, 0, 0, k_0c, k_1c), in the elimination order.
-    let rhs = |c: usize| {
-        ORDER.map(|i| {
-            if i >= 3 {
-                Lanes::splat(k[i - 3][c])
-            } else {
-                Lanes::ZERO
-            }
-        })
-    };
-    let g1: Order2Jet<W> = field_series(am, &l, &inv, &rhs(0));
-    let g2: Order2Jet<W> = field_series(am, &l, &inv, &rhs(1));
+    let g1: Order2Jet<W> = field_series(am, &l, &inv, &stiffness_column(&k, 0));
+    let g2: Order2Jet<W> = field_series(am, &l, &inv, &stiffness_column(&k, 1));
     let b12 = bracket_order1(&g1, &g2);
     let first = |f: &Order2Jet<W>| -> Order1Jet<W> { [f[0], f[1], f[2]] };
     let b112 = bracket_value(&first(&g1), &b12);

@@ -175,7 +175,7 @@ fn matvec_sub<const W: usize>(m: &Mat5<W>, v: &Vec5<W>, r: &mut Vec5<W>, on: &[[
 }
 
 /// The order of elimination: the shape rows first, whose pivots nu/3 are exact.
-pub(crate) const ORDER: [usize; 5] = [3, 4, 0, 1, 2];
+const ORDER: [usize; 5] = [3, 4, 0, 1, 2];
 /// POSITION[ORDER[p]] = p.
 const POSITION: [usize; 5] = [2, 3, 4, 0, 1];
 
@@ -194,6 +194,19 @@ const STEPS: [Step; 9] = [
     (8, [(1, 5), (2, 4), (4, 1)], 3),
     (9, [(2, 5), (4, 2), (6, 0)], 3),
 ];
+
+/// B K's column c, (0, 0, 0, k_0c, k_1c), in the elimination order: the right-hand side of the
+/// series solve for g_(c+1).
+#[inline(always)]
+pub(crate) fn stiffness_column<const W: usize>(k: &[[f64; 2]; 2], c: usize) -> Vec5<W> {
+    ORDER.map(|i| {
+        if i >= 3 {
+            Lanes::splat(k[i - 3][c])
+        } else {
+            Lanes::ZERO
+        }
+    })
+}
 
 /// g = A^{-1} rhs degree by degree: A0 g_d = -(A_hi g)_d. A (from `minus_resistance`, enough parts for
 /// the order) and rhs are in the elimination order; g comes out in the model's. Only the first
@@ -268,15 +281,7 @@ pub(crate) fn fields_at<const T: usize, const P: usize, const C: usize>(
     let (l, inv) = ldl(&am[0]);
     let k = p.stiffness;
     std::array::from_fn(|c| {
-        // B K's column c, (0, 0, 0, k_0c, k_1c), in the elimination order.
-        let rhs = ORDER.map(|i| {
-            if i >= 3 {
-                Lanes::splat(k[i - 3][c])
-            } else {
-                Lanes::ZERO
-            }
-        });
-        let g: [Vec5<1>; C] = field_series(&am, &l, &inv, &rhs);
+        let g: [Vec5<1>; C] = field_series(&am, &l, &inv, &stiffness_column(&k, c));
         g.map(|v| v.map(|e| e.0[0]))
     })
 }

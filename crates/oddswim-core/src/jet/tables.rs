@@ -71,7 +71,7 @@ pub(super) const fn exponents<const NV: usize, const LEN: usize>(ord: usize) -> 
 /// Position of exponent vector `e` in `table`, by binary search: the table is sorted by
 /// (total degree, base-(ORD+1) code), so the search costs log(LEN) comparisons instead of LEN
 /// (which keeps the compile-time tables of jets in 8-10 variables cheap to build).
-pub(super) const fn index_of<const NV: usize, const LEN: usize>(
+const fn index_of<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],
     e: &[u16; NV],
     ord: usize,
@@ -100,7 +100,7 @@ pub(super) const fn index_of<const NV: usize, const LEN: usize>(
 
 /// (degree, code) packed into one integer; exponents above ORD have no index (they are
 /// beyond the truncation), and get a key no table entry has.
-pub(super) const fn sort_key<const NV: usize>(e: &[u16; NV], ord: usize) -> u128 {
+const fn sort_key<const NV: usize>(e: &[u16; NV], ord: usize) -> u128 {
     let base = (ord + 1) as u128;
     let (mut deg, mut code, mut scale) = (0u128, 0u128, 1u128);
     let mut v = 0;
@@ -133,7 +133,7 @@ pub(super) const fn degrees<const NV: usize, const LEN: usize>(
 }
 
 /// The index of the product of monomials i and j (NONE beyond the order).
-pub(super) const fn product_index<const NV: usize, const LEN: usize>(
+const fn product_index<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],
     i: usize,
     j: usize,
@@ -156,7 +156,7 @@ pub(super) struct Triples {
 }
 
 /// Capacity of the product-triple table (8 variables at order 2 need 153; 10 at order 3, 1771).
-pub(super) const MAX_TRIPLES: usize = 4096;
+const MAX_TRIPLES: usize = 4096;
 
 /// Every product of monomials that stays within the order, as (i, j, index of the product),
 /// sorted by the degree of the product; `starts[d]..starts[d + 1]` are those of degree d.

@@ -16,18 +16,18 @@ type C64 = Complex<f64>;
 /// The first node count, and the largest (odd, so that the interpolant of degree (N - 1) / 2 is
 /// unique). The factorisation costs O(N^3): beyond 129 nodes (a Newton matrix of order 258)
 /// time stepping is the faster method, and `steady_cycle` gives way to it.
-pub(super) const FIRST_NODES: usize = 33;
-pub(super) const MAX_NODES: usize = 129;
+const FIRST_NODES: usize = 33;
+const MAX_NODES: usize = 129;
 /// The top third of the band must lie below this fraction of the orbit's size.
-pub(super) const RESOLVED: f64 = 1e-13;
-pub(super) const MAX_ITERATIONS: usize = 40;
+const RESOLVED: f64 = 1e-13;
+const MAX_ITERATIONS: usize = 40;
 
 /// N equispaced times over one period of a gait.
 pub(super) struct Grid {
     pub(super) n: usize,
-    pub(super) omega: f64,
+    omega: f64,
     /// twiddle[k] = exp(-2 pi i k / n).
-    pub(super) twiddle: Vec<C64>,
+    twiddle: Vec<C64>,
 }
 
 impl Grid {
@@ -38,7 +38,7 @@ impl Grid {
         Grid { n, omega, twiddle }
     }
 
-    pub(super) fn half(&self) -> usize {
+    fn half(&self) -> usize {
         (self.n - 1) / 2
     }
 
@@ -62,7 +62,7 @@ impl Grid {
 
     /// Entry (j, k) of the differentiation matrix of trigonometric interpolants at the nodes:
     /// (w / 2) (-1)^(j - k) / sin(pi (j - k) / N) off the diagonal, 0 on it (N odd).
-    pub(super) fn derivative(&self, j: usize, k: usize) -> f64 {
+    fn derivative(&self, j: usize, k: usize) -> f64 {
         if j == k {
             return 0.0;
         }
@@ -83,7 +83,7 @@ pub(super) fn series_at(c: &[C64], omega: f64, t: f64) -> C64 {
 
 /// The linear response alpha' = S0 (u - alpha), S0 = S(0), sampled at the nodes: the exact
 /// steady orbit to first order in the gait's amplitude, and Newton's starting point.
-pub(super) fn linear_response(p: &ParamsS<f64>, gait: &Gait, grid: &Grid) -> Result<Vec<[f64; 2]>> {
+fn linear_response(p: &ParamsS<f64>, gait: &Gait, grid: &Grid) -> Result<Vec<[f64; 2]>> {
     let (_, jac) = shape_velocity(p, [0.0, 0.0], [0.0, 0.0])?;
     let s0 = [[-jac[0][0], -jac[0][1]], [-jac[1][0], -jac[1][1]]];
     // Harmonic n of u is Re(U e^{i n w t}), U = cos coefficient - i sin coefficient.
@@ -124,14 +124,14 @@ pub(super) fn linear_response(p: &ParamsS<f64>, gait: &Gait, grid: &Grid) -> Res
         .collect())
 }
 
-pub(super) fn sup_norm(v: impl Iterator<Item = f64>) -> f64 {
+fn sup_norm(v: impl Iterator<Item = f64>) -> f64 {
     v.fold(0.0f64, |m, x| m.max(x.abs()))
 }
 
 /// Newton's method on the collocation equations D alpha - f(alpha, t) = 0, from `start`.
 /// The factorisation is reused while it still contracts the steps fast (a chord iteration),
 /// and refreshed when it does not. Returns the nodal shapes and the iteration count.
-pub(super) fn collocate(
+fn collocate(
     p: &ParamsS<f64>,
     gait: &Gait,
     grid: &Grid,
@@ -201,12 +201,12 @@ pub(super) fn collocate(
 }
 
 /// The orbit's Fourier coefficients, per shape component.
-pub(super) fn coefficients(grid: &Grid, z: &[[f64; 2]]) -> [Vec<C64>; 2] {
+fn coefficients(grid: &Grid, z: &[[f64; 2]]) -> [Vec<C64>; 2] {
     std::array::from_fn(|c| grid.dft(&z.iter().map(|a| C64::from(a[c])).collect::<Vec<_>>()))
 }
 
 /// The largest coefficient of the top third of the band, over both components.
-pub(super) fn tail(c: &[Vec<C64>; 2]) -> f64 {
+fn tail(c: &[Vec<C64>; 2]) -> f64 {
     let half = (c[0].len() - 1) / 2;
     let from = 2 * half / 3 + 1;
     sup_norm(
