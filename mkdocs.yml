@@ -23,6 +23,7 @@ nav:
       - Conventions and reference values: conventions.md
       - Structure and cost: structure-and-cost.md
       - Steady orbits: steady-orbits.md
+      - The connection and the nu = 1 rotator: connection.md
       - The certificate: certificate.md
       - Architecture (contributors): architecture.md
   - API reference:
@@ -30,6 +31,7 @@ nav:
       - oddswim.gait: api/gait.md
       - oddswim.structure: api/structure.md
       - oddswim.cost: api/cost.md
+      - oddswim.connection: api/connection.md
       - oddswim.certify: api/certify.md
       - oddswim.optimal: api/optimal.md
       - oddswim.steer: api/steer.md

@@ -280,16 +280,47 @@ def bench_certify(rows, quick):
                  "-", f"certified {c.certified}, area {c.certified_area}; re-verified {v.certified}"))
 
 
+def bench_connection(rows, quick):
+    from baselines import numpy_connection
+
+    from oddswim import connection
+
+    s = oddswim.Swimmer(2.0, 1.0, 0.6)
+    n = 128 if quick else 512
+    a = -np.pi + 2 * np.pi * np.arange(n) / n
+    t_eng, maps = best_of(lambda: connection.connection_maps(s, a, a))
+    t_np, ref = best_of(lambda: numpy_connection.curvature_grid(2.0, a, a), repeat=1)
+    # Accuracy against fourth-order differences at h = 1e-3 of the engine's own A (independent of D).
+    b = a[:: n // 16]
+    grid = np.stack(np.meshgrid(b, b), axis=-1)
+    h = 1e-3
+    fd = []
+    for j, col in ((0, 1), (1, 0)):
+        e = np.zeros(2)
+        e[j] = h
+        v = [connection.local_connection(s, grid + k * e)[..., col] for k in (2, 1, -1, -2)]
+        fd.append((-v[0] + 8 * v[1] - 8 * v[2] + v[3]) / (12 * h))
+    A = connection.local_connection(s, grid)
+    (x1, y1, w1), (x2, y2, w2) = np.moveaxis(A[..., 0], -1, 0), np.moveaxis(A[..., 1], -1, 0)
+    d4 = fd[0] - fd[1] + np.stack([-w1 * y2 + w2 * y1, w1 * x2 - w2 * x1, 0 * x1], axis=-1)
+    eng = maps.curvature[:: n // 16, :: n // 16]
+    rows.append((f"curvature maps x, y, theta {n}x{n}", f"{t_eng:.3f} s ({t_eng / n**2 * 1e9:.0f} ns/point)",
+                 f"NumPy, grid-vectorised, batched solves + central differences: {t_np:.2f} s",
+                 f"{t_np / t_eng:.0f}x",
+                 f"max abs. vs 4th-order differences of A: engine {np.abs(eng - d4).max():.1e}; NumPy vs engine "
+                 f"{np.abs(ref - maps.curvature).max():.1e}"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true", help="smaller sizes, for a smoke run")
     ap.add_argument("--markdown", help="write the table to this file")
     ap.add_argument("--only", nargs="*", help="run only these benchmarks (det_l_grid, singular_values, "
-                    "trace_sigma, steady_cycle, cost, optimal, steer, certify)")
+                    "trace_sigma, steady_cycle, cost, optimal, steer, certify, connection)")
     args = ap.parse_args()
     rows = []
     benches = (bench_det_l_grid, bench_singular_values, bench_trace_sigma, bench_steady_cycle, bench_cost,
-               bench_optimal, bench_steer, bench_certify)
+               bench_optimal, bench_steer, bench_certify, bench_connection)
     for fn in benches:
         if args.only and fn.__name__.removeprefix("bench_") not in args.only:
             continue

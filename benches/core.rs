@@ -49,6 +49,10 @@ fn bench(c: &mut Criterion) {
     g.bench_function("det_l_grid 1024x1024", |b| {
         b.iter(|| s.det_l_grid(black_box(&axis), &axis))
     });
+    let half: Vec<f64> = axis.iter().step_by(2).copied().collect();
+    g.bench_function("connection_grid 512x512", |b| {
+        b.iter(|| oddswim_core::connection::connection_grid(&s.params, black_box(&half), &half))
+    });
     g.bench_function("trace_sigma grid 512", |b| {
         b.iter(|| oddswim_core::sigma::trace(&s.params, 512, &|_, _| {}))
     });

@@ -20,7 +20,7 @@ def test_version_is_the_package_version():
     assert r.returncode == 0 and r.stdout.strip() == f"oddswim {oddswim.__version__}"
 
 
-@pytest.mark.parametrize("sub", ["detl", "sigma", "exact", "cycle", "certify"])
+@pytest.mark.parametrize("sub", ["detl", "sigma", "exact", "cycle", "certify", "optimise", "curvature"])
 def test_every_subcommand_has_an_example(sub):
     r = run(sub, "--help")
     assert r.returncode == 0 and "Example" in r.stdout and f"oddswim {sub}" in r.stdout
@@ -54,3 +54,21 @@ def test_optimise_writes_json(tmp_path):
     assert doc["value"] == pytest.approx(doc["cycle"]["dx"], rel=1e-8)
     r = run("optimise", "--energy", "-1")
     assert r.returncode == 2 and "energy" in r.stderr
+
+
+def test_curvature_writes_the_maps(tmp_path):
+    import numpy as np
+
+    from oddswim import Swimmer, connection
+
+    out, fig = tmp_path / "m.npz", tmp_path / "m.png"
+    r = run("curvature", "--nu", "1.5", "--grid", "16", "--frame", "centroid", "--out", str(out), "--figure", str(fig))
+    assert r.returncode == 0, r.stderr
+    maps = np.load(out)
+    assert maps["curvature"].shape == (16, 16, 3) and fig.stat().st_size > 10_000
+    axis = np.linspace(-np.pi, np.pi, 16, endpoint=False)
+    want = connection.curvature(Swimmer(nu=1.5), np.stack(np.meshgrid(axis, axis), -1), connection.BodyFrame.centroid())
+    assert np.array_equal(maps["curvature"], want)
+    for bad, word in ((["--grid", "2"], "grid"), (["--nu", "0"], "nu")):
+        r = run("curvature", *bad, "--out", str(out))
+        assert r.returncode == 2 and word in r.stderr

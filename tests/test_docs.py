@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-MODULES = ["oddswim", "oddswim.gait", "oddswim.structure", "oddswim.cost", "oddswim.certify",
+MODULES = ["oddswim", "oddswim.gait", "oddswim.structure", "oddswim.cost", "oddswim.connection", "oddswim.certify",
            "oddswim.optimal", "oddswim.steer", "oddswim.plot", "oddswim.paper", "oddswim.reproduce",
            "oddswim.report"]
 SECTIONS = ("Parameters", "Returns", "Raises", "Examples")
@@ -142,7 +142,7 @@ def test_the_site_builds_with_warnings_as_errors_and_covers_every_public_name(tm
     run = mkdocs(ROOT / "mkdocs.yml", tmp_path / "site")
     assert run.returncode == 0, run.stderr
     pages = {p: (tmp_path / "site" / "api" / p / "index.html").read_text()
-             for p in ("oddswim", "gait", "structure", "cost", "certify", "optimal", "steer", "plot",
+             for p in ("oddswim", "gait", "structure", "cost", "connection", "certify", "optimal", "steer", "plot",
                        "paper", "reproduce", "core")}
     everything = "\n".join(pages.values())
     for name, _, _ in public_callables():

@@ -10,7 +10,8 @@ EXAMPLES = sorted((pathlib.Path(__file__).resolve().parent.parent / "examples").
 
 
 def test_there_are_examples():
-    assert {p.stem for p in EXAMPLES} >= {"detl_sigma", "sigma_rank", "table1", "cost_curves", "optimal_stroke", "steering"}
+    assert {p.stem for p in EXAMPLES} >= {"detl_sigma", "sigma_rank", "table1", "cost_curves", "optimal_stroke", "steering",
+                                          "connection"}
 
 
 @pytest.mark.parametrize("script", EXAMPLES, ids=lambda p: p.stem)

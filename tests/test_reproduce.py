@@ -13,8 +13,9 @@ import pytest
 from _engine_tape import Tape
 from oddswim import certify, report, reproduce
 from oddswim.report import _shared, controllability, energy, nilpotent, numerics, open_questions
+from oddswim.report import connection as connection_rows
 
-ROW_MODULES = (controllability, nilpotent, energy, numerics, open_questions)
+ROW_MODULES = (controllability, nilpotent, energy, numerics, open_questions, connection_rows)
 
 R, MD, MP, BP = "reproduced", "model disagrees", "misprint", "beyond the paper"
 #: The verdict of every row, as the report's notes explain it (docs/conventions.md for the
@@ -37,6 +38,8 @@ EXPECTED = {
     "optimal_stroke": BP, "finite_amplitude_cost": BP, "steering": BP, "bracket_generation_certificate": BP,
     "bracket_generation_over_a_range_of_nu": BP, "bracket_generation_through_nu_star": BP,
     "step_at_the_reflection_fixed_shapes": BP,
+    # the third open question, and the connection's estimate of Table 1
+    "isotropic_rotator": BP, "table1_curvature_estimate": BP,
 }
 
 
@@ -63,7 +66,7 @@ def report_dir(main_job):
 def test_reproduce_writes_report_and_figures(main_job):
     _, claims, out = main_job
     for name in ("REPORT.md", "fig_detL.png", "fig_num.png", "fig_rotator.png", "fig_cost.png", "fig_optimal.png",
-                 "fig_certificate.png", "certificate_nu2.json", "certificate_range.json", "certificate_nu_star.json"):
+                 "fig_certificate.png", "fig_curvature.png", "certificate_nu2.json", "certificate_range.json", "certificate_nu_star.json"):
         assert (out / name).stat().st_size > 1000, name
     rows = [line for line in (out / "REPORT.md").read_text().splitlines() if line.startswith("| ") and "**" in line]
     assert len(rows) == len(report.CLAIMS) == len(EXPECTED) == len(claims)

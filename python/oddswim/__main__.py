@@ -1,5 +1,6 @@
 """``python -m oddswim reproduce [--out DIR] [--grid N]``: the main job (:mod:`oddswim.reproduce`);
-``python -m oddswim optimise``: one energy-optimal stroke, as JSON (:mod:`oddswim.optimal`)."""
+``python -m oddswim optimise``: one energy-optimal stroke, as JSON (:mod:`oddswim.optimal`);
+``python -m oddswim curvature``: the connection's curvature maps (:mod:`oddswim.connection`)."""
 
 from __future__ import annotations
 
@@ -18,9 +19,14 @@ def main(argv=None) -> int:
     from .optimal import add_arguments, run_cli
 
     add_arguments(sub.add_parser("optimise", help="one energy-optimal stroke, as JSON"))
+    from . import connection
+
+    connection.add_arguments(sub.add_parser("curvature", help="the connection's curvature maps, as .npz"))
     args = ap.parse_args(argv)
     if args.command == "optimise":
         return run_cli(args)
+    if args.command == "curvature":
+        return connection.run_cli(args)
     if args.grid < 2:
         ap.error(f"--grid must be at least 2, got {args.grid}")
     from .reproduce import FiguresFailed, reproduce

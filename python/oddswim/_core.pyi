@@ -19,6 +19,10 @@ __all__ = [
     "phi",
     "phi_exact",
     "reconstruction_curvature",
+    "connection_grid",
+    "connection_points",
+    "connection_exact",
+    "rotator",
     "curvature_exact",
     "period_forms",
     "one_period",
@@ -102,6 +106,23 @@ def phi(sw: Swimmer, alpha: npt.NDArray[np.float64]) -> float: ...
 def phi_exact(nu: str, k: str, ko: str) -> _Frac: ...
 def reconstruction_curvature(sw: Swimmer, alpha: npt.NDArray[np.float64]) -> dict[str, list[float]]: ...
 def curvature_exact(nu: str, k: str, ko: str) -> list[list[_Frac]]: ...
+def connection_grid(
+    sw: Swimmer, alpha_m1: npt.NDArray[np.float64], alpha_p1: npt.NDArray[np.float64]
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def connection_points(
+    sw: Swimmer, alphas: npt.NDArray[np.float64]
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def connection_exact(
+    nu: str, trig_m1: tuple[str, str], trig_p1: tuple[str, str]
+) -> tuple[list[list[_Frac]], list[list[_Frac]], list[list[_Frac]]]: ...
+def rotator(
+    sw: Swimmer,
+    gait: _GaitSpec,
+    t_end: float,
+    y0: npt.NDArray[np.float64],
+    method: _MethodSpec,
+    t_eval: Optional[npt.NDArray[np.float64]] = None,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
 def period_forms(
     sw: Swimmer,
     omega: float,

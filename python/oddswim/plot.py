@@ -392,3 +392,75 @@ def optimal_figure(nu: float = 2.0, k: float = 1.0, omega: float = 4.0, chis: Se
     bx.grid(alpha=0.3)
     bx.legend(fontsize=8)
     return fig
+
+
+def curvature_figure(nus: Sequence[float] = (2.0, 1.0), k: float = 1.0, ko: float = 0.6, n: int = 256,
+                     gaits: Optional[Sequence] = None, mp_grid: int = 64) -> "Figure":
+    """The curvature D = dA + [A_1, A_2] of x, y and theta over the shape torus, in the central
+    link's frame and in minimum-perturbation coordinates, one row per (nu, frame), with gait loops
+    drawn on them (:mod:`oddswim.connection`).
+
+    Each loop's legend gives its area integral of D beside the exact per-cycle motion of its
+    steady orbit, in that row's frame.
+
+    Parameters
+    ----------
+    nus : sequence of float
+        The drag ratios, one pair of rows each.
+    k, ko : float
+        The stiffness and odd modulus (the gaits' steady loops depend on them; D does not).
+    n : int
+        Grid points per angle, at least 8.
+    gaits : sequence of (str, Gait), optional
+        Named gaits (default: Table 1's single reciprocal input, and one with a second harmonic).
+    mp_grid : int
+        The grid of the minimum-perturbation Poisson solve.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        If n < 8 or a parameter is out of range.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> len(curvature_figure(nus=(1.0,), n=16, gaits=[], mp_grid=16).axes)
+    12
+    """
+    from . import Gait, Swimmer
+    from . import connection as C
+
+    if n < 8:
+        raise ValueError(f"n must be at least 8, got {n}")
+    if gaits is None:
+        gaits = [("reciprocal", Gait.reciprocal(0.3, 4.0, (1.0, -1.0))),
+                 ("two harmonics", Gait.fourier(4.0, [[[0.3, 0.0], [0.0, -0.3]], [[0.0, 0.1], [0.05, 0.0]]]))]
+    axis = np.linspace(-np.pi, np.pi, n, endpoint=False)
+    rows = len(nus) * 2
+    fig = _figure(figsize=(13, 3.6 * rows), layout="constrained")
+    axes = fig.subplots(rows, 3, squeeze=False)
+    names = ("x", "y", r"\vartheta")
+    for i, nu in enumerate(nus):
+        s = Swimmer(nu, k, ko)
+        for j, frame in enumerate((C.BodyFrame.central(), C.BodyFrame.minimum_perturbation(s, mp_grid))):
+            row = axes[2 * i + j]
+            d = C.connection_maps(s, axis, axis, frame).curvature
+            loops = [(name, C.steady_loop(s, g, 128), C.displacement_estimate(s, g, frame, 128)) for name, g in gaits]
+            for c, ax in enumerate(row):
+                lim = float(np.abs(d[..., c]).max()) or 1.0
+                mesh = ax.pcolormesh(axis, axis, d[..., c], cmap="RdBu_r", vmin=-lim, vmax=lim, shading="nearest")
+                fig.colorbar(mesh, ax=ax, shrink=0.85)
+                for name, loop, est in loops:
+                    closed = np.vstack([loop, loop[:1]])
+                    ax.plot(closed[:, 0], closed[:, 1], lw=1.2,
+                            label=f"{name}: $\\iint D$ {est.estimate[c]:+.2e}, exact {est.exact[c]:+.2e}")
+                if loops:
+                    ax.legend(fontsize=6, loc="lower left")
+                ax.set(xlabel=r"$\alpha_{-1}$", ylabel=r"$\alpha_{+1}$", aspect="equal",
+                       title=rf"$D_{{{names[c]}}}$, $\nu={nu:g}$, {frame.name}")
+    return fig

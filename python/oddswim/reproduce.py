@@ -55,7 +55,8 @@ def figures(grid: int = 512) -> List[Tuple[str, Callable[[], object]]]:
             ("fig_num.png", plot.simulation_figure), ("fig_rotator.png", plot.rotator_figure),
             ("fig_cost.png", cost),
             ("fig_optimal.png", lambda: plot.optimal_figure(curve=open_questions.cost_curve())),
-            ("fig_certificate.png", lambda: open_questions.nu2_certificate().plot())]
+            ("fig_certificate.png", lambda: open_questions.nu2_certificate().plot()),
+            ("fig_curvature.png", plot.curvature_figure)]
 
 
 def reproduce(out: str = "oddswim-report", grid: int = 512, progress: Optional[bool] = None,

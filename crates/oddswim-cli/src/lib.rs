@@ -20,8 +20,9 @@ use std::sync::{Arc, OnceLock};
     name = "oddswim",
     version,
     about = "Geometric control of the odd-elastic Purcell swimmer",
-    after_help = "The optimiser, `oddswim optimise`, drives scipy: it comes with the Python package \
-                  (the oddswim command that pip installs, or python -m oddswim optimise)."
+    after_help = "The optimiser, `oddswim optimise`, drives scipy, and the curvature maps, `oddswim \
+                  curvature`, numpy's FFT: they come with the Python package (the oddswim command that \
+                  pip installs, or python -m oddswim optimise / curvature)."
 )]
 struct Cli {
     #[command(subcommand)]

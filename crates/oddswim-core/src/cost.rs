@@ -82,26 +82,28 @@ pub fn reconstruction_curvature<S: Scalar>(p: &ParamsS<S>, alpha: &[S; 2]) -> Re
     });
     let d_a: [S; 3] =
         std::array::from_fn(|r| a[r][1].deriv(0).c[0].clone() - a[r][0].deriv(1).c[0].clone());
-    let v = |j: usize| {
-        (
-            a[0][j].c[0].clone(),
-            a[1][j].c[0].clone(),
-            a[2][j].c[0].clone(),
-        )
-    };
-    let ((x1, y1, w1), (x2, y2, w2)) = (v(0), v(1));
-    // [(v1, w1), (v2, w2)] = (w1 J0 v2 - w2 J0 v1, 0) with J0 (x, y) = (-y, x).
-    let bracket = [
-        -(w1.clone() * y2) + w2.clone() * y1,
-        w1 * x2 - w2 * x1,
-        S::zero(),
-    ];
-    let total = std::array::from_fn(|r| d_a[r].clone() + bracket[r].clone());
-    Ok(Curvature {
-        d_a,
-        bracket,
-        total,
-    })
+    let v = |j: usize| std::array::from_fn(|r| a[r][j].c[0].clone());
+    Ok(Curvature::new(d_a, v(0), v(1)))
+}
+
+impl<S: Scalar> Curvature<S> {
+    /// From dA and the connection's two columns A_1, A_2 (each (x, y, theta)) at the shape.
+    pub fn new(d_a: [S; 3], a1: [S; 3], a2: [S; 3]) -> Curvature<S> {
+        let [x1, y1, w1] = a1;
+        let [x2, y2, w2] = a2;
+        // [(v1, w1), (v2, w2)] = (w1 J0 v2 - w2 J0 v1, 0) with J0 (x, y) = (-y, x).
+        let bracket = [
+            -(w1.clone() * y2) + w2.clone() * y1,
+            w1 * x2 - w2 * x1,
+            S::zero(),
+        ];
+        let total = std::array::from_fn(|r| d_a[r].clone() + bracket[r].clone());
+        Curvature {
+            d_a,
+            bracket,
+            total,
+        }
+    }
 }
 
 /// Outputs of the one-period map, in this order.

@@ -9,6 +9,7 @@
 pub mod brackets;
 pub mod cancel;
 pub mod certify;
+pub mod connection;
 pub mod cost;
 pub mod dd;
 pub mod detl;

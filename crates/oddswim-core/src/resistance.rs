@@ -27,12 +27,26 @@ pub fn r_loc_of<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize>(
     a: &Jet<S, NV, ORD, LEN>,
     b: &Jet<S, NV, ORD, LEN>,
 ) -> Result<[[Jet<S, NV, ORD, LEN>; 5]; 5]> {
-    type J<S, const N: usize, const O: usize, const L: usize> = Jet<S, N, O, L>;
     let two = S::from_i64(2);
     let (sa, ca) = a.sin_cos()?;
     let (sb, cb) = b.sin_cos()?;
     let (s2a, c2a) = a.scale(&two).sin_cos()?;
     let (s2b, c2b) = b.scale(&two).sin_cos()?;
+    Ok(r_loc_trig(nu, [sa, ca, s2a, c2a], [sb, cb, s2b, c2b]))
+}
+
+/// R_loc from the sines and cosines of the joint angles and of their doubles, [sin, cos,
+/// sin 2, cos 2] per angle: R_loc is a polynomial in them, so this is exact over the rationals
+/// at shapes with rational sine and cosine, and cheap on a grid, where they are per line.
+pub fn r_loc_trig<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize>(
+    nu: &S,
+    trig_a: [Jet<S, NV, ORD, LEN>; 4],
+    trig_b: [Jet<S, NV, ORD, LEN>; 4],
+) -> [[Jet<S, NV, ORD, LEN>; 5]; 5] {
+    type J<S, const N: usize, const O: usize, const L: usize> = Jet<S, N, O, L>;
+    let two = S::from_i64(2);
+    let [sa, ca, s2a, c2a] = trig_a;
+    let [sb, cb, s2b, c2b] = trig_b;
 
     let q = |n: i64, d: i64| S::from_i64(n) / S::from_i64(d);
     let c = |v: S| J::<S, NV, ORD, LEN>::constant(v);
@@ -62,7 +76,7 @@ pub fn r_loc_of<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize>(
     let r44 = c(-(nu.clone() * q(1, 3)));
     let r55 = r44.clone();
     let z = J::<S, NV, ORD, LEN>::zero();
-    Ok([
+    [
         [
             r11.clone(),
             r12.clone(),
@@ -74,7 +88,7 @@ pub fn r_loc_of<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize>(
         [r13, r23, r33, r34.clone(), r35.clone()],
         [r14, r24, r34, r44, z.clone()],
         [r15, r25, r35, z, r55],
-    ])
+    ]
 }
 
 /// R_loc(alpha) in f64.

@@ -81,14 +81,14 @@ type Observer<'a, const N: usize> = dyn FnMut(f64, &[f64; N], Option<&DenseStep<
 
 /// Wraps a fallible right-hand side for the integrators: the first error is kept and the
 /// state derivative is NaN from then on, which stops the adaptive integrator at once.
-struct Rhs<'a, const N: usize> {
+pub(crate) struct Rhs<'a, const N: usize> {
     f: Box<Field<'a, N>>,
     error: Option<Error>,
     cancel: crate::cancel::Flag,
 }
 
 impl<'a, const N: usize> Rhs<'a, N> {
-    fn new(f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N]> + 'a) -> Self {
+    pub(crate) fn new(f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N]> + 'a) -> Self {
         Rhs {
             f: Box::new(f),
             error: None,
@@ -111,8 +111,12 @@ impl<'a, const N: usize> Rhs<'a, N> {
             }
         }
     }
-    fn check<T>(self, r: Result<T>) -> Result<T> {
-        match self.error {
+    fn check<T>(mut self, r: Result<T>) -> Result<T> {
+        self.check_ref(r)
+    }
+    /// The first error of the right-hand side if there was one, else r.
+    fn check_ref<T>(&mut self, r: Result<T>) -> Result<T> {
+        match self.error.take() {
             Some(e) => Err(e),
             None => r,
         }
@@ -149,7 +153,7 @@ fn integrate<const N: usize>(
 }
 
 /// Steps for a span: `Rk4 { steps }` means steps per period.
-fn scaled(method: Integrator, span: f64, period: f64) -> Integrator {
+pub(crate) fn scaled(method: Integrator, span: f64, period: f64) -> Integrator {
     match method {
         Integrator::Rk4 { steps } => Integrator::Rk4 {
             steps: ((steps as f64) * span / period).ceil().max(1.0) as usize,
@@ -189,17 +193,26 @@ pub fn simulate<C: Control + ?Sized>(
     let ps = p.to_scalar::<f64>();
     let mut rhs = Rhs::new(|t, q: &[f64; 5]| qdot(&ps, gait, t, q));
     let method = scaled(method, t_end, gait.period());
+    let (t, q) = sample(&mut rhs, q0, t_end, method, t_eval)?;
+    Ok(Trajectory { t, q })
+}
+
+/// Integrate any state from 0 to t_end, sampled as [`simulate`] samples q.
+pub(crate) fn sample<const N: usize>(
+    rhs: &mut Rhs<'_, N>,
+    q0: [f64; N],
+    t_end: f64,
+    method: Integrator,
+    t_eval: Option<&[f64]>,
+) -> Result<(Vec<f64>, Vec<[f64; N]>)> {
     let Some(times) = t_eval else {
-        let mut out = Trajectory {
-            t: vec![0.0],
-            q: vec![q0],
-        };
-        let r = integrate(&mut rhs, method, 0.0, q0, t_end, &mut |t, y, _| {
-            out.t.push(t);
-            out.q.push(*y);
+        let (mut ts, mut qs) = (vec![0.0], vec![q0]);
+        let r = integrate(rhs, method, 0.0, q0, t_end, &mut |t, y, _| {
+            ts.push(t);
+            qs.push(*y);
         });
-        rhs.check(r)?;
-        return Ok(out);
+        rhs.check_ref(r)?;
+        return Ok((ts, qs));
     };
     let mut prev = 0.0;
     for &t in times {
@@ -213,26 +226,26 @@ pub fn simulate<C: Control + ?Sized>(
         }
         prev = t;
     }
-    let mut out = Trajectory::default();
+    let (mut ts, mut qs): (Vec<f64>, Vec<[f64; N]>) = (Vec::new(), Vec::new());
     let mut k = 0;
     while k < times.len() && times[k] == 0.0 {
-        out.t.push(0.0);
-        out.q.push(q0);
+        ts.push(0.0);
+        qs.push(q0);
         k += 1;
     }
     if let Integrator::Dopri { .. } = method {
-        let r = integrate(&mut rhs, method, 0.0, q0, t_end, &mut |t, y, dense| {
+        let r = integrate(rhs, method, 0.0, q0, t_end, &mut |t, y, dense| {
             while k < times.len() && times[k] <= t {
-                out.t.push(times[k]);
-                out.q.push(match dense {
+                ts.push(times[k]);
+                qs.push(match dense {
                     Some(d) if times[k] < t => d.eval(times[k]),
                     _ => *y,
                 });
                 k += 1;
             }
         });
-        rhs.check(r)?;
-        return Ok(out);
+        rhs.check_ref(r)?;
+        return Ok((ts, qs));
     }
     let (mut t0, mut y) = (0.0, q0);
     for &t in &times[k..] {
@@ -243,15 +256,15 @@ pub fn simulate<C: Control + ?Sized>(
                 },
                 m => m,
             };
-            let r = integrate(&mut rhs, segment, t0, y, t, &mut |_, _, _| {});
+            let r = integrate(rhs, segment, t0, y, t, &mut |_, _, _| {});
             y = r.map_err(|e| rhs.error.take().unwrap_or(e))?;
             t0 = t;
         }
-        out.t.push(t);
-        out.q.push(y);
+        ts.push(t);
+        qs.push(y);
     }
-    rhs.check(Ok(()))?;
-    Ok(out)
+    rhs.check_ref(Ok(()))?;
+    Ok((ts, qs))
 }
 
 /// Cycle state: q (5), then the signed shape area, the joint work W = int tau . dalpha, the work

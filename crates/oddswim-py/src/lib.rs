@@ -8,6 +8,7 @@
 
 mod args;
 mod certify;
+mod connection;
 mod cost;
 mod errors;
 mod simulate;
@@ -30,6 +31,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     simulate::register(m)?;
     structure::register(m)?;
     cost::register(m)?;
+    connection::register(m)?;
     steer::register(m)?;
     certify::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

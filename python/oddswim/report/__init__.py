@@ -11,7 +11,9 @@ rows live in one module per part of the paper:
 * :mod:`.energy` (Section 6, Table 2): the shape block, Phi, the curvature, the closed forms,
   the small-amplitude cost and its symmetry in chi;
 * :mod:`.numerics` (Section 7, Table 1): the steady cycles and the isotropic swimmer;
-* :mod:`.open_questions`: the paper's open problems, which the engine answers.
+* :mod:`.open_questions`: the paper's open problems, which the engine answers;
+* :mod:`.connection`: the third open question (the nu = 1 rotator) and the curvature estimate of
+  Table 1's displacements.
 
 A verdict is one of :data:`VERDICTS`; it is computed in the row, never written in. Where the
 model disagrees with the paper the row says why, and the reason is computed too.
@@ -227,4 +229,4 @@ def render(claims: List[Claim], seconds: float) -> str:
 
 
 # The row modules register their claims on import, in the report's order.
-from . import controllability, nilpotent, energy, numerics, open_questions  # noqa: E402,F401
+from . import controllability, nilpotent, energy, numerics, open_questions, connection  # noqa: E402,F401

@@ -5,6 +5,7 @@
 mod common;
 
 mod certify;
+mod connection;
 mod detl_kernel;
 mod family_kernel;
 mod model;
