@@ -128,6 +128,11 @@ def test_a_user_frame_is_checked():
     bad = C.BodyFrame("bad", lambda a: np.zeros(2), lambda a: np.zeros((3, 2)))
     with pytest.raises(ValueError, match="bad"):
         C.local_connection(Swimmer(), [0.1, 0.2], bad)
+    nan = C.BodyFrame("nan", lambda a: np.full(3, np.nan), lambda a: np.zeros((3, 2)))
+    with pytest.raises(ValueError, match="non-finite"):
+        C.curvature(Swimmer(), [0.1, 0.2], nan)
+    with pytest.raises(ValueError, match="frame"):
+        C.curvature(Swimmer(), [0.1, 0.2], "lab")
 
 
 def test_the_minimum_perturbation_frame_is_resolved_and_smaller():

@@ -234,7 +234,8 @@ class BodyFrame:
         Raises
         ------
         ValueError
-            If the frame's callables return arrays of the wrong shape.
+            If the frame's callables return arrays of the wrong shape, or values that are not
+            finite.
 
         Examples
         --------
@@ -248,6 +249,8 @@ class BodyFrame:
         if beta.shape != alpha.shape[:-1] + (3,) or jac.shape != alpha.shape[:-1] + (3, 2):
             raise ValueError(f"the frame {self.name!r} returned offsets of shape {beta.shape} and a jacobian "
                              f"of shape {jac.shape} for shapes {alpha.shape}; expected (..., 3) and (..., 3, 2)")
+        if not (np.all(np.isfinite(beta)) and np.all(np.isfinite(jac))):
+            raise ValueError(f"the frame {self.name!r} returned a non-finite offset or jacobian")
         b, phi = beta[..., :2], beta[..., 2]
         at = a[..., 2, :]                                     # (..., 2): A_theta's columns
         # xy rows, per column j: R(-phi) (A_xy,j + A_theta,j J b + d_j b)
