@@ -714,9 +714,7 @@ def rotator(swimmer: Swimmer, gait: Gait, t_end: float, y0=None, method: str = "
     True
     """
     s = _swimmer(swimmer)
-    t_end = _real("t_end", t_end)
-    if not np.isfinite(t_end) or t_end <= 0:
-        raise ValueError(f"t_end must be positive and finite, got {t_end}")
+    t_end = _real("t_end", t_end)         # the core checks that it is positive and finite
     y0 = np.zeros(3) if y0 is None else _vector("y0", y0, 3)
     m = s._method(method, steps, rtol, atol)
     times = None if t_eval is None else _axis("t_eval", t_eval)

@@ -18,23 +18,15 @@ type Maps<'py> = (
     Bound<'py, PyArray3<f64>>,
 );
 
-fn maps<'py>(py: Python<'py>, g: ConnectionGrid, shape: &[usize]) -> CoreResult<Maps<'py>> {
+fn maps<'py>(
+    py: Python<'py>,
+    g: ConnectionGrid,
+    (n1, n2): (usize, usize),
+) -> CoreResult<Maps<'py>> {
     let bad = |e: numpy::ndarray::ShapeError| oddswim_core::Error::Numerical(e.to_string());
-    let (a, d_a, d) = match *shape {
-        [n1, n2] => (
-            Array4::from_shape_vec((n1, n2, 3, 2), g.a).map_err(bad)?,
-            Array3::from_shape_vec((n1, n2, 3), g.d_a).map_err(bad)?,
-            Array3::from_shape_vec((n1, n2, 3), g.curvature).map_err(bad)?,
-        ),
-        _ => {
-            let n = shape[0];
-            (
-                Array4::from_shape_vec((1, n, 3, 2), g.a).map_err(bad)?,
-                Array3::from_shape_vec((1, n, 3), g.d_a).map_err(bad)?,
-                Array3::from_shape_vec((1, n, 3), g.curvature).map_err(bad)?,
-            )
-        }
-    };
+    let a = Array4::from_shape_vec((n1, n2, 3, 2), g.a).map_err(bad)?;
+    let d_a = Array3::from_shape_vec((n1, n2, 3), g.d_a).map_err(bad)?;
+    let d = Array3::from_shape_vec((n1, n2, 3), g.curvature).map_err(bad)?;
     Ok((a.into_pyarray(py), d_a.into_pyarray(py), d.into_pyarray(py)))
 }
 
@@ -48,9 +40,9 @@ fn connection_grid<'py>(
 ) -> CoreResult<Maps<'py>> {
     let (am, ap) = (alpha_m1.as_array().to_vec(), alpha_p1.as_array().to_vec());
     let params = sw.inner.params;
-    let shape = [ap.len(), am.len()];
+    let shape = (ap.len(), am.len());
     let g = interruptible(py, move || connection::connection_grid(&params, &am, &ap))?;
-    maps(py, g, &shape)
+    maps(py, g, shape)
 }
 
 /// The same at scattered shapes (n, 2): shapes (1, n, 3, 2), (1, n, 3) twice.
@@ -64,7 +56,7 @@ fn connection_points<'py>(
     let params = sw.inner.params;
     let n = pts.len();
     let g = interruptible(py, move || connection::connection_points(&params, &pts))?;
-    maps(py, g, &[n])
+    maps(py, g, (1, n))
 }
 
 /// A sine and cosine pair (s, c) with s^2 + c^2 = 1 exactly.

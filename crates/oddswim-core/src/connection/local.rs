@@ -46,11 +46,10 @@ fn trig_jets<S: Scalar>(v: usize, s: S, c: S) -> [J1<S>; 4] {
     ]
 }
 
-/// A and dA at the shape with sines and cosines `trig` = [[s_-1, c_-1], [s_+1, c_+1]]:
-/// A = -R_rr^{-1} R_rs and d_j A = -R_rr^{-1} (d_j R_rr A + d_j R_rs), from R_loc's order-1 jet.
-pub fn connection_trig<S: Scalar>(nu: &S, trig: [[S; 2]; 2]) -> Result<ConnectionJet<S>> {
-    let [[sa, ca], [sb, cb]] = trig;
-    let r = r_loc_trig(nu, trig_jets(0, sa, ca), trig_jets(1, sb, cb));
+/// The rigid block's factorisation and A's columns, -R_rr^-1 R_rs, from R's values.
+fn rigid_solve<S: Scalar, const ORD: usize, const LEN: usize>(
+    r: &[[Jet<S, 2, ORD, LEN>; 5]; 5],
+) -> Result<(SmallLu<S, 3>, [[S; 3]; 2])> {
     let rigid: [[S; 3]; 3] = from_fn(|i| from_fn(|k| r[i][k].c[0].clone()));
     let lu = SmallLu::new(rigid).map_err(|_| {
         Error::Numerical(
@@ -58,8 +57,20 @@ pub fn connection_trig<S: Scalar>(nu: &S, trig: [[S; 2]; 2]) -> Result<Connectio
                 .into(),
         )
     })?;
-    // Columns of A, then of each d_j A.
-    let cols: [[S; 3]; 2] = from_fn(|c| lu.solve(&from_fn(|i| -r[i][3 + c].c[0].clone())));
+    let cols = from_fn(|c| lu.solve(&from_fn(|i| -r[i][3 + c].c[0].clone())));
+    Ok((lu, cols))
+}
+
+fn rows_of<S: Clone>(cols: &[[S; 3]; 2]) -> [[S; 2]; 3] {
+    from_fn(|row| from_fn(|c| cols[c][row].clone()))
+}
+
+/// A and dA at the shape with sines and cosines `trig` = [[s_-1, c_-1], [s_+1, c_+1]]:
+/// A = -R_rr^{-1} R_rs and d_j A = -R_rr^{-1} (d_j R_rr A + d_j R_rs), from R_loc's order-1 jet.
+pub fn connection_trig<S: Scalar>(nu: &S, trig: [[S; 2]; 2]) -> Result<ConnectionJet<S>> {
+    let [[sa, ca], [sb, cb]] = trig;
+    let r = r_loc_trig(nu, trig_jets(0, sa, ca), trig_jets(1, sb, cb));
+    let (lu, cols) = rigid_solve(&r)?;
     let dcols: [[[S; 3]; 2]; 2] = from_fn(|j| {
         from_fn(|c| {
             let rhs = from_fn(|i| {
@@ -73,9 +84,26 @@ pub fn connection_trig<S: Scalar>(nu: &S, trig: [[S; 2]; 2]) -> Result<Connectio
         })
     });
     Ok(ConnectionJet {
-        a: from_fn(|row| from_fn(|c| cols[c][row].clone())),
-        da: from_fn(|j| from_fn(|row| from_fn(|c| dcols[j][c][row].clone()))),
+        a: rows_of(&cols),
+        da: from_fn(|j| rows_of(&dcols[j])),
     })
+}
+
+/// A alone at a shape in f64, without its derivatives: what the rotator's right-hand side needs.
+pub fn connection_value(nu: f64, alpha: [f64; 2]) -> Result<[[f64; 2]; 3]> {
+    let [ta, tb] = alpha.map(|a| {
+        let (s, c) = a.sin_cos();
+        [s, c, 2.0 * s * c, c * c - s * s].map(Jet::<f64, 2, 0, 1>::constant)
+    });
+    let a = rows_of(&rigid_solve(&r_loc_trig(&nu, ta, tb))?.1);
+    if a.iter().flatten().all(|v| v.is_finite()) {
+        Ok(a)
+    } else {
+        Err(Error::Numerical(format!(
+            "the connection at alpha = ({:?}, {:?}) is not finite",
+            alpha[0], alpha[1]
+        )))
+    }
 }
 
 /// [`connection_trig`] in f64 at the shape alpha, with an error for a non-finite input or result.

@@ -15,5 +15,7 @@ pub mod local;
 pub mod rotator;
 
 pub use grid::{connection_grid, connection_points, ConnectionGrid};
-pub use local::{centroid_connection, connection_f64, connection_trig, ConnectionJet};
+pub use local::{
+    centroid_connection, connection_f64, connection_trig, connection_value, ConnectionJet,
+};
 pub use rotator::{rotator, RotatorTrajectory};

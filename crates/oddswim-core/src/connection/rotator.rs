@@ -3,7 +3,7 @@
 //! so this three-dimensional system is the whole motion; at other nu it is still exact for theta,
 //! since SE(2)'s rotation part is abelian.
 
-use super::local::connection_f64;
+use super::local::connection_value;
 use crate::error::{check_finite, check_positive, Result};
 use crate::gait::Control;
 use crate::ode::Integrator;
@@ -38,7 +38,7 @@ pub fn rotator<C: Control + ?Sized>(
         let alpha = [y[1], y[2]];
         // Only the shape rows of the fields: theta's row comes from the connection instead.
         let v = body_velocity(&ps, alpha, gait.u(t))?;
-        let a = connection_f64(nu, alpha)?.a;
+        let a = connection_value(nu, alpha)?;
         Ok([a[2][0] * v[3] + a[2][1] * v[4], v[3], v[4]])
     });
     let method = scaled(method, t_end, gait.period());
