@@ -98,3 +98,41 @@ def test_a_sample_of_the_claims_holds_in_the_reference_arithmetic(doc, tmp_path)
     assert len(r.slabs) == 7
     for lo, hi, ok, n, undecided in r.slabs:
         assert n >= 12 and undecided == 0 and not ok, (lo, hi)
+
+
+@pytest.fixture(scope="module")
+def unpacked(tmp_path_factory, doc):
+    path = tmp_path_factory.mktemp("range") / "range-1.1-10.json"
+    path.write_bytes(lzma.decompress(FILE.read_bytes()))
+    return path
+
+
+def test_a_sample_check_of_the_committed_file_finds_no_fault_and_is_no_proof(unpacked):
+    r = certify.check_range(unpacked, sample=0.001, seed=1)
+    n = sum(len(s["boxes"]) for s in json.loads(unpacked.read_text())["slabs"])
+    assert r.claims == n and 0.0007 * n < r.enclosed < 0.0013 * n
+    assert r.sample_holds is True and r.certified is False  # a sample is not the proof
+    assert r.nu_max == 10 and len(r.slabs) == 101
+
+
+def test_a_sample_check_finds_a_wrong_sign_and_a_gap(unpacked, tmp_path):
+    d = json.loads(unpacked.read_text())
+    # Every claim of the first slab with its sign flipped: the sample meets some of them.
+    for b in d["slabs"][0]["boxes"]:
+        b["sign"] = -b["sign"]
+    # One box removed leaves a hole in slab 50's covering, which is checked in full even
+    # though the sample re-encloses almost none of its boxes.
+    d["slabs"][50]["boxes"].pop(17)
+    p = tmp_path / "tampered.json"
+    p.write_text(json.dumps(d))
+    r = certify.check_range(p, sample=0.001, seed=1, reference=False)
+    ok = [s[2] for s in r.slabs]
+    assert r.sample_holds is False and not ok[0] and not ok[50]
+    assert all(ok[1:50]) and all(ok[51:])
+
+
+@pytest.mark.parametrize("sample, match", [(0, "sample must be"), (1.5, "sample must be"),
+                                           (True, "sample must be"), (1e-9, "picked none")])
+def test_an_empty_or_invalid_sample_is_an_error(unpacked, sample, match):
+    with pytest.raises(ValueError, match=match):
+        certify.check_range(unpacked, sample=sample)

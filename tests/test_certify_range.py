@@ -69,3 +69,15 @@ def test_cli_range_exit_codes(tmp_path):
     p.write_text('{"format": "oddswim-certificate-range/1", "nu": "2"}')
     r = subprocess.run([*CLI, "certify", "--check", str(p)], capture_output=True, text=True)
     assert r.returncode == 2
+
+
+def test_cli_sample_check_reports_a_sample_and_refuses_an_empty_one(tmp_path):
+    out = tmp_path / "range.json"
+    certify.certify_range("9/8", "5/4", **COARSE, out=out, workers=0, progress=False)
+    r = subprocess.run([*CLI, "certify", "--check", str(out), "--sample", "0.5", "--seed", "3"],
+                       capture_output=True, text=True)
+    # Coarse boxes decide nothing: the sample finds the range not certified.
+    assert r.returncode == 1 and "a sample of" in r.stdout and "not certified" in r.stdout, r.stdout
+    for bad in (["--sample", "0"], ["--sample", "2"], ["--seed", "3"]):
+        r = subprocess.run([*CLI, "certify", "--check", str(out), *bad], capture_output=True, text=True)
+        assert r.returncode == 2, (bad, r.stderr)

@@ -6,8 +6,8 @@ from . import _core
 
 
 def main() -> None:
-    # The optimiser drives scipy and the curvature maps numpy's FFT, so those subcommands live in
-    # Python; the rest is the Rust CLI.
+    # The optimiser drives scipy, the curvature maps numpy's FFT and a range search
+    # dask.distributed, so those live in Python; the rest is the Rust CLI.
     if sys.argv[1:2] == ["optimise"]:
         from .optimal import main as optimise
 
@@ -16,7 +16,18 @@ def main() -> None:
         from .connection import main as curvature
 
         raise SystemExit(curvature(sys.argv[2:]))
+    args = sys.argv[2:]
+    if sys.argv[1:2] == ["certify"] and _range_search(args):
+        from .certify import main as certify_range
+
+        raise SystemExit(certify_range(args))
     raise SystemExit(_core.cli_main(["oddswim", *sys.argv[1:]]))
+
+
+def _range_search(args) -> bool:
+    """A range search (not a check, not help): its slabs run on dask.distributed, in Python."""
+    given = {a.split("=", 1)[0] for a in args}
+    return "--nu-max" in given and not given & {"--check", "--help", "-h"}
 
 
 if __name__ == "__main__":

@@ -33,8 +33,11 @@ __all__ = [
     "extremal_flows",
     "CertifySearch",
     "check_certificate",
-    "certify_range",
     "check_certificate_range",
+    "range_cuts",
+    "certify_cut",
+    "write_range",
+    "read_range_parts",
     "fixed_shape_sign_change",
     "fixed_shape_locate",
     "degree_five_singular_values",
@@ -147,7 +150,11 @@ class CertifySearch:
     def step(self, batch: int) -> tuple[int, float, int, bool]: ...
     def finish(self, out: Optional[str] = None) -> dict[str, Any]: ...
 def check_certificate(path: str) -> dict[str, Any]: ...
-def certify_range(
+def check_certificate_range(
+    path: str, reference: bool = True, sample: Optional[float] = None, seed: int = 0
+) -> dict[str, Any]: ...
+def range_cuts(nu: str, nu_max: str) -> list[tuple[str, str]]: ...
+def certify_cut(
     nu: str,
     nu_max: str,
     k: str,
@@ -158,9 +165,21 @@ def certify_range(
     halvings: int,
     symmetry: str,
     degree: int,
+    max_boxes: Optional[int] = None,
+    exhaustive: bool = False,
+) -> str: ...
+def write_range(
+    parts: list[str],
+    nu: str,
+    nu_max: str,
+    requested: str,
+    k: str,
+    ko: str,
+    symmetry: str,
+    seconds: float,
     out: Optional[str] = None,
 ) -> dict[str, Any]: ...
-def check_certificate_range(path: str, reference: bool = True) -> dict[str, Any]: ...
+def read_range_parts(path: str) -> dict[str, Any]: ...
 def simulate_piecewise(
     sw: Swimmer,
     times: npt.NDArray[np.float64],

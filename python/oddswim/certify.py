@@ -18,12 +18,14 @@ The method is described in ``docs/certificate.md``.
 from __future__ import annotations
 
 import dataclasses
+import os
+import time
 from fractions import Fraction
-from typing import Optional
+from typing import List, Optional
 
 import numpy as np
 
-from . import _core
+from . import _core, _slabs
 from ._args import RationalLike, as_fraction, fraction_strings
 
 __all__ = ["SYMMETRIES", "Certificate", "RangeCertificate", "certify", "certify_range", "check", "check_range"]
@@ -401,6 +403,12 @@ class RangeCertificate:
     #: The highest bracket degree any slab's boxes use: the range proves step <= this
     #: (0 when no box is decided).
     step: int = 0
+    #: After a check: the file's claims, and how many were enclosed again (fewer with a sample).
+    claims: int = 0
+    enclosed: int = 0
+    #: After a sample check: the sample found no fault, and the tiling and covering hold. That
+    #: is not a proof, so ``certified`` stays False unless every claim was enclosed.
+    sample_holds: Optional[bool] = None
 
     def failed(self) -> list:
         """The slabs not certified, as (lo, hi) fractions. It raises nothing.
@@ -411,7 +419,8 @@ class RangeCertificate:
 
         Examples
         --------
-        >>> r = certify_range("9/8", "5/4", start_level=2, max_level=3, minors=2, halvings=0)
+        >>> r = certify_range("9/8", "5/4", start_level=2, max_level=3, minors=2, halvings=0,
+        ...                   workers=0, progress=False)
         >>> r.failed()[0][0]      # boxes of side pi/4 decide nothing over a slab
         Fraction(9, 8)
         """
@@ -426,17 +435,28 @@ def _range_from_dict(d, nu: Fraction, nu_max: Fraction, path) -> RangeCertificat
 
 def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, ko: RationalLike = 0,
                   *, start_level: int = 6, max_level: int = 10, minors: int = 3, halvings: int = 4,
-                  symmetry: str = "none", degree: int = 4,
-                  out: Optional[str] = None) -> RangeCertificate:
+                  symmetry: str = "none", degree: int = 4, max_boxes: Optional[int] = None,
+                  exhaustive: bool = False, out: Optional[str] = None, resume: bool = False,
+                  workers: Optional[int] = None, scheduler: Optional[str] = None,
+                  progress: Optional[bool] = None) -> RangeCertificate:
     """Certify bracket generation at every nu in ``[nu, nu_max]`` (exact ends), for all shapes.
 
     The range is cut into slabs of width min(nu/32, |nu - 1|/16, 1/8); on each slab nu is a
     third variable of the Taylor models, and the torus is searched as by :func:`certify`. A slab
     that fails is halved, at most ``halvings`` times; one that still fails stays in the result,
-    uncertified. Ctrl-C stops it. Long: about 40 s per slab near nu = 2 on two cores, a quarter
-    of that with ``symmetry="reflection-and-swap"``. With ``degree=5`` a slab that still fails
-    at degree 4 after its halvings is searched again with degree-5 minors, so step <= 4 is
-    proved wherever it holds and step <= 5 where it does not (``step``).
+    uncertified. Long: about 40 s per slab near nu = 2 on two cores, a quarter of that with
+    ``symmetry="reflection-and-swap"``. With ``degree=5`` a slab that still fails at degree 4
+    after its halvings is searched again with degree-5 minors, so step <= 4 is proved wherever
+    it holds and step <= 5 where it does not (``step``).
+
+    Each initial slab, with its halvings, is one task on dask.distributed: by default on a
+    LocalCluster of one worker process per core, or ``workers`` of them, or on the running
+    cluster at ``scheduler`` (its workers need oddswim installed). ``workers=0`` searches the
+    slabs here, one after another, without dask. The file is the same whichever runs it, down
+    to the last bit except its ``"seconds"``: the core joins the slabs in order of nu. A
+    progress bar counts the initial slabs done. ``out`` is rewritten each time the slabs done
+    reach further from ``nu`` without a gap, so a run stopped by Ctrl-C (or killed) leaves a
+    certificate of ``[nu, reached]``, and ``resume=True`` then goes on from that file.
 
     Parameters
     ----------
@@ -444,12 +464,22 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
         The range's exact ends; it must not hold 1.
     k, ko : int, Fraction or str
         Stiffness and odd modulus (the answer does not depend on them).
-    start_level, max_level, minors, symmetry, degree
-        As for :func:`certify`.
+    start_level, max_level, minors, symmetry, degree, max_boxes, exhaustive
+        As for :func:`certify` (max_boxes counts per slab).
     halvings : int
         How often a failing slab may be halved, 0-30.
     out : str, optional
         Write the range certificate as JSON, which :func:`check_range` re-verifies.
+    resume : bool
+        Go on from ``out``, a file a run of this range (same nu, nu_max, k, ko and symmetry)
+        left part-way; its slabs are kept as they are (:func:`check_range` re-verifies them
+        with the rest). Without the file the run starts from nu.
+    workers : int, optional
+        Worker processes of the LocalCluster (default: one per core), or 0 for no dask.
+    scheduler : str, optional
+        The address of a running dask scheduler, such as ``"tcp://10.0.0.1:8786"``.
+    progress : bool, optional
+        Show the progress bar (default: yes).
 
     Returns
     -------
@@ -458,12 +488,14 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
     Raises
     ------
     ValueError
-        If nu_max <= nu, the range holds nu = 1 (no certificate exists there), or for bad
-        options.
+        If nu_max <= nu, the range holds nu = 1 (no certificate exists there), for bad
+        options, both workers and scheduler, or a file to resume from that is not one of
+        this range.
 
     Examples
     --------
-    >>> r = certify_range("9/8", "5/4", start_level=2, max_level=3, minors=2, halvings=0)
+    >>> r = certify_range("9/8", "5/4", start_level=2, max_level=3, minors=2, halvings=0,
+    ...                   workers=0, progress=False)
     >>> r.certified, r.slabs[0][0], r.slabs[-1][1]
     (False, Fraction(9, 8), Fraction(5, 4))
     """
@@ -476,15 +508,57 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
     minors = _level("minors", minors, 0, 125)
     halvings = _level("halvings", halvings, 0, 30)
     degree = _level("degree", degree, 4, 5)
-    lo_s, hi_s, k_s, ko_s = fraction_strings(lo, hi, *fr)
-    d = _core.certify_range(lo_s, hi_s, k_s, ko_s, start_level, max_level, minors, halvings,
-                            _symmetry(symmetry), degree, None if out is None else str(out))
+    if max_boxes is not None:
+        max_boxes = _level("max_boxes", max_boxes, 1, 2**62)
+    for name, flag in (("exhaustive", exhaustive), ("resume", resume)):
+        if not isinstance(flag, bool):
+            raise ValueError(f"{name} must be True or False, got {flag!r}")
+    if workers is not None:
+        workers = _level("workers", workers, 0, 4096)
+        if scheduler is not None:
+            raise ValueError(f"give workers (a LocalCluster) or scheduler (a running cluster), "
+                             f"not both: workers={workers}, scheduler={scheduler!r}")
+    if scheduler is not None and not (isinstance(scheduler, str) and scheduler.strip()):
+        raise ValueError(f"scheduler must be an address such as 'tcp://host:8786', got {scheduler!r}")
+    if resume and out is None:
+        raise ValueError("resume=True needs out, the file to go on from")
+    # Canonical strings ("2", "5/4"), as the core writes the ends of its slabs.
+    head = dict(nu=str(lo), requested_nu_max=str(hi), k=str(fr[0]), ko=str(fr[1]),
+                symmetry=_symmetry(symmetry))
+    cuts = _core.range_cuts(head["nu"], head["requested_nu_max"])
+    options = (head["k"], head["ko"], start_level, max_level, minors, halvings, head["symmetry"],
+               degree, max_boxes, exhaustive)
+    done: List[str] = []
+    skip, before = 0, 0.0
+    if resume and out is not None and os.path.exists(out):
+        done, skip, before = _slabs.resume_point(str(out), head, cuts)
+    start = time.perf_counter()
+
+    def write(parts, reached: str, path):
+        return _core.write_range(done + parts, head["nu"], reached, head["requested_nu_max"],
+                                 head["k"], head["ko"], head["symmetry"],
+                                 before + time.perf_counter() - start, path)
+
+    def on_prefix(parts, n):
+        if out is not None and skip + n < len(cuts):
+            write(parts, cuts[skip + n - 1][1], str(out))
+
+    parts = _slabs.run(cuts[skip:], options, workers=workers, scheduler=scheduler,
+                       progress=progress is not False, on_prefix=on_prefix)
+    d = write(parts, head["requested_nu_max"], None if out is None else str(out))
     return _range_from_dict(d, lo, hi, out)
 
 
-def check_range(path: str, *, reference: bool = True) -> RangeCertificate:
+def check_range(path: str, *, reference: bool = True, sample: Optional[float] = None,
+                seed: int = 0) -> RangeCertificate:
     """Re-verify a range certificate file: every slab's boxes are enclosed afresh with nu over the
     slab, and the slabs must tile the range.
+
+    With ``sample=F`` only a random fraction F of the claims is enclosed again (picked by a hash
+    of ``seed``, the slab and the box, so the same on any machine), while the tiling and every
+    slab's covering are still checked in full. That fits a file of hundreds of thousands of
+    boxes into minutes, but it is not the proof: ``certified`` is then False, and
+    ``sample_holds`` says whether the sample found no fault.
 
     Parameters
     ----------
@@ -494,6 +568,10 @@ def check_range(path: str, *, reference: bool = True) -> RangeCertificate:
         Enclose with interval coefficients (the default, and the proof); False uses the
         search's fast arithmetic, about 5 times faster over slabs, whose rounding bound is then
         part of what is trusted.
+    sample : float, optional
+        The fraction of the claims to enclose again, in (0, 1].
+    seed : int
+        Picks the sample, 0 to 2**64 - 1.
 
     Returns
     -------
@@ -502,17 +580,87 @@ def check_range(path: str, *, reference: bool = True) -> RangeCertificate:
     Raises
     ------
     ValueError
-        If the file is missing or malformed, holds no slab, or reference is not a bool.
+        If the file is missing or malformed, holds no slab, reference is not a bool, the
+        sample fraction is outside (0, 1], or the sample picks no claim.
 
     Examples
     --------
     >>> import os, tempfile
     >>> path = os.path.join(tempfile.mkdtemp(), "r.json")
-    >>> r = certify_range("9/8", "5/4", start_level=2, max_level=3, minors=2, halvings=0, out=path)
+    >>> r = certify_range("9/8", "5/4", start_level=2, max_level=3, minors=2, halvings=0,
+    ...                   workers=0, progress=False, out=path)
     >>> check_range(path).certified
     False
     """
     if not isinstance(reference, bool):
         raise ValueError(f"reference must be True or False, got {reference!r}")
-    d = _core.check_certificate_range(str(path), reference)
-    return _range_from_dict(d, as_fraction("nu", d["nu"]), as_fraction("nu_max", d["nu_max"]), path)
+    if sample is not None:
+        if isinstance(sample, bool) or not isinstance(sample, (int, float)) or not 0 < sample <= 1:
+            raise ValueError(f"sample must be a fraction in (0, 1], got {sample!r}")
+        sample = float(sample)
+    seed = _level("seed", seed, 0, 2**64 - 1)
+    d = _core.check_certificate_range(str(path), reference, sample, seed)
+    r = _range_from_dict(d, as_fraction("nu", d["nu"]), as_fraction("nu_max", d["nu_max"]), path)
+    r.claims, r.enclosed = int(d["claims"]), int(d["enclosed"])
+    if r.enclosed < r.claims:
+        r.sample_holds = bool(d["sample_holds"])
+    return r
+
+
+def main(argv=None) -> int:
+    """``oddswim certify --nu A --nu-max B [--workers N | --scheduler ADDRESS] [--resume]``: a
+    range certificate, its slabs run on dask.distributed. Exit status 0 when certified, 1 when
+    not, 2 for bad input, 130 when interrupted. The other ``certify`` forms are the Rust CLI's."""
+    import argparse
+    import sys
+
+    ap = argparse.ArgumentParser(prog="oddswim certify", description=(
+        "Certify bracket generation at every nu in [--nu, --nu-max] (exactly), in slabs of nu, "
+        "each slab a task on dask.distributed."))
+    ap.add_argument("--nu", default="2", help="the range's low end, exactly (default: %(default)s)")
+    ap.add_argument("--nu-max", required=True, help="the range's high end, exactly")
+    ap.add_argument("--k", default="1", help="joint stiffness, exactly (default: %(default)s)")
+    ap.add_argument("--ko", default="0", help="odd modulus, exactly (default: %(default)s)")
+    ap.add_argument("--start-level", type=int, default=6)
+    ap.add_argument("--max-level", type=int, default=12)
+    ap.add_argument("--minors", type=int, default=3)
+    ap.add_argument("--halvings", type=int, default=4)
+    ap.add_argument("--symmetry", default="none", choices=SYMMETRIES)
+    ap.add_argument("--degree", type=int, default=4)
+    ap.add_argument("--max-boxes", type=int, default=None)
+    ap.add_argument("--exhaustive", action="store_true")
+    ap.add_argument("--out", default=None, help="write the range certificate here (JSON)")
+    ap.add_argument("--resume", action="store_true", help="go on from --out, a run's partial file")
+    ap.add_argument("--workers", type=int, default=None,
+                    help="worker processes of the LocalCluster (default: one per core; 0: no dask)")
+    ap.add_argument("--scheduler", default=None, help="address of a running dask scheduler")
+    args = ap.parse_args(argv)
+    try:
+        r = certify_range(args.nu, args.nu_max, args.k, args.ko, start_level=args.start_level,
+                          max_level=args.max_level, minors=args.minors, halvings=args.halvings,
+                          symmetry=args.symmetry, degree=args.degree, max_boxes=args.max_boxes,
+                          exhaustive=args.exhaustive, out=args.out, resume=args.resume,
+                          workers=args.workers, scheduler=args.scheduler)
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        where = f"; {args.out} holds the slabs finished from nu, and --resume goes on from it" \
+            if args.out else ""
+        print(f"interrupted{where}", file=sys.stderr)
+        return 130
+    print(range_summary(r))
+    return 0 if r.certified else 1
+
+
+def range_summary(r: RangeCertificate) -> str:
+    """The CLI's report of a range certificate (the Rust CLI's words)."""
+    boxes = sum(n for _, _, _, n, _ in r.slabs)
+    verdict = (f"bracket-generating of step <= {r.step} on the whole torus at every nu of the "
+               "range (any k, ko)") if r.certified else "not certified"
+    failed = [f"[{a}, {b}] ({u} undecided boxes)" for a, b, ok, _, u in r.slabs if not ok]
+    lines = [f"nu in [{r.nu}, {r.nu_max}]: {len(r.slabs)} slabs, {boxes} boxes (symmetry "
+             f"{r.symmetry}), {r.seconds:.1f} s: {verdict}"]
+    if failed:
+        lines.append("slabs not certified: " + "; ".join(failed))
+    return "\n".join(lines)

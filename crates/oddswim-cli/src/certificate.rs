@@ -95,6 +95,14 @@ pub fn to_json(cert: &Certificate, exact: &Exact, seconds: f64) -> Value {
     })
 }
 
+/// A string field of a certificate file.
+fn string_field(v: &Value, name: &str) -> Result<String, String> {
+    v[name]
+        .as_str()
+        .map(str::to_string)
+        .ok_or_else(|| format!("the certificate has no {name:?} string"))
+}
+
 /// The symmetries a file's covering uses; files without the field (the first ones) used none.
 fn symmetry_of(v: &Value) -> Result<Symmetry, String> {
     match &v["symmetry"] {
@@ -114,12 +122,7 @@ pub fn from_json(text: &str) -> Result<(Exact, Symmetry, Vec<Claim>), String> {
             v["format"]
         ));
     }
-    let text_field = |name: &str| -> Result<String, String> {
-        v[name]
-            .as_str()
-            .map(str::to_string)
-            .ok_or_else(|| format!("the certificate has no {name:?} string"))
-    };
+    let text_field = |name: &str| string_field(&v, name);
     let exact = Exact {
         nu: text_field("nu")?,
         k: text_field("k")?,
@@ -149,17 +152,9 @@ pub fn is_range(text: &str) -> bool {
     serde_json::from_str::<Value>(text).is_ok_and(|v| v["format"] == RANGE_FORMAT)
 }
 
-/// A certificate over a range of nu: its slabs, each with the boxes of the torus. `nu_max` is
-/// the end the slabs reach, `requested` the end asked for: they differ in the file a run
-/// rewrites after each slab, which certifies (and checks as) [nu, nu_max] while it runs.
-pub fn range_to_json(
-    range: &certify::RangeCertificate,
-    exact: &Exact,
-    nu_max: &str,
-    requested: &str,
-    seconds: f64,
-) -> Value {
-    let slabs: Vec<Value> = range
+/// A range's slabs as the file lists them, in order.
+pub fn slabs_json(range: &certify::RangeCertificate) -> Vec<Value> {
+    range
         .slabs
         .iter()
         .map(|s| {
@@ -173,26 +168,200 @@ pub fn range_to_json(
                 "boxes": boxes_json(&s.certificate),
             })
         })
-        .collect();
+        .collect()
+}
+
+/// A certificate over a range of nu: its slabs, each with the boxes of the torus. `nu_max` is
+/// the end the slabs reach, `requested` the end asked for: they differ in the file a run
+/// rewrites after each slab, which certifies (and checks as) [nu, nu_max] while it runs.
+pub fn range_to_json(
+    range: &certify::RangeCertificate,
+    exact: &Exact,
+    nu_max: &str,
+    requested: &str,
+    seconds: f64,
+) -> Value {
+    let head = RangeHead {
+        exact: exact.clone(),
+        nu_max: nu_max.to_string(),
+        requested: requested.to_string(),
+        symmetry: range.symmetry,
+    };
+    range_json(
+        &head,
+        slabs_json(range),
+        range.step(),
+        range.certified,
+        seconds,
+    )
+}
+
+/// What a range file says besides its slabs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RangeHead {
+    pub exact: Exact,
+    pub nu_max: String,
+    pub requested: String,
+    pub symmetry: Symmetry,
+}
+
+fn range_json(
+    head: &RangeHead,
+    slabs: Vec<Value>,
+    step: u8,
+    certified: bool,
+    seconds: f64,
+) -> Value {
     json!({
         "format": RANGE_FORMAT,
         "claim": "for every nu in [nu, nu_max], the bracket family up to degree \"step\" \
                   (a slab's own \"step\" on that slab) has rank 5 at every shape of the torus: \
                   on each slab of nu and each box, det L or the named minor keeps the given \
                   sign; the boxes and their images under \"symmetry\" cover the torus",
-        "step": range.step(),
-        "nu": exact.nu,
-        "nu_max": nu_max,
-        "requested_nu_max": requested,
-        "complete": nu_max == requested,
-        "k": exact.k,
-        "ko": exact.ko,
-        "symmetry": range.symmetry.name(),
-        "certified": range.certified,
+        "step": step,
+        "nu": head.exact.nu,
+        "nu_max": head.nu_max,
+        "requested_nu_max": head.requested,
+        "complete": head.nu_max == head.requested,
+        "k": head.exact.k,
+        "ko": head.exact.ko,
+        "symmetry": head.symmetry.name(),
+        "certified": certified,
         "seconds": seconds,
         "columns_legend": columns_legend(),
         "slabs": slabs,
     })
+}
+
+/// The text of a range's slab list: one part of a range searched a part at a time, perhaps in
+/// other processes ([`range_from_parts`] joins the parts).
+pub fn slabs_text(range: &certify::RangeCertificate) -> String {
+    Value::Array(slabs_json(range)).to_string()
+}
+
+/// The range file from its parts, in order of nu: the same text as [`range_to_json`] writes for
+/// the whole range searched at once (floats are read back exactly, serde_json's
+/// `float_roundtrip`). The step and the verdict are recomputed from the slabs: every slab
+/// certified, and the slabs tile [nu, nu_max].
+pub fn range_from_parts(head: &RangeHead, parts: &[String], seconds: f64) -> Result<Value, String> {
+    let mut slabs = Vec::new();
+    for (n, part) in parts.iter().enumerate() {
+        match serde_json::from_str::<Value>(part) {
+            Ok(Value::Array(list)) => slabs.extend(list),
+            _ => return Err(format!("part {n} is not a list of slabs")),
+        }
+    }
+    if slabs.is_empty() {
+        return Err("no slab: an empty range proves nothing".into());
+    }
+    let q = |s: &Value, name: &str| -> Result<BigRational, String> {
+        s[name]
+            .as_str()
+            .and_then(parse_rational)
+            .ok_or_else(|| format!("a slab's {name:?} is not a rational number"))
+    };
+    let q_head = |name: &str, s: &str| {
+        parse_rational(s).ok_or_else(|| format!("{name} must be a rational number, got {s:?}"))
+    };
+    let mut at = q_head("nu", &head.exact.nu)?;
+    let end = q_head("nu_max", &head.nu_max)?;
+    let (mut tiles, mut all, mut step) = (true, true, 0u64);
+    for s in &slabs {
+        let (a, b) = (q(s, "nu_lo")?, q(s, "nu_hi")?);
+        tiles &= a == at && b > a;
+        at = b;
+        all &= s["certified"].as_bool() == Some(true);
+        step = step.max(s["step"].as_u64().ok_or("a slab has no \"step\"")?);
+    }
+    tiles &= at == end;
+    let step = u8::try_from(step).map_err(|_| format!("a slab's step {step} is not a degree"))?;
+    Ok(range_json(head, slabs, step, all && tiles, seconds))
+}
+
+/// A range file read back for a run to resume: what it says besides its slabs, its slab list
+/// as text (a part for [`range_from_parts`]), and the seconds it took. The slabs are not
+/// re-verified here: the finished file is, by `check_range`.
+pub fn range_parts(text: &str) -> Result<(RangeHead, String, f64), String> {
+    let v: Value = serde_json::from_str(text).map_err(|e| format!("not a certificate: {e}"))?;
+    if v["format"] != RANGE_FORMAT {
+        return Err(format!("not a range certificate (format {})", v["format"]));
+    }
+    let field = |name: &str| string_field(&v, name);
+    let head = RangeHead {
+        exact: Exact {
+            nu: field("nu")?,
+            k: field("k")?,
+            ko: field("ko")?,
+        },
+        nu_max: field("nu_max")?,
+        requested: field("requested_nu_max")?,
+        symmetry: symmetry_of(&v)?,
+    };
+    match &v["slabs"] {
+        Value::Array(list) if !list.is_empty() => Ok((
+            head,
+            v["slabs"].to_string(),
+            v["seconds"].as_f64().unwrap_or(0.0),
+        )),
+        _ => Err("the certificate has no slab to resume from".into()),
+    }
+}
+
+/// A random sample of a file's claims, for a check that fits in a few minutes: claim `b` of slab
+/// `s` is picked when a hash of (seed, s, b) falls below `fraction` (so the same seed picks the
+/// same claims on any machine).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    pub fraction: f64,
+    pub seed: u64,
+}
+
+impl Sample {
+    pub fn new(fraction: f64, seed: u64) -> Result<Sample, String> {
+        if !(fraction > 0.0 && fraction <= 1.0) {
+            return Err(format!(
+                "the sample fraction must be in (0, 1], got {fraction}: a sample of nothing checks nothing"
+            ));
+        }
+        Ok(Sample { fraction, seed })
+    }
+
+    pub fn picks(&self, slab: usize, claim: usize) -> bool {
+        // splitmix64 of the three numbers: a well-mixed, portable hash.
+        let mut z = self
+            .seed
+            .wrapping_add((slab as u64) << 32)
+            .wrapping_add(claim as u64)
+            .wrapping_add(0x9e37_79b9_7f4a_7c15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^= z >> 31;
+        (z as f64) < self.fraction * 18_446_744_073_709_551_616.0
+    }
+}
+
+/// What a check re-enclosed: every claim, or the sample's (with how many that was).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Checked {
+    pub claims: usize,
+    pub enclosed: usize,
+}
+
+impl Checked {
+    /// Every claim was enclosed again: the check is the proof.
+    pub fn is_full(&self) -> bool {
+        self.enclosed == self.claims
+    }
+}
+
+fn verify_claims(
+    p: &ParamsS<Iv>,
+    claims: &[Claim],
+    arithmetic: certify::Arithmetic,
+    symmetry: Symmetry,
+    picked: &(dyn Fn(usize) -> bool + Sync),
+) -> Result<Certificate, String> {
+    certify::verify_sample(p, claims, arithmetic, symmetry, picked).map_err(|e| e.to_string())
 }
 
 /// Re-verify a range file: every slab's boxes with nu the slab, and the slabs must tile
@@ -203,16 +372,21 @@ pub fn check_range(
     text: &str,
     arithmetic: certify::Arithmetic,
 ) -> Result<(String, String, certify::RangeCertificate), String> {
+    check_range_sample(text, arithmetic, None).map(|(lo, hi, range, _)| (lo, hi, range))
+}
+
+/// As [`check_range`], with only a sample of the claims enclosed again if `sample` is given (the
+/// tiling and every slab's covering are checked in full). An empty sample is an error.
+pub fn check_range_sample(
+    text: &str,
+    arithmetic: certify::Arithmetic,
+    sample: Option<Sample>,
+) -> Result<(String, String, certify::RangeCertificate, Checked), String> {
     let v: Value = serde_json::from_str(text).map_err(|e| format!("not a certificate: {e}"))?;
     if v["format"] != RANGE_FORMAT {
         return Err(format!("not a range certificate (format {})", v["format"]));
     }
-    let field = |v: &Value, name: &str| -> Result<String, String> {
-        v[name]
-            .as_str()
-            .map(str::to_string)
-            .ok_or_else(|| format!("the certificate has no {name:?} string"))
-    };
+    let field = string_field;
     let rational = |v: &Value, name: &str| -> Result<BigRational, String> {
         let s = field(v, name)?;
         parse_rational(&s).ok_or_else(|| format!("{name} must be a rational number, got {s:?}"))
@@ -233,6 +407,10 @@ pub fn check_range(
         return Err("the certificate's \"slabs\" list is empty: it proves nothing".into());
     }
     let mut slabs = Vec::new();
+    let mut checked = Checked {
+        claims: 0,
+        enclosed: 0,
+    };
     for (n, s) in list.iter().enumerate() {
         let (a, b) = (rational(s, "nu_lo")?, rational(s, "nu_hi")?);
         if b <= a || a < lo || b > hi {
@@ -242,8 +420,10 @@ pub fn check_range(
         }
         let claims = claims_of(s).map_err(|e| format!("slab {n}: {e}"))?;
         let p = certify::enclose_slab(&a, &b, &k, &ko);
-        let certificate =
-            certify::verify(&p, &claims, arithmetic, symmetry).map_err(|e| e.to_string())?;
+        let picked = |i: usize| sample.is_none_or(|x| x.picks(n, i));
+        checked.claims += claims.len();
+        checked.enclosed += (0..claims.len()).filter(|&i| picked(i)).count();
+        let certificate = verify_claims(&p, &claims, arithmetic, symmetry, &picked)?;
         slabs.push(certify::Slab {
             lo: a,
             hi: b,
@@ -252,6 +432,13 @@ pub fn check_range(
     }
     let certified =
         slabs.iter().all(|s| s.certificate.certified) && certify::tiles(&slabs, &lo, &hi);
+    if checked.enclosed == 0 {
+        return Err(format!(
+            "the sample picked none of the {} claims: it checks nothing (a larger fraction, or \
+             another seed)",
+            checked.claims
+        ));
+    }
     Ok((
         field(&v, "nu")?,
         field(&v, "nu_max")?,
@@ -260,6 +447,7 @@ pub fn check_range(
             certified,
             symmetry,
         },
+        checked,
     ))
 }
 
@@ -299,9 +487,30 @@ pub fn parse(text: &str) -> Result<(Exact, ParamsS<Iv>, Symmetry, Vec<Claim>), S
 /// Re-verify a certificate file: every box must re-verify, the boxes must not overlap, and
 /// they must cover the torus. The failed boxes are `undecided_indices()` of the result.
 pub fn check(text: &str, arithmetic: certify::Arithmetic) -> Result<(Exact, Certificate), String> {
+    check_sample(text, arithmetic, None).map(|(exact, cert, _)| (exact, cert))
+}
+
+/// As [`check`], with only a sample of the claims enclosed again if `sample` is given (the
+/// covering is checked in full). An empty sample is an error.
+pub fn check_sample(
+    text: &str,
+    arithmetic: certify::Arithmetic,
+    sample: Option<Sample>,
+) -> Result<(Exact, Certificate, Checked), String> {
     let (exact, p, symmetry, claims) = parse(text)?;
-    let cert = certify::verify(&p, &claims, arithmetic, symmetry).map_err(|e| e.to_string())?;
-    Ok((exact, cert))
+    let picked = |i: usize| sample.is_none_or(|x| x.picks(0, i));
+    let checked = Checked {
+        claims: claims.len(),
+        enclosed: (0..claims.len()).filter(|&i| picked(i)).count(),
+    };
+    if checked.enclosed == 0 {
+        return Err(format!(
+            "the sample picked none of the {} claims: it checks nothing",
+            checked.claims
+        ));
+    }
+    let cert = verify_claims(&p, &claims, arithmetic, symmetry, &picked)?;
+    Ok((exact, cert, checked))
 }
 
 #[cfg(test)]
@@ -317,6 +526,77 @@ mod tests {
         assert_eq!(parse_rational("2"), Some(q(2, 1)));
         for bad in ["1.", "1.x", "abc", "1/0x", ""] {
             assert_eq!(parse_rational(bad), None, "{bad:?}");
+        }
+    }
+
+    fn q(s: &str) -> BigRational {
+        parse_rational(s).expect("a rational")
+    }
+
+    #[test]
+    fn a_range_joined_from_parts_is_the_range_written_at_once() {
+        // Three initial slabs near nu = 4 at coarse levels (each fails and is halved once).
+        let options = certify::RangeOptions {
+            boxes: certify::Options {
+                start_level: 2,
+                max_level: 3,
+                minors: 1,
+                ..certify::Options::default()
+            },
+            halvings: 1,
+        };
+        let (lo, hi, k, ko) = (q("4"), q("35/8"), q("1"), q("0"));
+        let whole = certify::certify_range(&lo, &hi, &k, &ko, &options, &|_| {}).expect("runs");
+        let exact = Exact {
+            nu: "4".into(),
+            k: "1".into(),
+            ko: "0".into(),
+        };
+        let text = range_to_json(&whole, &exact, "35/8", "35/8", 1.5).to_string();
+        let parts: Vec<String> = certify::range_cuts(&lo, &hi)
+            .expect("cuts")
+            .iter()
+            .map(|(a, b)| {
+                let part = certify::certify_range(a, b, &k, &ko, &options, &|_| {});
+                slabs_text(&part.expect("runs"))
+            })
+            .collect();
+        assert_eq!(parts.len(), 3);
+        let head = RangeHead {
+            exact: exact.clone(),
+            nu_max: "35/8".into(),
+            requested: "35/8".into(),
+            symmetry: Symmetry::None,
+        };
+        let joined = range_from_parts(&head, &parts, 1.5).expect("joins");
+        assert_eq!(joined.to_string(), text);
+        // The file read back gives the same head and slabs, as one part.
+        let (back, slabs, seconds) = range_parts(&text).expect("reads");
+        assert_eq!((back, seconds), (head.clone(), 1.5));
+        let again = range_from_parts(&head, &[slabs], 1.5).expect("joins");
+        assert_eq!(again.to_string(), text);
+        // Parts out of order do not tile the range: not certified, even were every slab.
+        let swapped = [parts[1].clone(), parts[0].clone(), parts[2].clone()];
+        let v = range_from_parts(&head, &swapped, 0.0).expect("joins");
+        assert_eq!(v["certified"], false);
+        assert!(range_from_parts(&head, &[], 0.0).is_err());
+        assert!(range_from_parts(&head, &["{}".into()], 0.0).is_err());
+    }
+
+    #[test]
+    fn a_sample_picks_its_fraction_the_same_way_every_time() {
+        let s = Sample::new(0.25, 7).expect("valid");
+        let picked = (0..40_000).filter(|&i| s.picks(i % 4, i)).count();
+        assert!((9_600..10_400).contains(&picked), "{picked}");
+        assert_eq!(
+            (0..100).map(|i| s.picks(3, i)).collect::<Vec<_>>(),
+            (0..100).map(|i| s.picks(3, i)).collect::<Vec<_>>()
+        );
+        let other = Sample::new(0.25, 8).expect("valid");
+        assert!((0..100).any(|i| s.picks(0, i) != other.picks(0, i)));
+        assert!((0..1000).all(|i| Sample::new(1.0, 0).expect("valid").picks(5, i)));
+        for bad in [0.0, -0.5, 1.5, f64::NAN] {
+            assert!(Sample::new(bad, 0).is_err(), "{bad}");
         }
     }
 

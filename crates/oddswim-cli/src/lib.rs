@@ -159,6 +159,14 @@ enum Command {
         /// faster, and then that bound is trusted too.
         #[arg(long, default_value = "reference", requires = "check")]
         arithmetic: String,
+        /// With --check: re-enclose only this random fraction of the claims, in (0, 1] (the
+        /// tiling and the covering are checked in full). A sample that finds no fault is not
+        /// the proof: the check without --sample is.
+        #[arg(long, requires = "check")]
+        sample: Option<f64>,
+        /// With --sample: the seed that picks the claims (the same on any machine).
+        #[arg(long, default_value_t = 0, requires = "sample")]
+        seed: u64,
         /// "none" covers the whole torus with boxes; "reflection" covers alpha_-1 >= 0 and
         /// "reflection-and-swap" a quarter, the exact symmetries of the rank covering the rest
         /// (about 2 and 4 times faster). A check reads the symmetry from the file.
@@ -176,6 +184,16 @@ enum Command {
         /// (by default the search stops there: near nu = 1 it would split every box).
         #[arg(long, conflicts_with = "check")]
         exhaustive: bool,
+        /// Over a range: run the slabs as tasks on a dask LocalCluster of this many worker
+        /// processes (default: one per core; 0: in this process, without dask).
+        #[arg(long, requires = "nu_max")]
+        workers: Option<usize>,
+        /// Over a range: run the slabs on the running dask cluster at this address.
+        #[arg(long, requires = "nu_max", conflicts_with = "workers")]
+        scheduler: Option<String>,
+        /// Over a range: go on from --out, the file a stopped run of the same range left.
+        #[arg(long, requires = "nu_max", requires = "out")]
+        resume: bool,
     },
     /// The steady periodic orbit of one gait and its per-cycle statistics, as JSON.
     #[command(
@@ -335,11 +353,23 @@ fn run(cli: Cli) -> Result<(), String> {
             halvings,
             check,
             arithmetic,
+            sample,
+            seed,
             symmetry,
             degree,
             max_boxes,
             exhaustive,
+            workers,
+            scheduler,
+            resume,
         } => {
+            if workers.is_some() || scheduler.is_some() || resume {
+                // Only this binary gets here: pip's `oddswim` runs range searches in Python.
+                return Err("--workers, --scheduler and --resume run a range on \
+                            dask.distributed, through the `oddswim` command that pip installs \
+                            with the Python package; this binary searches the slabs itself"
+                    .into());
+            }
             let options = oddswim_core::certify::Options {
                 start_level,
                 max_level,
@@ -352,7 +382,12 @@ fn run(cli: Cli) -> Result<(), String> {
             };
             options.validate().map_err(|e| e.to_string())?;
             match (check, nu_max) {
-                (Some(path), _) => check_certificate(&path, arithmetic_named(&arithmetic)?),
+                (Some(path), _) => {
+                    let sample = sample
+                        .map(|f| certificate::Sample::new(f, seed))
+                        .transpose()?;
+                    check_certificate(&path, arithmetic_named(&arithmetic)?, sample)
+                }
                 (None, Some(nu_max)) => {
                     search_range(&model.exact(), &nu_max, options, halvings, out.as_deref())
                 }
@@ -554,6 +589,27 @@ fn report_range(
     outcome(range.certified)
 }
 
+/// The verdict of a sample check: it can find a fault, never prove the claim.
+fn report_sample(
+    what: &str,
+    holds: bool,
+    failed: usize,
+    checked: certificate::Checked,
+) -> Result<(), String> {
+    output::emit(&format!(
+        "{what}: a sample of {} of {} claims re-enclosed, {failed} fail or claim nothing; tiling \
+         and covering checked in full: {}\n",
+        checked.enclosed,
+        checked.claims,
+        if holds {
+            "the sample found no fault (a sample is not the proof: check without --sample for it)"
+        } else {
+            NOT_CERTIFIED
+        }
+    ))?;
+    outcome(holds)
+}
+
 fn arithmetic_named(name: &str) -> Result<oddswim_core::certify::Arithmetic, String> {
     match name {
         "reference" => Ok(oddswim_core::certify::Arithmetic::Reference),
@@ -567,18 +623,27 @@ fn arithmetic_named(name: &str) -> Result<oddswim_core::certify::Arithmetic, Str
 fn check_certificate(
     path: &std::path::Path,
     arithmetic: oddswim_core::certify::Arithmetic,
+    sample: Option<certificate::Sample>,
 ) -> Result<(), String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     if certificate::is_range(&text) {
-        let (lo, hi, range) = certificate::check_range(&text, arithmetic)?;
-        return report_range(
-            &format!("{}: nu in [{lo}, {hi}]", path.display()),
-            &range,
-            None,
-        );
+        let (lo, hi, range, checked) = certificate::check_range_sample(&text, arithmetic, sample)?;
+        let what = format!("{}: nu in [{lo}, {hi}]", path.display());
+        if !checked.is_full() {
+            let failed = range
+                .slabs
+                .iter()
+                .map(|s| s.certificate.undecided().count());
+            return report_sample(&what, range.certified, failed.sum(), checked);
+        }
+        return report_range(&what, &range, None);
     }
-    let (exact, cert) = certificate::check(&text, arithmetic)?;
+    let (exact, cert, checked) = certificate::check_sample(&text, arithmetic, sample)?;
+    if !checked.is_full() {
+        let what = format!("{}: nu = {}", path.display(), exact.nu);
+        return report_sample(&what, cert.certified, cert.undecided().count(), checked);
+    }
     let failed = cert.undecided_indices();
     let overlaps = oddswim_core::certify::overlaps(&cert.boxes);
     output::emit(&format!(

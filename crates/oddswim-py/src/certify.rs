@@ -122,13 +122,29 @@ fn check_certificate<'py>(py: Python<'py>, path: PathBuf) -> CoreResult<Bound<'p
     with_params().map_err(CoreError::Python)
 }
 
-/// Certify every nu in [nu, nu_max] in slabs of nu; writes the range certificate to `out` if
-/// given. Returns the slabs' (lo, hi) as strings, their verdicts and box counts.
+/// The initial slabs of [nu, nu_max], as exact strings: the tasks of a range run, each searched
+/// by `certify_cut` (with its halvings) wherever it runs.
 #[pyfunction]
-#[pyo3(signature = (nu, nu_max, k, ko, start_level, max_level, minors, halvings, symmetry, degree, out=None))]
+fn range_cuts(nu: String, nu_max: String) -> CoreResult<Vec<(String, String)>> {
+    let q = |name: &str, s: &str| {
+        certificate::parse_rational(s)
+            .ok_or_else(|| value_error(format!("{name} must be a rational number, got {s:?}")))
+    };
+    let cuts = certify::range_cuts(&q("nu", &nu)?, &q("nu_max", &nu_max)?)?;
+    Ok(cuts
+        .into_iter()
+        .map(|(a, b)| (a.to_string(), b.to_string()))
+        .collect())
+}
+
+/// Search one initial slab [nu, nu_max] of a range, halvings and all (the core's range search
+/// on that slab alone); returns the text of its slab list, one part for `write_range`. A pure
+/// function of its arguments: the same text in any process, at any thread count.
+#[pyfunction]
+#[pyo3(signature = (nu, nu_max, k, ko, start_level, max_level, minors, halvings, symmetry, degree, max_boxes=None, exhaustive=false))]
 #[allow(clippy::too_many_arguments)]
-fn certify_range<'py>(
-    py: Python<'py>,
+fn certify_cut(
+    py: Python<'_>,
     nu: String,
     nu_max: String,
     k: String,
@@ -139,46 +155,135 @@ fn certify_range<'py>(
     halvings: u8,
     symmetry: &str,
     degree: u8,
+    max_boxes: Option<usize>,
+    exhaustive: bool,
+) -> CoreResult<String> {
+    let options = Options {
+        start_level,
+        max_level,
+        minors,
+        symmetry: Symmetry::named(symmetry)?,
+        degree,
+        max_boxes,
+        stop_when_a_level_decides_nothing: !exhaustive,
+    };
+    let range = search_range(py, &Exact { nu, k, ko }, &nu_max, options, halvings)?;
+    Ok(certificate::slabs_text(&range))
+}
+
+/// The core's search of [exact.nu, nu_max], with Ctrl-C.
+fn search_range(
+    py: Python<'_>,
+    exact: &Exact,
+    nu_max: &str,
+    boxes: Options,
+    halvings: u8,
+) -> CoreResult<certify::RangeCertificate> {
+    let p = exact.params().map_err(value_error)?;
+    let hi = certificate::parse_rational(nu_max)
+        .ok_or_else(|| value_error(format!("nu_max must be a rational number, got {nu_max:?}")))?;
+    let options = certify::RangeOptions { boxes, halvings };
+    interruptible(py, || {
+        certify::certify_range(&p.nu, &hi, &p.k, &p.ko, &options, &|_| {})
+    })
+}
+
+/// Join the parts of a range (slab lists, in order of nu) into its file, written to `out` if
+/// given; returns the range's summary as `certify_range` does.
+#[pyfunction]
+#[pyo3(signature = (parts, nu, nu_max, requested, k, ko, symmetry, seconds, out=None))]
+#[allow(clippy::too_many_arguments)]
+fn write_range<'py>(
+    py: Python<'py>,
+    parts: Vec<String>,
+    nu: String,
+    nu_max: String,
+    requested: String,
+    k: String,
+    ko: String,
+    symmetry: &str,
+    seconds: f64,
     out: Option<PathBuf>,
 ) -> CoreResult<Bound<'py, PyDict>> {
-    let exact = Exact { nu, k, ko };
-    let p = exact.params().map_err(value_error)?;
-    let hi = certificate::parse_rational(&nu_max)
-        .ok_or_else(|| value_error(format!("nu_max must be a rational number, got {nu_max:?}")))?;
-    let options = certify::RangeOptions {
-        boxes: Options {
-            start_level,
-            max_level,
-            minors,
-            symmetry: Symmetry::named(symmetry)?,
-            degree,
-            ..Options::default()
-        },
-        halvings,
+    let head = certificate::RangeHead {
+        exact: Exact { nu, k, ko },
+        nu_max,
+        requested,
+        symmetry: Symmetry::named(symmetry)?,
     };
-    let start = Instant::now();
-    let range = interruptible(py, || {
-        certify::certify_range(&p.nu, &hi, &p.k, &p.ko, &options, &|_| {})
-    })?;
-    let seconds = start.elapsed().as_secs_f64();
+    let v = certificate::range_from_parts(&head, &parts, seconds).map_err(value_error)?;
     if let Some(path) = &out {
-        let text =
-            certificate::range_to_json(&range, &exact, &nu_max, &nu_max, seconds).to_string();
-        std::fs::write(path, text)
+        std::fs::write(path, v.to_string())
             .map_err(|e| value_error(format!("cannot write {}: {e}", path.display())))?;
     }
-    range_dict(py, &range, seconds).map_err(CoreError::Python)
+    let slabs: Vec<(String, String, bool, u64, u64)> = v["slabs"]
+        .as_array()
+        .map(|list| {
+            list.iter()
+                .map(|s| {
+                    let text = |n: &str| s[n].as_str().unwrap_or_default().to_string();
+                    let count = |n: &str| s[n].as_u64().unwrap_or_default();
+                    (
+                        text("nu_lo"),
+                        text("nu_hi"),
+                        s["certified"].as_bool() == Some(true),
+                        count("boxes_total"),
+                        count("undecided"),
+                    )
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    let summary = || -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("slabs", slabs)?;
+        d.set_item("certified", v["certified"].as_bool() == Some(true))?;
+        d.set_item("symmetry", head.symmetry.name())?;
+        d.set_item("step", v["step"].as_u64().unwrap_or_default())?;
+        d.set_item("seconds", seconds)?;
+        Ok(d)
+    };
+    summary().map_err(CoreError::Python)
+}
+
+/// A range file read back to resume its run: its head (nu, nu_max reached, requested_nu_max,
+/// k, ko, symmetry), its slab list as one part for `write_range`, and its seconds.
+#[pyfunction]
+fn read_range_parts<'py>(py: Python<'py>, path: PathBuf) -> CoreResult<Bound<'py, PyDict>> {
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| value_error(format!("cannot read {}: {e}", path.display())))?;
+    let (head, slabs, seconds) = certificate::range_parts(&text)
+        .map_err(|e| value_error(format!("{}: {e}", path.display())))?;
+    let dict = || -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("nu", head.exact.nu)?;
+        d.set_item("k", head.exact.k)?;
+        d.set_item("ko", head.exact.ko)?;
+        d.set_item("nu_max", head.nu_max)?;
+        d.set_item("requested_nu_max", head.requested)?;
+        d.set_item("symmetry", head.symmetry.name())?;
+        d.set_item("slabs", slabs)?;
+        d.set_item("seconds", seconds)?;
+        Ok(d)
+    };
+    dict().map_err(CoreError::Python)
 }
 
 /// Re-verify a range certificate file: every slab's boxes, and the slabs' tiling, in the
 /// reference arithmetic or (`reference=False`) the fast one.
 #[pyfunction]
-#[pyo3(signature = (path, reference=true))]
+#[pyo3(signature = (path, reference=true, sample=None, seed=0))]
 fn check_certificate_range<'py>(
     py: Python<'py>,
     path: PathBuf,
     reference: bool,
+    sample: Option<f64>,
+    seed: u64,
 ) -> CoreResult<Bound<'py, PyDict>> {
+    let sample = sample
+        .map(|f| certificate::Sample::new(f, seed))
+        .transpose()
+        .map_err(value_error)?;
     let arithmetic = if reference {
         certify::Arithmetic::Reference
     } else {
@@ -187,11 +292,22 @@ fn check_certificate_range<'py>(
     let text = std::fs::read_to_string(&path)
         .map_err(|e| value_error(format!("cannot read {}: {e}", path.display())))?;
     let start = Instant::now();
-    let (lo, hi, range) = interruptible(py, || Ok(certificate::check_range(&text, arithmetic)))?
-        .map_err(value_error)?;
+    let (lo, hi, range, checked) = interruptible(py, || {
+        Ok(certificate::check_range_sample(&text, arithmetic, sample))
+    })?
+    .map_err(value_error)?;
     let d = range_dict(py, &range, start.elapsed().as_secs_f64()).map_err(CoreError::Python)?;
-    d.set_item("nu", lo).map_err(CoreError::Python)?;
-    d.set_item("nu_max", hi).map_err(CoreError::Python)?;
+    let more = || -> PyResult<()> {
+        d.set_item("nu", lo)?;
+        d.set_item("nu_max", hi)?;
+        // A sample that finds no fault is not a proof: certified needs every claim enclosed.
+        d.set_item("certified", range.certified && checked.is_full())?;
+        d.set_item("sample_holds", range.certified)?;
+        d.set_item("claims", checked.claims)?;
+        d.set_item("enclosed", checked.enclosed)?;
+        Ok(())
+    };
+    more().map_err(CoreError::Python)?;
     Ok(d)
 }
 
@@ -266,7 +382,10 @@ fn certificate_dict<'py>(
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySearch>()?;
     m.add_function(wrap_pyfunction!(check_certificate, m)?)?;
-    m.add_function(wrap_pyfunction!(certify_range, m)?)?;
     m.add_function(wrap_pyfunction!(check_certificate_range, m)?)?;
+    m.add_function(wrap_pyfunction!(range_cuts, m)?)?;
+    m.add_function(wrap_pyfunction!(certify_cut, m)?)?;
+    m.add_function(wrap_pyfunction!(write_range, m)?)?;
+    m.add_function(wrap_pyfunction!(read_range_parts, m)?)?;
     Ok(())
 }

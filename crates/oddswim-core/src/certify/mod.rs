@@ -47,7 +47,7 @@ pub use minors::five_subsets;
 pub use range::{certify_range, range_cuts, RangeOptions, RangeProgress, SlabOutcome};
 pub use search::{certify, decide, Options, Progress, Search};
 pub use symmetry::Symmetry;
-pub use verify::{verify, Claim};
+pub use verify::{verify, verify_sample, Claim};
 
 /// The columns of det L within the degree-4 family (f1, f2, [f1,f2] and the degree-3 pair).
 pub const DET_L: [u8; 5] = [0, 1, 2, 3, 4];

@@ -27,6 +27,20 @@ pub fn verify(
     arithmetic: Arithmetic,
     symmetry: Symmetry,
 ) -> Result<Certificate> {
+    verify_sample(p, claims, arithmetic, symmetry, &|_| true)
+}
+
+/// As [`verify`], but only the claims for which `picked(index)` holds are enclosed again; the
+/// others are taken as claimed, with an unbounded enclosure. The covering and the overlaps are
+/// checked in full, the claims on the sample only: unless every claim is picked, `certified`
+/// then says that the sample found no fault, which is not a proof.
+pub fn verify_sample(
+    p: &ParamsS<Iv>,
+    claims: &[Claim],
+    arithmetic: Arithmetic,
+    symmetry: Symmetry,
+    picked: &(dyn Fn(usize) -> bool + Sync),
+) -> Result<Certificate> {
     if claims.is_empty() {
         return Err(Error::InvalidParameter {
             name: "boxes",
@@ -36,6 +50,14 @@ pub fn verify(
     }
     let boxes = crate::cancel::par_map(claims.len(), |n| {
         let c = &claims[n];
+        if !picked(n) {
+            return Ok(BoxVerdict {
+                cell: c.cell,
+                columns: c.columns,
+                enclosure: Iv::ENTIRE,
+                decided: c.sign == 1 || c.sign == -1,
+            });
+        }
         let enclosure = minor_enclosure(p, &c.cell.sides(), &c.columns, arithmetic);
         let holds = match c.sign {
             1 => enclosure.is_bounded() && enclosure.inf() > 0.0,
