@@ -114,6 +114,12 @@ def test_bad_engine_arguments_are_refused_before_any_work(kw, match):
         certify.certify_range(*RANGE, **LEVELS, progress=False, **kw)
 
 
+def test_an_unreachable_scheduler_is_a_clear_error():
+    # Port 9 (discard) has no dask scheduler: the error names the address, after the timeout.
+    with pytest.raises(ValueError, match="cannot reach a dask scheduler at 'tcp://127.0.0.1:9'"):
+        certify.certify_range(*RANGE, **LEVELS, scheduler="tcp://127.0.0.1:9", progress=False)
+
+
 def _default_sigint():
     # A process started in the background inherits SIGINT ignored: restore the default, so that
     # the test does not depend on how the suite was started.

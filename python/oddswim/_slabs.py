@@ -83,7 +83,13 @@ def run(cuts: Sequence[Cut], options: tuple, *, workers: Optional[int], schedule
                     "the LocalCluster's worker processes did not start. A script that runs a "
                     "range on dask must do it under `if __name__ == \"__main__\":`, since each "
                     "worker process imports the script; workers=0 runs without dask") from e
-        client = Client(cluster if cluster is not None else scheduler)
+        if cluster is not None:
+            client = Client(cluster)
+        else:
+            try:
+                client = Client(scheduler, timeout="20s")
+            except (OSError, ValueError, TypeError) as e:
+                raise ValueError(f"cannot reach a dask scheduler at {scheduler!r}: {e}") from None
         futures = {}
         try:
             for n, (a, b) in enumerate(cuts):

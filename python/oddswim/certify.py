@@ -489,8 +489,8 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
     ------
     ValueError
         If nu_max <= nu, the range holds nu = 1 (no certificate exists there), for bad
-        options, both workers and scheduler, or a file to resume from that is not one of
-        this range.
+        options, both workers and scheduler, a scheduler that cannot be reached, or a file
+        to resume from that is not one of this range.
 
     Examples
     --------
