@@ -17,9 +17,9 @@ from fractions import Fraction
 
 import pytest
 
-from oddswim import _core, certify
+import distributed  # noqa: F401  (a runtime dependency: missing, the suite must fail, not skip)
 
-pytest.importorskip("distributed")
+from oddswim import _core, certify
 
 CLI = [sys.executable, "-m", "oddswim._cli"]
 # Boxes of level 4 decide nothing, so every slab fails and is halved once: each part holds
