@@ -51,59 +51,64 @@ def run(cuts: Sequence[Cut], options: tuple, *, workers: Optional[int], schedule
     LocalCluster of ``workers`` processes (None: one per core)."""
     from tqdm import tqdm
 
-    if not cuts:
-        return []
-    parts: List[Optional[str]] = [None] * len(cuts)
-    ready = 0
+    parts: List[str] = []
+    early: dict = {}  # parts finished ahead of a cut not yet done, by index
 
-    def finished(n: int, part: str, bar) -> None:
-        nonlocal ready
-        parts[n] = part
+    def finished(n: int, part: str) -> None:
+        early[n] = part
         bar.update(1)
-        before = ready
-        while ready < len(parts) and parts[ready] is not None:
-            ready += 1
-        if ready > before:
-            on_prefix([p for p in parts[:ready] if p is not None], ready)
+        if len(parts) in early:
+            while len(parts) in early:
+                parts.append(early.pop(len(parts)))
+            on_prefix(list(parts), len(parts))
 
     with tqdm(total=len(cuts), desc="certify range (initial slabs done)", unit="slab",
               disable=progress is False) as bar:
         if workers == 0 and scheduler is None:
             for n, (a, b) in enumerate(cuts):
-                finished(n, search_cut(a, b, options), bar)
-            return [p for p in parts if p is not None]
-        from distributed import Client, as_completed
+                finished(n, search_cut(a, b, options))
+        elif cuts:  # a resumed run may have none left: no cluster for nothing
+            _on_dask(cuts, options, workers, scheduler, finished)
+    return parts
 
-        cluster = None
-        if scheduler is None:
-            try:
-                cluster = _local_cluster(min(workers or cores(), len(cuts)))
-            except Exception as e:  # the nanny's error says only that a process failed
-                raise RuntimeError(
-                    "the LocalCluster's worker processes did not start. A script that runs a "
-                    "range on dask must do it under `if __name__ == \"__main__\":`, since each "
-                    "worker process imports the script; workers=0 runs without dask") from e
-        if cluster is not None:
-            client = Client(cluster)
-        else:
-            try:
-                client = Client(scheduler, timeout="20s")
-            except (OSError, ValueError, TypeError) as e:
-                raise ValueError(f"cannot reach a dask scheduler at {scheduler!r}: {e}") from None
-        futures = {}
+
+def _client(workers: Optional[int], scheduler: Optional[str], tasks: int):
+    """A dask client, and the LocalCluster it owns (None on a running cluster)."""
+    from distributed import Client
+
+    if scheduler is not None:
         try:
-            for n, (a, b) in enumerate(cuts):
-                futures[client.submit(search_cut, a, b, options, pure=False)] = n
-            for future in as_completed(futures):
-                finished(futures[future], future.result(), bar)
-        finally:
-            # On Ctrl-C or a task's error: nothing is left running (closing the LocalCluster
-            # stops its processes, and a slab being searched with them).
-            client.cancel(list(futures))
-            client.close()
-            if cluster is not None:
-                cluster.close()
-    return [p for p in parts if p is not None]
+            return Client(scheduler, timeout="20s"), None
+        except (OSError, ValueError, TypeError) as e:
+            raise ValueError(f"cannot reach a dask scheduler at {scheduler!r}: {e}") from None
+    try:
+        cluster = _local_cluster(min(workers or cores(), tasks))
+    except Exception as e:  # the nanny's error says only that a process failed
+        raise RuntimeError(
+            "the LocalCluster's worker processes did not start. A script that runs a range on "
+            "dask must do it under `if __name__ == \"__main__\":`, since each worker process "
+            "imports the script; workers=0 runs without dask") from e
+    return Client(cluster), cluster
+
+
+def _on_dask(cuts: Sequence[Cut], options: tuple, workers: Optional[int],
+             scheduler: Optional[str], finished: Callable[[int, str], None]) -> None:
+    from distributed import as_completed
+
+    client, cluster = _client(workers, scheduler, len(cuts))
+    futures = {}
+    try:
+        for n, (a, b) in enumerate(cuts):
+            futures[client.submit(search_cut, a, b, options, pure=False)] = n
+        for future in as_completed(futures):
+            finished(futures[future], future.result())
+    finally:
+        # On Ctrl-C or a task's error: nothing is left running (closing the LocalCluster stops
+        # its processes, and a slab being searched with them).
+        client.cancel(list(futures))
+        client.close()
+        if cluster is not None:
+            cluster.close()
 
 
 def resume_point(path: str, head: dict, cuts: Sequence[Cut]) -> Tuple[List[str], int, float]:

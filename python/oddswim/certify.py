@@ -263,6 +263,18 @@ def _level(name: str, value, lo: int, hi: int) -> int:
     return int(value)
 
 
+def _search_options(start_level, max_level, minors, degree, max_boxes, exhaustive) -> tuple:
+    """The box search's options, checked (certify and certify_range share them)."""
+    if max_boxes is not None:
+        max_boxes = _level("max_boxes", max_boxes, 1, 2**62)
+    if not isinstance(exhaustive, bool):
+        raise ValueError(f"exhaustive must be True or False, got {exhaustive!r}")
+    start_level = _level("start_level", start_level, 0, 12)
+    max_level = _level("max_level", max_level, start_level, 30)
+    return (start_level, max_level, _level("minors", minors, 0, 125),
+            _level("degree", degree, 4, 5), max_boxes, exhaustive)
+
+
 def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, start_level: int = 6,
             max_level: int = 12, minors: int = 3, symmetry: str = "none", degree: int = 4,
             max_boxes: Optional[int] = None, exhaustive: bool = False,
@@ -331,15 +343,9 @@ def certify(nu: RationalLike, k: RationalLike = 1, ko: RationalLike = 0, *, star
     (False, True)
     """
     fr = [as_fraction(n, v) for n, v in (("nu", nu), ("k", k), ("ko", ko))]
-    if max_boxes is not None:
-        max_boxes = _level("max_boxes", max_boxes, 1, 2**62)
-    if not isinstance(exhaustive, bool):
-        raise ValueError(f"exhaustive must be True or False, got {exhaustive!r}")
-    start_level = _level("start_level", start_level, 0, 12)
-    max_level = _level("max_level", max_level, start_level, 30)
-    minors = _level("minors", minors, 0, 125)
+    start_level, max_level, minors, degree, max_boxes, exhaustive = _search_options(
+        start_level, max_level, minors, degree, max_boxes, exhaustive)
     nu_s, k_s, ko_s = fraction_strings(*fr)
-    degree = _level("degree", degree, 4, 5)
     search = _core.CertifySearch(nu_s, k_s, ko_s, start_level, max_level, minors, _symmetry(symmetry),
                                  degree, max_boxes, exhaustive)
     from tqdm import tqdm
@@ -503,16 +509,11 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
     if hi <= lo:
         raise ValueError(f"nu_max must be above nu = {lo}, got {hi}")
     fr = [as_fraction(n, v) for n, v in (("k", k), ("ko", ko))]
-    start_level = _level("start_level", start_level, 0, 12)
-    max_level = _level("max_level", max_level, start_level, 30)
-    minors = _level("minors", minors, 0, 125)
+    start_level, max_level, minors, degree, max_boxes, exhaustive = _search_options(
+        start_level, max_level, minors, degree, max_boxes, exhaustive)
     halvings = _level("halvings", halvings, 0, 30)
-    degree = _level("degree", degree, 4, 5)
-    if max_boxes is not None:
-        max_boxes = _level("max_boxes", max_boxes, 1, 2**62)
-    for name, flag in (("exhaustive", exhaustive), ("resume", resume)):
-        if not isinstance(flag, bool):
-            raise ValueError(f"{name} must be True or False, got {flag!r}")
+    if not isinstance(resume, bool):
+        raise ValueError(f"resume must be True or False, got {resume!r}")
     if workers is not None:
         workers = _level("workers", workers, 0, 4096)
         if scheduler is not None:

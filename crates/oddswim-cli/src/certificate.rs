@@ -19,14 +19,16 @@ pub struct Exact {
 
 impl Exact {
     pub fn params(&self) -> Result<ParamsS<BigRational>, String> {
-        let q = |name: &str, s: &str| -> Result<BigRational, String> {
-            parse_rational(s).ok_or_else(|| {
-                format!("{name} must be a rational number like 2, 3/5 or 1.1, got {s:?}")
-            })
-        };
+        let q = rational;
         ParamsS::rational(q("nu", &self.nu)?, q("k", &self.k)?, q("ko", &self.ko)?)
             .map_err(|e| e.to_string())
     }
+}
+
+/// [`parse_rational`], with an error that names the value.
+pub fn rational(name: &str, s: &str) -> Result<BigRational, String> {
+    parse_rational(s)
+        .ok_or_else(|| format!("{name} must be a rational number like 2, 3/5 or 1.1, got {s:?}"))
 }
 
 /// A rational from "3/5", "-2" or a terminating decimal "1.1" (read exactly as 11/10).
@@ -196,6 +198,34 @@ pub fn range_to_json(
     )
 }
 
+/// A range's verdicts slab by slab, without the boxes: what a caller reports.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RangeSummary {
+    /// (nu_lo, nu_hi, certified, boxes, undecided boxes) per slab, in order.
+    pub slabs: Vec<(String, String, bool, usize, usize)>,
+    pub certified: bool,
+    pub step: u8,
+}
+
+impl RangeSummary {
+    pub fn of(range: &certify::RangeCertificate) -> RangeSummary {
+        let slabs = range
+            .slabs
+            .iter()
+            .map(|s| {
+                let c = &s.certificate;
+                let row = (s.lo.to_string(), s.hi.to_string(), c.certified);
+                (row.0, row.1, row.2, c.boxes.len(), c.undecided().count())
+            })
+            .collect();
+        RangeSummary {
+            slabs,
+            certified: range.certified,
+            step: range.step(),
+        }
+    }
+}
+
 /// What a range file says besides its slabs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RangeHead {
@@ -241,9 +271,13 @@ pub fn slabs_text(range: &certify::RangeCertificate) -> String {
 
 /// The range file from its parts, in order of nu: the same text as [`range_to_json`] writes for
 /// the whole range searched at once (floats are read back exactly, serde_json's
-/// `float_roundtrip`). The step and the verdict are recomputed from the slabs: every slab
-/// certified, and the slabs tile [nu, nu_max].
-pub fn range_from_parts(head: &RangeHead, parts: &[String], seconds: f64) -> Result<Value, String> {
+/// `float_roundtrip`), and its summary. The step and the verdict are recomputed from the slabs:
+/// every slab certified, and the slabs tile [nu, nu_max].
+pub fn range_from_parts(
+    head: &RangeHead,
+    parts: &[String],
+    seconds: f64,
+) -> Result<(Value, RangeSummary), String> {
     let mut slabs = Vec::new();
     for (n, part) in parts.iter().enumerate() {
         match serde_json::from_str::<Value>(part) {
@@ -254,28 +288,43 @@ pub fn range_from_parts(head: &RangeHead, parts: &[String], seconds: f64) -> Res
     if slabs.is_empty() {
         return Err("no slab: an empty range proves nothing".into());
     }
-    let q = |s: &Value, name: &str| -> Result<BigRational, String> {
+    let text = |s: &Value, name: &str| -> Result<String, String> {
+        let t = string_field(s, name)?;
+        rational(name, &t).map(|_| t)
+    };
+    let count = |s: &Value, name: &str| -> Result<usize, String> {
         s[name]
-            .as_str()
-            .and_then(parse_rational)
-            .ok_or_else(|| format!("a slab's {name:?} is not a rational number"))
+            .as_u64()
+            .and_then(|n| usize::try_from(n).ok())
+            .ok_or_else(|| format!("a slab has no count {name:?}"))
     };
-    let q_head = |name: &str, s: &str| {
-        parse_rational(s).ok_or_else(|| format!("{name} must be a rational number, got {s:?}"))
-    };
-    let mut at = q_head("nu", &head.exact.nu)?;
-    let end = q_head("nu_max", &head.nu_max)?;
-    let (mut tiles, mut all, mut step) = (true, true, 0u64);
+    let mut at = rational("nu", &head.exact.nu)?;
+    let end = rational("nu_max", &head.nu_max)?;
+    let (mut tiles, mut step, mut rows) = (true, 0usize, Vec::new());
     for s in &slabs {
-        let (a, b) = (q(s, "nu_lo")?, q(s, "nu_hi")?);
+        let (lo, hi) = (text(s, "nu_lo")?, text(s, "nu_hi")?);
+        let (a, b) = (rational("nu_lo", &lo)?, rational("nu_hi", &hi)?);
         tiles &= a == at && b > a;
         at = b;
-        all &= s["certified"].as_bool() == Some(true);
-        step = step.max(s["step"].as_u64().ok_or("a slab has no \"step\"")?);
+        step = step.max(count(s, "step")?);
+        let certified = s["certified"].as_bool() == Some(true);
+        rows.push((
+            lo,
+            hi,
+            certified,
+            count(s, "boxes_total")?,
+            count(s, "undecided")?,
+        ));
     }
     tiles &= at == end;
     let step = u8::try_from(step).map_err(|_| format!("a slab's step {step} is not a degree"))?;
-    Ok(range_json(head, slabs, step, all && tiles, seconds))
+    let summary = RangeSummary {
+        certified: tiles && rows.iter().all(|r| r.2),
+        slabs: rows,
+        step,
+    };
+    let v = range_json(head, slabs, step, summary.certified, seconds);
+    Ok((v, summary))
 }
 
 /// A range file read back for a run to resume: what it says besides its slabs, its slab list
@@ -354,14 +403,42 @@ impl Checked {
     }
 }
 
+impl Checked {
+    fn none() -> Checked {
+        Checked {
+            claims: 0,
+            enclosed: 0,
+        }
+    }
+
+    /// An error unless the sample enclosed at least one claim.
+    fn require_some(self) -> Result<Checked, String> {
+        if self.enclosed == 0 {
+            return Err(format!(
+                "the sample picked none of the {} claims: it checks nothing (a larger fraction, \
+                 or another seed)",
+                self.claims
+            ));
+        }
+        Ok(self)
+    }
+}
+
+/// The claims of one slab (`slab`, for the sample's hash) enclosed again, all of them or the
+/// sample's; `checked` counts them.
 fn verify_claims(
     p: &ParamsS<Iv>,
     claims: &[Claim],
     arithmetic: certify::Arithmetic,
     symmetry: Symmetry,
-    picked: &(dyn Fn(usize) -> bool + Sync),
+    sample: Option<Sample>,
+    slab: usize,
+    checked: &mut Checked,
 ) -> Result<Certificate, String> {
-    certify::verify_sample(p, claims, arithmetic, symmetry, picked).map_err(|e| e.to_string())
+    let picked = |i: usize| sample.is_none_or(|x| x.picks(slab, i));
+    checked.claims += claims.len();
+    checked.enclosed += (0..claims.len()).filter(|&i| picked(i)).count();
+    certify::verify_sample(p, claims, arithmetic, symmetry, &picked).map_err(|e| e.to_string())
 }
 
 /// Re-verify a range file: every slab's boxes with nu the slab, and the slabs must tile
@@ -387,10 +464,7 @@ pub fn check_range_sample(
         return Err(format!("not a range certificate (format {})", v["format"]));
     }
     let field = string_field;
-    let rational = |v: &Value, name: &str| -> Result<BigRational, String> {
-        let s = field(v, name)?;
-        parse_rational(&s).ok_or_else(|| format!("{name} must be a rational number, got {s:?}"))
-    };
+    let rational = |v: &Value, name: &str| rational(name, &field(v, name)?);
     let (lo, hi) = (rational(&v, "nu")?, rational(&v, "nu_max")?);
     if hi <= lo {
         return Err(format!(
@@ -407,10 +481,7 @@ pub fn check_range_sample(
         return Err("the certificate's \"slabs\" list is empty: it proves nothing".into());
     }
     let mut slabs = Vec::new();
-    let mut checked = Checked {
-        claims: 0,
-        enclosed: 0,
-    };
+    let mut checked = Checked::none();
     for (n, s) in list.iter().enumerate() {
         let (a, b) = (rational(s, "nu_lo")?, rational(s, "nu_hi")?);
         if b <= a || a < lo || b > hi {
@@ -420,10 +491,8 @@ pub fn check_range_sample(
         }
         let claims = claims_of(s).map_err(|e| format!("slab {n}: {e}"))?;
         let p = certify::enclose_slab(&a, &b, &k, &ko);
-        let picked = |i: usize| sample.is_none_or(|x| x.picks(n, i));
-        checked.claims += claims.len();
-        checked.enclosed += (0..claims.len()).filter(|&i| picked(i)).count();
-        let certificate = verify_claims(&p, &claims, arithmetic, symmetry, &picked)?;
+        let certificate =
+            verify_claims(&p, &claims, arithmetic, symmetry, sample, n, &mut checked)?;
         slabs.push(certify::Slab {
             lo: a,
             hi: b,
@@ -432,13 +501,7 @@ pub fn check_range_sample(
     }
     let certified =
         slabs.iter().all(|s| s.certificate.certified) && certify::tiles(&slabs, &lo, &hi);
-    if checked.enclosed == 0 {
-        return Err(format!(
-            "the sample picked none of the {} claims: it checks nothing (a larger fraction, or \
-             another seed)",
-            checked.claims
-        ));
-    }
+    let checked = checked.require_some()?;
     Ok((
         field(&v, "nu")?,
         field(&v, "nu_max")?,
@@ -498,19 +561,9 @@ pub fn check_sample(
     sample: Option<Sample>,
 ) -> Result<(Exact, Certificate, Checked), String> {
     let (exact, p, symmetry, claims) = parse(text)?;
-    let picked = |i: usize| sample.is_none_or(|x| x.picks(0, i));
-    let checked = Checked {
-        claims: claims.len(),
-        enclosed: (0..claims.len()).filter(|&i| picked(i)).count(),
-    };
-    if checked.enclosed == 0 {
-        return Err(format!(
-            "the sample picked none of the {} claims: it checks nothing",
-            checked.claims
-        ));
-    }
-    let cert = verify_claims(&p, &claims, arithmetic, symmetry, &picked)?;
-    Ok((exact, cert, checked))
+    let mut checked = Checked::none();
+    let cert = verify_claims(&p, &claims, arithmetic, symmetry, sample, 0, &mut checked)?;
+    Ok((exact, cert, checked.require_some()?))
 }
 
 #[cfg(test)]
@@ -568,17 +621,21 @@ mod tests {
             requested: "35/8".into(),
             symmetry: Symmetry::None,
         };
-        let joined = range_from_parts(&head, &parts, 1.5).expect("joins");
+        let (joined, summary) = range_from_parts(&head, &parts, 1.5).expect("joins");
         assert_eq!(joined.to_string(), text);
+        assert_eq!(summary, RangeSummary::of(&whole));
         // The file read back gives the same head and slabs, as one part.
         let (back, slabs, seconds) = range_parts(&text).expect("reads");
         assert_eq!((back, seconds), (head.clone(), 1.5));
-        let again = range_from_parts(&head, &[slabs], 1.5).expect("joins");
+        let (again, _) = range_from_parts(&head, &[slabs], 1.5).expect("joins");
         assert_eq!(again.to_string(), text);
         // Parts out of order do not tile the range: not certified, even were every slab.
         let swapped = [parts[1].clone(), parts[0].clone(), parts[2].clone()];
-        let v = range_from_parts(&head, &swapped, 0.0).expect("joins");
-        assert_eq!(v["certified"], false);
+        let (v, summary) = range_from_parts(&head, &swapped, 0.0).expect("joins");
+        assert_eq!(
+            (&v["certified"], summary.certified),
+            (&Value::Bool(false), false)
+        );
         assert!(range_from_parts(&head, &[], 0.0).is_err());
         assert!(range_from_parts(&head, &["{}".into()], 0.0).is_err());
     }

@@ -480,9 +480,7 @@ fn search_range(
     out: Option<&std::path::Path>,
 ) -> Result<(), String> {
     let p = exact.params()?;
-    let hi = certificate::parse_rational(nu_max).ok_or_else(|| {
-        format!("nu_max must be a rational number like 10 or 1.1, got {nu_max:?}")
-    })?;
+    let hi = certificate::rational("nu_max", nu_max)?;
     let options = oddswim_core::certify::RangeOptions { boxes, halvings };
     let bar = output::Progress::new("certifying (per mille of the nu range settled)");
     let start = std::time::Instant::now();

@@ -126,10 +126,7 @@ fn check_certificate<'py>(py: Python<'py>, path: PathBuf) -> CoreResult<Bound<'p
 /// by `certify_cut` (with its halvings) wherever it runs.
 #[pyfunction]
 fn range_cuts(nu: String, nu_max: String) -> CoreResult<Vec<(String, String)>> {
-    let q = |name: &str, s: &str| {
-        certificate::parse_rational(s)
-            .ok_or_else(|| value_error(format!("{name} must be a rational number, got {s:?}")))
-    };
+    let q = |name: &str, s: &str| certificate::rational(name, s).map_err(value_error);
     let cuts = certify::range_cuts(&q("nu", &nu)?, &q("nu_max", &nu_max)?)?;
     Ok(cuts
         .into_iter()
@@ -180,8 +177,7 @@ fn search_range(
     halvings: u8,
 ) -> CoreResult<certify::RangeCertificate> {
     let p = exact.params().map_err(value_error)?;
-    let hi = certificate::parse_rational(nu_max)
-        .ok_or_else(|| value_error(format!("nu_max must be a rational number, got {nu_max:?}")))?;
+    let hi = certificate::rational("nu_max", nu_max).map_err(value_error)?;
     let options = certify::RangeOptions { boxes, halvings };
     interruptible(py, || {
         certify::certify_range(&p.nu, &hi, &p.k, &p.ko, &options, &|_| {})
@@ -211,39 +207,13 @@ fn write_range<'py>(
         requested,
         symmetry: Symmetry::named(symmetry)?,
     };
-    let v = certificate::range_from_parts(&head, &parts, seconds).map_err(value_error)?;
+    let (v, summary) =
+        certificate::range_from_parts(&head, &parts, seconds).map_err(value_error)?;
     if let Some(path) = &out {
         std::fs::write(path, v.to_string())
             .map_err(|e| value_error(format!("cannot write {}: {e}", path.display())))?;
     }
-    let slabs: Vec<(String, String, bool, u64, u64)> = v["slabs"]
-        .as_array()
-        .map(|list| {
-            list.iter()
-                .map(|s| {
-                    let text = |n: &str| s[n].as_str().unwrap_or_default().to_string();
-                    let count = |n: &str| s[n].as_u64().unwrap_or_default();
-                    (
-                        text("nu_lo"),
-                        text("nu_hi"),
-                        s["certified"].as_bool() == Some(true),
-                        count("boxes_total"),
-                        count("undecided"),
-                    )
-                })
-                .collect()
-        })
-        .unwrap_or_default();
-    let summary = || -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        d.set_item("slabs", slabs)?;
-        d.set_item("certified", v["certified"].as_bool() == Some(true))?;
-        d.set_item("symmetry", head.symmetry.name())?;
-        d.set_item("step", v["step"].as_u64().unwrap_or_default())?;
-        d.set_item("seconds", seconds)?;
-        Ok(d)
-    };
-    summary().map_err(CoreError::Python)
+    range_dict(py, &summary, head.symmetry, seconds).map_err(CoreError::Python)
 }
 
 /// A range file read back to resume its run: its head (nu, nu_max reached, requested_nu_max,
@@ -296,7 +266,9 @@ fn check_certificate_range<'py>(
         Ok(certificate::check_range_sample(&text, arithmetic, sample))
     })?
     .map_err(value_error)?;
-    let d = range_dict(py, &range, start.elapsed().as_secs_f64()).map_err(CoreError::Python)?;
+    let summary = certificate::RangeSummary::of(&range);
+    let seconds = start.elapsed().as_secs_f64();
+    let d = range_dict(py, &summary, range.symmetry, seconds).map_err(CoreError::Python)?;
     let more = || -> PyResult<()> {
         d.set_item("nu", lo)?;
         d.set_item("nu_max", hi)?;
@@ -313,27 +285,15 @@ fn check_certificate_range<'py>(
 
 fn range_dict<'py>(
     py: Python<'py>,
-    range: &certify::RangeCertificate,
+    summary: &certificate::RangeSummary,
+    symmetry: Symmetry,
     seconds: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    let slabs: Vec<(String, String, bool, usize, usize)> = range
-        .slabs
-        .iter()
-        .map(|s| {
-            (
-                s.lo.to_string(),
-                s.hi.to_string(),
-                s.certificate.certified,
-                s.certificate.boxes.len(),
-                s.certificate.undecided().count(),
-            )
-        })
-        .collect();
-    d.set_item("slabs", slabs)?;
-    d.set_item("certified", range.certified)?;
-    d.set_item("symmetry", range.symmetry.name())?;
-    d.set_item("step", range.step())?;
+    d.set_item("slabs", summary.slabs.clone())?;
+    d.set_item("certified", summary.certified)?;
+    d.set_item("symmetry", symmetry.name())?;
+    d.set_item("step", summary.step)?;
     d.set_item("seconds", seconds)?;
     Ok(d)
 }
