@@ -115,8 +115,12 @@ def test_bad_engine_arguments_are_refused_before_any_work(kw, match):
 
 
 def test_an_unreachable_scheduler_is_a_clear_error():
-    # Port 9 (discard) has no dask scheduler: the error names the address, after the timeout.
-    with pytest.raises(ValueError, match="cannot reach a dask scheduler at 'tcp://127.0.0.1:9'"):
+    # Port 9 (discard) has no dask scheduler: the error names the address, after dask's own
+    # connect timeout, set short here.
+    import dask
+
+    with dask.config.set({"distributed.comm.timeouts.connect": "2s"}), \
+            pytest.raises(ValueError, match="cannot reach a dask scheduler at 'tcp://127.0.0.1:9'"):
         certify.certify_range(*RANGE, **LEVELS, scheduler="tcp://127.0.0.1:9", progress=False)
 
 

@@ -28,6 +28,7 @@ __all__ = [
     "one_period",
     "simulate_piecewise",
     "steer_segments",
+    "steer_segment_ends",
     "extremal",
     "steer_segments_hessians",
     "extremal_flows",
@@ -221,6 +222,13 @@ def steer_segments(
     h: float,
     method: _MethodSpec,
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def steer_segment_ends(
+    sw: Swimmer,
+    q: npt.NDArray[np.float64],
+    u: npt.NDArray[np.float64],
+    h: float,
+    method: _MethodSpec,
+) -> npt.NDArray[np.float64]: ...
 def extremal(
     sw: Swimmer,
     q0: npt.NDArray[np.float64],

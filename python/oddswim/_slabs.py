@@ -78,7 +78,9 @@ def _client(workers: Optional[int], scheduler: Optional[str], tasks: int):
 
     if scheduler is not None:
         try:
-            return Client(scheduler, timeout="20s"), None
+            # Without a timeout, Client waits dask's own connect timeout (the config key
+            # distributed.comm.timeouts.connect, 30 s unless set), which a user can change.
+            return Client(scheduler), None
         except (OSError, ValueError, TypeError) as e:
             raise ValueError(f"cannot reach a dask scheduler at {scheduler!r}: {e}") from None
     try:

@@ -6,6 +6,8 @@ The direct method is multiple shooting. The control is piecewise linear on ``nod
 spaced times and the state is a free variable at every node. Each segment is integrated by
 Dormand-Prince with order-1 jets, which give its Jacobian exactly to integrator accuracy; order-2
 jets (with fixed-step RK4, which is enough for a Hessian) give the exact Hessian of the Lagrangian.
+At trial points, where the solver asks no derivative, the end states alone come from the f64
+field kernel.
 The NLP (continuity defects and both end states as equality constraints, the exact quadratic
 energy of the piecewise-linear control as objective) goes to scipy's ``trust-constr``. It is
 solved first on a grid a quarter and then half as fine, each solution interpolated as the next
@@ -114,10 +116,20 @@ class _Shooting:
         self.hrows = np.repeat(self.idx[:, :, None], 9, 2).ravel()
         self.hcols = np.repeat(self.idx[:, None, :], 9, 1).ravel()
         self._seg: Tuple[bytes, tuple] = (b"", ())
+        self._ends: Tuple[bytes, np.ndarray] = (b"", np.zeros((0, 5)))
         self._hess: Tuple[bytes, object] = (b"", None)
 
     def split(self, z):
         return z[: self.nq].reshape(self.n, 5), z[self.nq:].reshape(self.n, 2)
+
+    def ends(self, z):
+        # Trial points need no Jacobian: most of them are rejected, and the end states alone
+        # cost a fraction of the jets.
+        key = z.tobytes()
+        if self._ends[0] != key:
+            Q, U = self.split(z)
+            self._ends = (key, _core.steer_segment_ends(self.s._core, Q, U, self.h, _METHOD))
+        return self._ends[1]
 
     def segments(self, z):
         key = z.tobytes()
@@ -132,7 +144,7 @@ class _Shooting:
 
     def constraints(self, z):
         Q, _ = self.split(z)
-        ends, _ = self.segments(z)
+        ends = self.ends(z)
         return np.concatenate([(ends - Q[1:]).ravel(), Q[0] - self.qs, Q[-1] - self.qt])
 
     def jacobian(self, z):

@@ -63,8 +63,13 @@ pub(crate) fn shape_velocity(
 /// qdot at (t, q) for the gait.
 #[inline]
 fn qdot<C: Control + ?Sized>(p: &ParamsS<f64>, gait: &C, t: f64, q: &[f64; 5]) -> Result<[f64; 5]> {
-    let loc = body_velocity(p, [q[3], q[4]], gait.u(t))?;
-    let (s, c) = q[2].sin_cos();
+    world_velocity(q[2], body_velocity(p, [q[3], q[4]], gait.u(t))?)
+}
+
+/// A body-frame velocity turned into the lab frame at orientation theta.
+#[inline]
+pub(crate) fn world_velocity(theta: f64, loc: [f64; 5]) -> Result<[f64; 5]> {
+    let (s, c) = theta.sin_cos();
     Ok([
         c * loc[0] - s * loc[1],
         s * loc[0] + c * loc[1],

@@ -14,6 +14,7 @@ use crate::fields::field_jets_of;
 use crate::jet::Jet;
 use crate::ode::{solve, Integrator};
 use crate::params::{Params, ParamsS};
+use crate::simulate::{body_velocity, world_velocity};
 
 /// qdot = T(theta) G(alpha) (u - alpha) on jets: the same kinematics as the simulation.
 fn qdot_jets<const NV: usize, const ORD: usize, const LEN: usize>(
@@ -35,6 +36,13 @@ fn qdot_jets<const NV: usize, const ORD: usize, const LEN: usize>(
     ])
 }
 
+fn check_segment(q0: &[f64; 5], ua: &[f64; 2], ub: &[f64; 2], h: f64) -> Result<()> {
+    for v in q0.iter().chain(ua).chain(ub) {
+        check_finite("segment input", *v)?;
+    }
+    check_positive("h", h).map(drop)
+}
+
 /// The end state of a segment of length h from q0 under u = ua + (ub - ua) t / h, as jets in
 /// the 9 variables (q0, ua, ub) carried through the integrator (`N` = 5 `LEN` coefficients).
 fn segment_jets<const ORD: usize, const LEN: usize, const N: usize>(
@@ -46,10 +54,7 @@ fn segment_jets<const ORD: usize, const LEN: usize, const N: usize>(
     method: Integrator,
 ) -> Result<[Jet<f64, 9, ORD, LEN>; 5]> {
     debug_assert_eq!(N, 5 * LEN);
-    for v in q0.iter().chain(&ua).chain(&ub) {
-        check_finite("segment input", *v)?;
-    }
-    check_positive("h", h)?;
+    check_segment(&q0, &ua, &ub, h)?;
     type J<const O: usize, const L: usize> = Jet<f64, 9, O, L>;
     let ps = p.to_scalar::<f64>();
     let unflatten = |y: &[f64; N]| -> [J<ORD, LEN>; 5] {
@@ -80,6 +85,28 @@ fn segment_jets<const ORD: usize, const LEN: usize, const N: usize>(
         y0[LEN * k + 1 + k] = 1.0;
     }
     Ok(unflatten(&solve(rhs, y0, h, method)?))
+}
+
+/// The end state alone of a segment of length h from q0 under u = ua + (ub - ua) t / h, by the
+/// f64 field kernel: what a solver needs at a trial point, where no Jacobian is asked, at a
+/// fraction of [`segment`]'s cost. Its own step sequence makes it differ from [`segment`]'s
+/// end state by the integrator's tolerance.
+pub fn segment_end(
+    p: &Params,
+    q0: [f64; 5],
+    ua: [f64; 2],
+    ub: [f64; 2],
+    h: f64,
+    method: Integrator,
+) -> Result<[f64; 5]> {
+    check_segment(&q0, &ua, &ub, h)?;
+    let ps = p.to_scalar::<f64>();
+    let rhs = |t: f64, q: &[f64; 5]| {
+        let s = t / h;
+        let u = std::array::from_fn(|j| ua[j] + s * (ub[j] - ua[j]));
+        world_velocity(q[2], body_velocity(&ps, [q[3], q[4]], u)?)
+    };
+    solve(rhs, q0, h, method)
 }
 
 /// A segment's end state and its Jacobian (5 x 9) in (q0, ua, ub).

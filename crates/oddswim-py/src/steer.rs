@@ -22,7 +22,8 @@ fn node_rows(
 
 /// Every shooting segment of the grid (q, u) by `seg` (an order of [`steer::segment`]), on a
 /// worker thread.
-/// One shooting segment of either derivative order: [`steer::segment`] or [`steer::segment_with_hessians`].
+/// One shooting segment: its end alone ([`steer::segment_end`]), or with derivatives of either
+/// order ([`steer::segment`], [`steer::segment_with_hessians`]).
 type SegmentFn<R> =
     fn(&Params, [f64; 5], [f64; 2], [f64; 2], f64, Integrator) -> oddswim_core::Result<R>;
 
@@ -64,6 +65,20 @@ fn steer_segments<'py>(
 ) -> CoreResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray3<f64>>)> {
     let out = shooting_grid(py, sw, &q, &u, h, method, steer::segment)?;
     Ok(segment_arrays(py, &out.iter().collect::<Vec<_>>()))
+}
+
+/// The end states (N, 5) alone of every shooting segment: [`steer::segment_end`].
+#[pyfunction]
+fn steer_segment_ends<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    q: PyReadonlyArray2<'py, f64>,
+    u: PyReadonlyArray2<'py, f64>,
+    h: f64,
+    method: MethodSpec,
+) -> CoreResult<Bound<'py, PyArray2<f64>>> {
+    let out = shooting_grid(py, sw, &q, &u, h, method, steer::segment_end)?;
+    Ok(Array2::from_shape_fn((out.len(), 5), |(k, i)| out[k][i]).into_pyarray(py))
 }
 
 /// [`steer_segments`] with the Hessians (N, 5, 9, 9) of each end state in (q_k, u_k, u_k+1).
@@ -142,6 +157,7 @@ fn extremal<'py>(
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(steer_segments, m)?)?;
+    m.add_function(wrap_pyfunction!(steer_segment_ends, m)?)?;
     m.add_function(wrap_pyfunction!(steer_segments_hessians, m)?)?;
     m.add_function(wrap_pyfunction!(extremal_flows, m)?)?;
     m.add_function(wrap_pyfunction!(extremal, m)?)?;

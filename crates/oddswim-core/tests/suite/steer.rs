@@ -3,13 +3,47 @@
 //! method, on the integrator's own f64 path).
 
 use oddswim_core::ode::Integrator;
-use oddswim_core::steer::{extremal, extremal_flow, segment, segment_with_hessians};
+use oddswim_core::steer::{extremal, extremal_flow, segment, segment_end, segment_with_hessians};
 use oddswim_core::{Params, Result};
 
 const TIGHT: Integrator = Integrator::Dopri {
     rtol: 1e-12,
     atol: 1e-14,
 };
+
+#[test]
+fn segment_end_alone_matches_the_jets_end() -> Result<()> {
+    // The f64 field kernel against the generic jets' values: two code paths, two step sequences.
+    let p = Params::new(2.0, 1.0, 0.6)?;
+    let (q0, ua, ub) = ([0.01, -0.02, 0.3, 0.4, -0.2], [0.5, -0.1], [0.2, 0.6]);
+    for (method, tol) in [
+        (TIGHT, 1e-11),
+        (
+            Integrator::Dopri {
+                rtol: 1e-10,
+                atol: 1e-12,
+            },
+            1e-8,
+        ),
+        (Integrator::Rk4 { steps: 200 }, 1e-10),
+    ] {
+        let (alone, (jets, _)) = (
+            segment_end(&p, q0, ua, ub, 0.3, method)?,
+            segment(&p, q0, ua, ub, 0.3, method)?,
+        );
+        for k in 0..5 {
+            assert!(
+                (alone[k] - jets[k]).abs() < tol * (1.0 + jets[k].abs()),
+                "{method:?}, component {k}: {} vs {}",
+                alone[k],
+                jets[k]
+            );
+        }
+    }
+    assert!(segment_end(&p, [f64::NAN, 0.0, 0.0, 0.0, 0.0], ua, ub, 0.3, TIGHT).is_err());
+    assert!(segment_end(&p, q0, ua, ub, -0.3, TIGHT).is_err());
+    Ok(())
+}
 
 #[test]
 fn segment_hessian_matches_differences_of_its_jacobian() -> Result<()> {
