@@ -1,6 +1,6 @@
 """Type stubs for the compiled extension oddswim._core."""
 
-from typing import Any, Callable, Optional, final
+from typing import Any, Callable, Literal, Optional, final, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -28,7 +28,6 @@ __all__ = [
     "one_period",
     "simulate_piecewise",
     "steer_segments",
-    "steer_segment_ends",
     "extremal",
     "steer_segments_hessians",
     "extremal_flows",
@@ -215,20 +214,24 @@ def simulate_piecewise(
     method: _MethodSpec,
     t_eval: npt.NDArray[np.float64] | None = None,
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+@overload
 def steer_segments(
     sw: Swimmer,
     q: npt.NDArray[np.float64],
     u: npt.NDArray[np.float64],
     h: float,
     method: _MethodSpec,
+    jacobian: Literal[True] = True,
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
-def steer_segment_ends(
+@overload
+def steer_segments(
     sw: Swimmer,
     q: npt.NDArray[np.float64],
     u: npt.NDArray[np.float64],
     h: float,
     method: _MethodSpec,
-) -> npt.NDArray[np.float64]: ...
+    jacobian: bool,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64] | None]: ...
 def extremal(
     sw: Swimmer,
     q0: npt.NDArray[np.float64],

@@ -115,28 +115,26 @@ class _Shooting:
                            5 * (n - 1) + np.arange(5)]
         self.hrows = np.repeat(self.idx[:, :, None], 9, 2).ravel()
         self.hcols = np.repeat(self.idx[:, None, :], 9, 1).ravel()
-        self._seg: Tuple[bytes, tuple] = (b"", ())
-        self._ends: Tuple[bytes, np.ndarray] = (b"", np.zeros((0, 5)))
-        self._hess: Tuple[bytes, object] = (b"", None)
+        # The last point of each kind of engine call, keyed by z's bytes.
+        self._last: Dict[str, Tuple[bytes, object]] = {}
 
     def split(self, z):
         return z[: self.nq].reshape(self.n, 5), z[self.nq:].reshape(self.n, 2)
 
+    def _at(self, kind: str, z, compute):
+        key = z.tobytes()
+        if self._last.get(kind, (None,))[0] != key:
+            self._last[kind] = (key, compute(*self.split(z)))
+        return self._last[kind][1]
+
     def ends(self, z):
         # Trial points need no Jacobian: most of them are rejected, and the end states alone
         # cost a fraction of the jets.
-        key = z.tobytes()
-        if self._ends[0] != key:
-            Q, U = self.split(z)
-            self._ends = (key, _core.steer_segment_ends(self.s._core, Q, U, self.h, _METHOD))
-        return self._ends[1]
+        return self._at("ends", z,
+                        lambda Q, U: _core.steer_segments(self.s._core, Q, U, self.h, _METHOD, False)[0])
 
     def segments(self, z):
-        key = z.tobytes()
-        if self._seg[0] != key:
-            Q, U = self.split(z)
-            self._seg = (key, _core.steer_segments(self.s._core, Q, U, self.h, _METHOD))
-        return self._seg[1]
+        return self._at("segments", z, lambda Q, U: _core.steer_segments(self.s._core, Q, U, self.h, _METHOD))
 
     def objective(self, z):
         g = self.H @ z
@@ -157,12 +155,8 @@ class _Shooting:
     def hessian(self, z, v):
         import scipy.sparse as sp
 
-        key = z.tobytes()
-        if self._hess[0] != key:
-            Q, U = self.split(z)
-            hs = _core.steer_segments_hessians(self.s._core, Q, U, self.h, ("rk4", _HESSIAN_STEPS, 0.0, 0.0))[2]
-            self._hess = (key, hs)
-        hs = self._hess[1]
+        hs = self._at("hessians", z, lambda Q, U: _core.steer_segments_hessians(
+            self.s._core, Q, U, self.h, ("rk4", _HESSIAN_STEPS, 0.0, 0.0))[2])
         blocks = np.einsum("ki,kiab->kab", v[: 5 * (self.n - 1)].reshape(self.n - 1, 5), hs)
         return sp.csr_matrix((blocks.ravel(), (self.hrows, self.hcols)), shape=(self.nz, self.nz))
 

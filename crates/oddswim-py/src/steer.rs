@@ -53,8 +53,11 @@ fn segment_arrays<'py>(
     (ends.into_pyarray(py), jac.into_pyarray(py))
 }
 
-/// Every shooting segment of a grid: (end states (N, 5), Jacobians (N, 5, 9) in (q_k, u_k, u_k+1)).
+/// Every shooting segment of a grid: (end states (N, 5), Jacobians (N, 5, 9) in (q_k, u_k, u_k+1)),
+/// or (ends, None) without ``jacobian``, from [`steer::segment_end`] at a fraction of the cost.
 #[pyfunction]
+#[pyo3(signature = (sw, q, u, h, method, jacobian=true))]
+#[allow(clippy::type_complexity)]
 fn steer_segments<'py>(
     py: Python<'py>,
     sw: &PySwimmer,
@@ -62,23 +65,16 @@ fn steer_segments<'py>(
     u: PyReadonlyArray2<'py, f64>,
     h: f64,
     method: MethodSpec,
-) -> CoreResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray3<f64>>)> {
+    jacobian: bool,
+) -> CoreResult<(Bound<'py, PyArray2<f64>>, Option<Bound<'py, PyArray3<f64>>>)> {
+    if !jacobian {
+        let out = shooting_grid(py, sw, &q, &u, h, method, steer::segment_end)?;
+        let ends = Array2::from_shape_fn((out.len(), 5), |(k, i)| out[k][i]);
+        return Ok((ends.into_pyarray(py), None));
+    }
     let out = shooting_grid(py, sw, &q, &u, h, method, steer::segment)?;
-    Ok(segment_arrays(py, &out.iter().collect::<Vec<_>>()))
-}
-
-/// The end states (N, 5) alone of every shooting segment: [`steer::segment_end`].
-#[pyfunction]
-fn steer_segment_ends<'py>(
-    py: Python<'py>,
-    sw: &PySwimmer,
-    q: PyReadonlyArray2<'py, f64>,
-    u: PyReadonlyArray2<'py, f64>,
-    h: f64,
-    method: MethodSpec,
-) -> CoreResult<Bound<'py, PyArray2<f64>>> {
-    let out = shooting_grid(py, sw, &q, &u, h, method, steer::segment_end)?;
-    Ok(Array2::from_shape_fn((out.len(), 5), |(k, i)| out[k][i]).into_pyarray(py))
+    let (ends, jac) = segment_arrays(py, &out.iter().collect::<Vec<_>>());
+    Ok((ends, Some(jac)))
 }
 
 /// [`steer_segments`] with the Hessians (N, 5, 9, 9) of each end state in (q_k, u_k, u_k+1).
@@ -157,7 +153,6 @@ fn extremal<'py>(
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(steer_segments, m)?)?;
-    m.add_function(wrap_pyfunction!(steer_segment_ends, m)?)?;
     m.add_function(wrap_pyfunction!(steer_segments_hessians, m)?)?;
     m.add_function(wrap_pyfunction!(extremal_flows, m)?)?;
     m.add_function(wrap_pyfunction!(extremal, m)?)?;
