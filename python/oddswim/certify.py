@@ -502,8 +502,8 @@ def certify_range(nu: RationalLike, nu_max: RationalLike, k: RationalLike = 1, k
     there: see :func:`certify`); on each slab nu is a
     third variable of the Taylor models, and the torus is searched as by :func:`certify`. A slab
     that fails is halved, at most ``halvings`` times; one that still fails stays in the result,
-    uncertified. Long: about 40 s per slab near nu = 2 on two cores, a quarter of that with
-    ``symmetry="reflection-and-swap"``. With ``degree=5`` a slab that still fails at degree 4
+    uncertified. Long: about 7 s per slab near nu = 2 on two cores with
+    ``symmetry="reflection-and-swap"``, about four times that without. With ``degree=5`` a slab that still fails at degree 4
     after its halvings is searched again with degree-5 minors, so step <= 4 is proved wherever
     it holds and step <= 5 where it does not (``step``).
 

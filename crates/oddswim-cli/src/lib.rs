@@ -808,6 +808,7 @@ pub const EXIT_INTERRUPTED: i32 = 130;
 /// Run the command line `args` (the program name first); returns the exit status:
 /// 0 on success, 1 when `certify` does not certify, 2 for bad arguments or failed work (with a message on stderr), 130 after Ctrl-C.
 pub fn run_from(args: Vec<String>) -> i32 {
+    oddswim_core::cancel::configure_pool();
     let cli = match Cli::try_parse_from(args) {
         Ok(cli) => cli,
         Err(e) => {

@@ -60,6 +60,21 @@ impl Flag {
     }
 }
 
+/// The stack of each worker of rayon's global pool: room for the certificate's Taylor models
+/// (see `certify::enclosure::on_large_stack`). On rayon's default 2 MB stacks every box maps
+/// a fresh 64 MB stack and faults its pages in: measured, a fifth of a slab's search time.
+pub const WORKER_STACK: usize = 64 << 20;
+
+/// Build rayon's global pool with [`WORKER_STACK`]-sized stacks (its thread count as rayon's
+/// default: `RAYON_NUM_THREADS`, or one per core). For the binding and the CLI to call before
+/// any parallel work; once the pool exists this does nothing, which is harmless: the work then
+/// grows its stack itself, only slower.
+pub fn configure_pool() {
+    let _ = rayon::ThreadPoolBuilder::new()
+        .stack_size(WORKER_STACK)
+        .build_global();
+}
+
 /// `f(0..n)` in parallel on rayon's pool, each task under the caller's cancellation flag; the
 /// results keep their order, so they do not depend on the thread count.
 pub fn par_map<R: Send>(n: usize, f: impl Fn(usize) -> Result<R> + Sync) -> Result<Vec<R>> {

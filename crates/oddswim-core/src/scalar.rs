@@ -48,6 +48,16 @@ pub trait Scalar:
     /// The result of an undefined operation (a non-finite pivot): NaN, or the whole line for
     /// intervals, so that it is never mistaken for a number.
     fn indeterminate() -> Self;
+    /// acc + a b and acc - a b, in place: the jets' inner loops. Types that are costly to copy
+    /// (Taylor models) work from the references instead of the clones.
+    #[inline]
+    fn mul_add_assign(acc: &mut Self, a: &Self, b: &Self) {
+        *acc = acc.clone() + a.clone() * b.clone();
+    }
+    #[inline]
+    fn mul_sub_assign(acc: &mut Self, a: &Self, b: &Self) {
+        *acc = acc.clone() - a.clone() * b.clone();
+    }
 }
 
 impl Scalar for f64 {

@@ -99,18 +99,21 @@ impl Coefficient for f64 {
     fn degree_sums<const NV: usize, const N: usize, const L: usize>(
         p: &Jet<f64, NV, N, L>,
     ) -> [f64; 32] {
+        // The layout is graded, so each degree's coefficients are one run: summed in a local,
+        // not scattered into the array by a table (a sixth of the search's time).
+        let degree = &Jet::<f64, NV, N, L>::DEGREE;
         let mut sums = [0.0f64; 32];
-        for (m, &d) in Jet::<f64, NV, N, L>::DEGREE.iter().enumerate() {
-            sums[d as usize] += p.c[m].abs();
-        }
-        // A NaN coefficient makes its sum NaN, which inari turns into the whole line.
-        sums.map(|s| {
-            if s == 0.0 {
-                0.0
-            } else {
-                (Iv::point(s) * Iv::point(SUM_UP)).sup()
+        let mut m = 0;
+        for (d, sum) in sums.iter_mut().enumerate().take(N + 1) {
+            let mut s = 0.0;
+            while m < L && degree[m] as usize == d {
+                s += p.c[m].abs();
+                m += 1;
             }
-        })
+            // A NaN coefficient makes its sum NaN, which inari turns into the whole line.
+            *sum = mul_up(s, SUM_UP);
+        }
+        sums
     }
 }
 
@@ -158,8 +161,12 @@ impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Tm<C, NV, 
     }
 
     fn poly_bound_from(&self, g: &[f64; 32]) -> Iv {
-        let spread = (1..=N).fold(Iv::zero(), |a, d| a + Iv::point(g[d]));
-        self.poly.c[0].to_iv() + symmetric(spread.sup())
+        let spread = if C::SWEEPS_ROUNDING {
+            (1..=N).fold(0.0, |a, d| add_up(a, g[d]))
+        } else {
+            (1..=N).fold(Iv::zero(), |a, d| a + Iv::point(g[d])).sup()
+        };
+        self.poly.c[0].to_iv() + symmetric(spread)
     }
 
     /// A model that does not depend on s: its polynomial is its constant term.
@@ -177,9 +184,9 @@ impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Tm<C, NV, 
     }
 
     /// sum |c_k|, computed in f64 and rounded up (fact 3): bounds the polynomial's |values|.
-    fn coefficient_sum(&self) -> Iv {
+    fn coefficient_sum(&self) -> f64 {
         let s: f64 = self.poly.c.iter().map(|c| c.mag()).sum();
-        Iv::point(s) * Iv::point(SUM_UP)
+        mul_up(s, SUM_UP)
     }
 
     /// The model minus its constant term (a model that vanishes at the centre, up to rem).
@@ -222,9 +229,12 @@ impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Tm<C, NV, 
             rem = rem + self.poly_bound() * off;
         }
         if C::SWEEPS_ROUNDING && !m.is_zero() && !self.poly_is_zero() {
-            let e = self.coefficient_sum() * Iv::point(U) * Iv::point(m.mag())
-                + Iv::point(L as f64) * Iv::point(ETA);
-            rem = rem + symmetric(e.sup());
+            // L eta is exact.
+            let e = add_up(
+                mul_up(mul_up(self.coefficient_sum(), U), m.mag()),
+                L as f64 * ETA,
+            );
+            rem = rem + symmetric(e);
         }
         Tm { poly, rem }
     }
@@ -232,6 +242,59 @@ impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Tm<C, NV, 
     /// The value of a constant model, as one interval.
     fn constant_value(&self) -> Iv {
         self.poly.c[0].to_iv() + self.rem
+    }
+
+    /// A bound of what the product of polynomials with graded bounds gp and gq leaves out of
+    /// its truncation, sum over d + e > N of gp[d] gq[e], and (float coefficients) of its
+    /// rounding: fact 2 with n <= L terms per coefficient, gamma_L <= 2 L u, and
+    /// sum_k sum |a_i b_j| <= (sum_d gp[d]) (sum_d gq[d]).
+    fn product_sweep(gp: &[f64; 32], gq: &[f64; 32]) -> f64 {
+        if C::SWEEPS_ROUNDING {
+            // Every term is >= 0, so each operation rounded up bounds the exact value: the same
+            // bound as the interval code below, at a fraction of its cost (a fifth of the
+            // search's time went to inari's general products here).
+            let (mut dropped, mut suffix) = (0.0, 0.0);
+            for d in 1..=N {
+                suffix = add_up(suffix, gq[N + 1 - d]);
+                dropped = add_up(dropped, mul_up(gp[d], suffix));
+            }
+            let norm = |g: &[f64; 32]| (0..=N).fold(0.0, |a, d| add_up(a, g[d]));
+            // 2 L u and 2 L^2 eta are exact: small integers times powers of two.
+            let two_l = 2.0 * L as f64;
+            let e = add_up(
+                mul_up(mul_up(two_l * U, norm(gp)), norm(gq)),
+                two_l * L as f64 * ETA,
+            );
+            return add_up(dropped, e);
+        }
+        let mut dropped = Iv::zero();
+        let mut suffix = Iv::zero();
+        for d in 1..=N {
+            suffix = suffix + Iv::point(gq[N + 1 - d]);
+            dropped = dropped + Iv::point(gp[d]) * suffix;
+        }
+        dropped.sup()
+    }
+}
+
+/// Upper bounds of a + b and a b for floats a, b >= 0 (or +inf, or NaN, which propagates): the
+/// round-to-nearest result is one of the two floats around the exact value, so the next float
+/// up is at or above it, underflow and overflow included. A zero operand is exact.
+#[inline]
+fn add_up(a: f64, b: f64) -> f64 {
+    if a == 0.0 || b == 0.0 {
+        a + b
+    } else {
+        (a + b).next_up()
+    }
+}
+
+#[inline]
+fn mul_up(a: f64, b: f64) -> f64 {
+    if a == 0.0 || b == 0.0 {
+        0.0
+    } else {
+        (a * b).next_up()
     }
 }
 
@@ -246,17 +309,63 @@ fn lagrange_tail(bound: f64, n: usize) -> f64 {
 
 impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Add for Tm<C, NV, N, L> {
     type Output = Self;
-    fn add(self, o: Self) -> Self {
+    fn add(mut self, o: Self) -> Self {
+        self.add_assign_model(&o);
+        self
+    }
+}
+
+impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Tm<C, NV, N, L> {
+    /// self += o, in place: a model is too large to copy in the jets' inner loops.
+    fn add_assign_model(&mut self, o: &Self) {
         let exact = self.poly_is_zero() || o.poly_is_zero();
-        let mut out = Tm {
-            poly: self.poly + o.poly,
-            rem: self.rem + o.rem,
-        };
+        for (a, b) in self.poly.c.iter_mut().zip(&o.poly.c) {
+            *a = *a + *b;
+        }
+        self.rem = self.rem + o.rem;
         // x + 0 is exact; otherwise every coefficient may have rounded (fact 1).
         if C::SWEEPS_ROUNDING && !exact {
-            out.rem = out.rem + symmetric((out.coefficient_sum() * Iv::point(U)).sup());
+            self.rem = self.rem + symmetric(mul_up(self.coefficient_sum(), U));
         }
-        out
+    }
+
+    /// (P + Rp)(Q + Rq) = [PQ]_N + (the terms of PQ above degree N) + P Rq + Q Rp + Rp Rq.
+    fn mul_model(&self, o: &Self) -> Self {
+        // A constant factor (the model's many parameters and zeros) only scales.
+        if self.is_constant() {
+            return o.scale(self.constant_value());
+        }
+        if o.is_constant() {
+            return self.scale(o.constant_value());
+        }
+        let poly = self.poly.mul_jet(&o.poly);
+        let (gp, gq) = (self.graded_bounds(), o.graded_bounds());
+        let sweep = Self::product_sweep(&gp, &gq);
+        let rem = if C::SWEEPS_ROUNDING {
+            // In magnitudes, every operation rounded up: |P Rq| <= |P| |Rq| and so on. The
+            // float kind's remainders are near-symmetric, so little is lost, and inari's
+            // general products (a seventh of the search's time) are saved.
+            let (rp, rq) = (self.rem.mag(), o.rem.mag());
+            let (mp, mq) = (self.poly_magnitude(&gp), o.poly_magnitude(&gq));
+            let cross = add_up(add_up(mul_up(mp, rq), mul_up(mq, rp)), mul_up(rp, rq));
+            symmetric(add_up(sweep, cross))
+        } else {
+            let (bp, bq) = (self.poly_bound_from(&gp), o.poly_bound_from(&gq));
+            let mut rem = symmetric(sweep);
+            if !o.rem.is_zero() {
+                rem = rem + bp * o.rem;
+            }
+            if !self.rem.is_zero() {
+                rem = rem + bq * self.rem + self.rem * o.rem;
+            }
+            rem
+        };
+        Tm { poly, rem }
+    }
+
+    /// An upper bound of |P| over the box from its graded bounds, each addition rounded up.
+    fn poly_magnitude(&self, g: &[f64; 32]) -> f64 {
+        (1..=N).fold(self.poly.c[0].mag(), |a, d| add_up(a, g[d]))
     }
 }
 
@@ -279,42 +388,8 @@ impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Neg for Tm
 
 impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Mul for Tm<C, NV, N, L> {
     type Output = Self;
-    /// (P + Rp)(Q + Rq) = [PQ]_N + (the terms of PQ above degree N) + P Rq + Q Rp + Rp Rq.
     fn mul(self, o: Self) -> Self {
-        // A constant factor (the model's many parameters and zeros) only scales.
-        if self.is_constant() {
-            return o.scale(self.constant_value());
-        }
-        if o.is_constant() {
-            return self.scale(o.constant_value());
-        }
-        let poly = self.poly.mul_jet(&o.poly);
-        let (gp, gq) = (self.graded_bounds(), o.graded_bounds());
-        // sum over d + e > N of gp[d] gq[e], by suffix sums of gq.
-        let mut dropped = Iv::zero();
-        let mut suffix = Iv::zero();
-        for d in 1..=N {
-            suffix = suffix + Iv::point(gq[N + 1 - d]);
-            dropped = dropped + Iv::point(gp[d]) * suffix;
-        }
-        let (bp, bq) = (self.poly_bound_from(&gp), o.poly_bound_from(&gq));
-        let mut rem = symmetric(dropped.sup());
-        if !o.rem.is_zero() {
-            rem = rem + bp * o.rem;
-        }
-        if !self.rem.is_zero() {
-            rem = rem + bq * self.rem + self.rem * o.rem;
-        }
-        if C::SWEEPS_ROUNDING {
-            // Fact 2 with n <= L terms per coefficient: gamma_L <= 2 L u, and
-            // sum_k sum |a_i b_j| <= (sum_d gp[d]) (sum_d gq[d]).
-            let norm = |g: &[f64; 32]| (0..=N).fold(Iv::zero(), |a, d| a + Iv::point(g[d]));
-            let two_l = Iv::point(2.0 * L as f64);
-            let e = two_l * Iv::point(U) * norm(&gp) * norm(&gq)
-                + two_l * Iv::point(L as f64) * Iv::point(ETA);
-            rem = rem + symmetric(e.sup());
-        }
-        Tm { poly, rem }
+        self.mul_model(&o)
     }
 }
 
@@ -417,6 +492,12 @@ impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Scalar for
     }
     fn indeterminate() -> Self {
         Self::whole_line()
+    }
+    fn mul_add_assign(acc: &mut Self, a: &Self, b: &Self) {
+        acc.add_assign_model(&a.mul_model(b));
+    }
+    fn mul_sub_assign(acc: &mut Self, a: &Self, b: &Self) {
+        acc.add_assign_model(&-a.mul_model(b));
     }
 }
 

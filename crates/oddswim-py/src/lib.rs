@@ -27,6 +27,7 @@ fn cli_main(py: Python<'_>, args: Vec<String>) -> i32 {
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    oddswim_core::cancel::configure_pool();
     m.add_function(wrap_pyfunction!(cli_main, m)?)?;
     swimmer::register(m)?;
     simulate::register(m)?;
