@@ -14,10 +14,7 @@ use std::ops::{Add, Mul, Neg, Sub};
 
 mod tables;
 
-use tables::{
-    binomial, by_output, degrees, derivative_table, exponents, product_triples, ByOutput, Triples,
-    NONE,
-};
+use tables::{binomial, degrees, derivative_table, exponents, product_triples, Triples, NONE};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Jet<S, const NV: usize, const ORD: usize, const LEN: usize> {
@@ -33,7 +30,6 @@ impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, 
     pub const DEGREE: [u8; LEN] = degrees(&Self::EXPONENTS);
     // A reference, so the table is promoted to read-only data instead of copied at every use.
     const TRIPLES: &'static Triples = &product_triples(&Self::EXPONENTS, ORD);
-    const BY_OUTPUT: &'static ByOutput = &by_output::<LEN>(Self::TRIPLES, ORD);
     const DERIV: [[(u16, u8); LEN]; NV] = derivative_table(&Self::EXPONENTS, ORD);
 
     #[inline]
@@ -90,29 +86,25 @@ impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, 
         self.mul_sub_upto(other, ORD, acc);
     }
 
-    /// Add the terms of self * other of degree <= `order` into acc. The monomials are graded,
-    /// so those of degree <= `order` are a prefix, and each kept coefficient is the full
-    /// product's, bit for bit.
+    /// Add the terms of self * other of degree <= `order` into acc. The triples are sorted by
+    /// degree, so these are a prefix of the full product's, in the same order: each kept
+    /// coefficient is the full product's, bit for bit.
     #[inline]
     pub fn mul_add_upto(&self, other: &Self, order: usize, acc: &mut Self) {
-        let t = Self::BY_OUTPUT;
-        for k in 0..binomial(NV + order.min(ORD), NV) {
-            let pairs = &t.pairs[t.starts[k] as usize..t.starts[k + 1] as usize];
-            for &(i, j) in pairs {
-                S::mul_add_assign(&mut acc.c[k], &self.c[i as usize], &other.c[j as usize]);
-            }
+        let t = Self::TRIPLES;
+        for &(i, j, k) in &t.list[..t.starts[order.min(ORD) + 1]] {
+            let (i, j, k) = (i as usize, j as usize, k as usize);
+            S::mul_add_assign(&mut acc.c[k], &self.c[i], &other.c[j]);
         }
     }
 
     /// Subtract the terms of self * other of degree <= `order` from acc.
     #[inline]
     pub fn mul_sub_upto(&self, other: &Self, order: usize, acc: &mut Self) {
-        let t = Self::BY_OUTPUT;
-        for k in 0..binomial(NV + order.min(ORD), NV) {
-            let pairs = &t.pairs[t.starts[k] as usize..t.starts[k + 1] as usize];
-            for &(i, j) in pairs {
-                S::mul_sub_assign(&mut acc.c[k], &self.c[i as usize], &other.c[j as usize]);
-            }
+        let t = Self::TRIPLES;
+        for &(i, j, k) in &t.list[..t.starts[order.min(ORD) + 1]] {
+            let (i, j, k) = (i as usize, j as usize, k as usize);
+            S::mul_sub_assign(&mut acc.c[k], &self.c[i], &other.c[j]);
         }
     }
 

@@ -212,48 +212,6 @@ pub(super) const fn product_triples<const NV: usize, const LEN: usize>(
     }
 }
 
-/// The same products grouped by the monomial they land on: `pairs[starts[k]..starts[k + 1]]`
-/// are the (i, j) with product k, in the order of [`Triples::list`], so a sum over them is the
-/// same sum, term for term. Accumulating one output at a time keeps it in a register, where the
-/// list's order makes every term a store and a reload of a scattered output.
-pub(super) struct ByOutput {
-    pub(super) pairs: [(u16, u16); MAX_TRIPLES],
-    pub(super) starts: [u16; MAX_OUTPUTS + 1],
-}
-
-/// Capacity of [`ByOutput`]'s monomials (10 variables at order 3 have 286).
-const MAX_OUTPUTS: usize = 512;
-
-/// [`ByOutput`] from the triples, by a stable counting sort on the product index.
-pub(super) const fn by_output<const LEN: usize>(t: &Triples, ord: usize) -> ByOutput {
-    assert!(
-        LEN <= MAX_OUTPUTS,
-        "too many monomials for the by-output table"
-    );
-    let n = t.starts[ord + 1];
-    let mut starts = [0u16; MAX_OUTPUTS + 1];
-    let mut m = 0;
-    while m < n {
-        starts[t.list[m].2 as usize + 1] += 1;
-        m += 1;
-    }
-    let mut k = 0;
-    while k < LEN {
-        starts[k + 1] += starts[k];
-        k += 1;
-    }
-    let mut next = starts;
-    let mut pairs = [(0u16, 0u16); MAX_TRIPLES];
-    m = 0;
-    while m < n {
-        let (i, j, k) = t.list[m];
-        pairs[next[k as usize] as usize] = (i, j);
-        next[k as usize] += 1;
-        m += 1;
-    }
-    ByOutput { pairs, starts }
-}
-
 /// For each variable v and monomial m: the index of m + e_v (or NONE) and the exponent factor.
 pub(super) const fn derivative_table<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],
