@@ -16,7 +16,8 @@
 //!   their rounding errors is swept into the remainder (the scheme of COSY's floating-point
 //!   Taylor models). The bounds rest on three textbook facts about IEEE round-to-nearest with
 //!   unit roundoff u = 2^-53 (Higham, *Accuracy and Stability of Numerical Algorithms*,
-//!   2nd ed., Thm 2.2, eq. (2.5) and eq. (3.4)), and every bound is itself evaluated in inari:
+//!   2nd ed., Thm 2.2, eq. (2.5) and eq. (3.4)); every bound is a sum or product of
+//!   nonnegative floats, evaluated in f64 with each operation rounded up (`add_up`, `mul_up`):
 //!   1. a computed sum or difference c = fl(a + b) is off by at most u |c| (sums are exact in
 //!      the subnormal range);
 //!   2. a computed product is off by at most u |ab| + eta / 2, eta = 2^-1074, and an inner
@@ -578,5 +579,61 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// add_up and mul_up bound the exact sum and product from above, against exact rationals,
+    /// over normal, subnormal, tiny and huge operands; and plain round-to-nearest does not (so
+    /// the test fails if they lose their rounding).
+    #[test]
+    fn rounded_up_operations_bound_the_exact_results() {
+        let mut values = vec![
+            0.0,
+            f64::from_bits(1),
+            1e-310,
+            f64::MIN_POSITIVE,
+            1e-200,
+            0.1,
+            1.0 / 3.0,
+            1.0,
+            1.0 + f64::EPSILON,
+            3.0,
+            1e200,
+            f64::MAX,
+        ];
+        // A fixed linear congruential draw of positive floats over many binades.
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..200 {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let mantissa = 1.0 + (x >> 11) as f64 / (1u64 << 53) as f64;
+            let exponent = ((x >> 3) % 120) as i32 - 60;
+            values.push(mantissa * 2f64.powi(exponent));
+        }
+        let (mut nearest_short, mut cases) = (0, 0);
+        for &a in &values {
+            for &b in &values {
+                let (qa, qb) = (q(a), q(b));
+                let sum = add_up(a, b);
+                assert!(sum.is_infinite() || q(sum) >= &qa + &qb, "{a:e} + {b:e}");
+                let product = mul_up(a, b);
+                let exact = &qa * &qb;
+                assert!(
+                    product.is_infinite() || q(product) >= exact,
+                    "{a:e} * {b:e}"
+                );
+                if (a * b).is_finite() && q(a * b) < exact {
+                    nearest_short += 1;
+                }
+                cases += 1;
+            }
+        }
+        assert!(
+            cases > 40_000 && nearest_short > 1000,
+            "{nearest_short} of {cases}"
+        );
+        // Exact zeros stay exact, and what cannot be bounded stays so.
+        assert_eq!((mul_up(0.0, 5.0), add_up(0.0, 5.0)), (0.0, 5.0));
+        assert!(mul_up(f64::NAN, 2.0).is_nan() && add_up(f64::INFINITY, 1.0).is_infinite());
     }
 }
