@@ -347,7 +347,10 @@ impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Tm<C, NV, 
             // float kind's remainders are near-symmetric, so little is lost, and inari's
             // general products (a seventh of the search's time) are saved.
             let (rp, rq) = (self.rem.mag(), o.rem.mag());
-            let (mp, mq) = (self.poly_magnitude(&gp), o.poly_magnitude(&gq));
+            let (mp, mq) = (
+                self.poly_bound_from(&gp).mag(),
+                o.poly_bound_from(&gq).mag(),
+            );
             let cross = add_up(add_up(mul_up(mp, rq), mul_up(mq, rp)), mul_up(rp, rq));
             symmetric(add_up(sweep, cross))
         } else {
@@ -362,11 +365,6 @@ impl<C: Coefficient, const NV: usize, const N: usize, const L: usize> Tm<C, NV, 
             rem
         };
         Tm { poly, rem }
-    }
-
-    /// An upper bound of |P| over the box from its graded bounds, each addition rounded up.
-    fn poly_magnitude(&self, g: &[f64; 32]) -> f64 {
-        (1..=N).fold(self.poly.c[0].mag(), |a, d| add_up(a, g[d]))
     }
 }
 
