@@ -47,6 +47,7 @@ __all__ = [
     "cartan_times",
     "cartan_candidates",
     "cartan_stratum",
+    "full_conjugate_times",
     "__version__",
 ]
 
@@ -272,3 +273,12 @@ def cartan_candidates(
     theta0: float, c0: float, alpha: float, beta: float, t_max: Optional[float] = None
 ) -> tuple[float, list[tuple[float, str, str, Optional[float]]]]: ...
 def cartan_stratum(theta0: float, c0: float, alpha: float, beta: float) -> tuple[str, Optional[float]]: ...
+def full_conjugate_times(
+    sw: Swimmer,
+    covectors: npt.NDArray[np.float64],
+    eps: npt.NDArray[np.float64],
+    winv: npt.NDArray[np.float64],
+    l: npt.NDArray[np.float64],
+    tau_min: float,
+    tau_max: float,
+) -> npt.NDArray[np.float64]: ...

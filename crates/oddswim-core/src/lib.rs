@@ -22,6 +22,7 @@ pub mod field_kernel;
 pub mod fields;
 pub mod gait;
 pub mod interval;
+pub mod jacobi;
 pub mod jet;
 pub mod linalg;
 pub mod model;

@@ -13,7 +13,8 @@ use crate::error::{check_finite, check_positive, Error, Result};
 use crate::fields::field_jets_of;
 use crate::jet::Jet;
 use crate::ode::{solve, Integrator};
-use crate::params::{Params, ParamsS};
+use crate::params::{FromF64, Params, ParamsS};
+use crate::scalar::Scalar;
 use crate::simulate::{body_velocity, world_velocity};
 
 /// qdot = T(theta) G(alpha) (u - alpha) on jets: the same kinematics as the simulation.
@@ -249,17 +250,17 @@ pub fn extremal(
 /// The maximised Hamiltonian H*(q, p) = p^T F W^{-1} F^T p / 2 - p^T F alpha as an order-2 jet
 /// in the 10 variables (q, p) at the given point: its gradient drives the extremal, its Hessian
 /// the variational equation.
-fn hamiltonian_jet(
-    p: &ParamsS<f64>,
-    y: &[f64; 10],
+pub(crate) fn hamiltonian_jet<S: Scalar + FromF64>(
+    p: &ParamsS<S>,
+    y: &[S; 10],
     winv: &[[f64; 2]; 2],
-) -> Result<Jet<f64, 10, 2, 66>> {
-    type J = Jet<f64, 10, 2, 66>;
-    let v: [J; 10] = std::array::from_fn(|k| J::variable(k, y[k]));
+) -> Result<Jet<S, 10, 2, 66>> {
+    type J<S> = Jet<S, 10, 2, 66>;
+    let v: [J<S>; 10] = std::array::from_fn(|k| J::variable(k, y[k].clone()));
     let g = field_jets_of(p, &v[3], &v[4])?;
     let (s, c) = v[2].sin_cos()?;
     // h_i = p . (T(theta) g_i): the switching functions.
-    let h: [J; 2] = std::array::from_fn(|i| {
+    let h: [J<S>; 2] = std::array::from_fn(|i| {
         let f = &g[i];
         let fx = c.mul_jet(&f[0]) - s.mul_jet(&f[1]);
         let fy = s.mul_jet(&f[0]) + c.mul_jet(&f[1]);
@@ -272,7 +273,10 @@ fn hamiltonian_jet(
     let mut ham = J::zero();
     for i in 0..2 {
         for j in 0..2 {
-            ham = ham + h[i].mul_jet(&h[j]).scale(&(0.5 * winv[i][j]));
+            ham = ham
+                + h[i]
+                    .mul_jet(&h[j])
+                    .scale(&S::from_f64_exact(0.5 * winv[i][j]));
         }
         ham = ham - h[i].mul_jet(&v[3 + i]);
     }

@@ -1,7 +1,9 @@
-//! The optimal synthesis: geodesics, Maxwell and conjugate times on the Cartan group.
+//! The optimal synthesis: geodesics, Maxwell and conjugate times on the Cartan group, and the
+//! first conjugate times of the full model's extremals.
 
-use crate::args::rows;
+use crate::args::{inverse_weight, rows};
 use crate::errors::{interruptible, CoreResult};
+use crate::swimmer::PySwimmer;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use oddswim_core::synthesis::cartan::{self, Covector, Stratum};
@@ -105,10 +107,57 @@ fn cartan_stratum(
     })
 }
 
+/// The first conjugate time, in tau = t / eps, in (tau_min, tau_max] of the normal extremal from
+/// the straight shape at rest with the covector p0 = L^-T diag(eps^(1 - w)) P, for each row P of
+/// covectors (N, 5) and amplitude eps of eps (N,), in parallel: inf where none lies there.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn full_conjugate_times<'py>(
+    py: Python<'py>,
+    sw: &PySwimmer,
+    covectors: PyReadonlyArray2<'py, f64>,
+    eps: PyReadonlyArray1<'py, f64>,
+    winv: PyReadonlyArray2<'py, f64>,
+    l: PyReadonlyArray2<'py, f64>,
+    tau_min: f64,
+    tau_max: f64,
+) -> CoreResult<Bound<'py, PyArray1<f64>>> {
+    let covs = rows::<5>(&covectors, "columns of covectors")?;
+    let eps = eps.as_array().to_vec();
+    if eps.len() != covs.len() {
+        return Err(oddswim_core::Error::BadLength {
+            what: "amplitudes eps (one per covector)",
+            got: eps.len(),
+            expected: covs.len(),
+        }
+        .into());
+    }
+    let frame = rows::<5>(&l, "columns of L")?;
+    let l: [[f64; 5]; 5] =
+        frame
+            .try_into()
+            .map_err(|f: Vec<[f64; 5]>| oddswim_core::Error::BadLength {
+                what: "rows of L",
+                got: f.len(),
+                expected: 5,
+            })?;
+    let pairs: Vec<([f64; 5], f64)> = covs.into_iter().zip(eps).collect();
+    let (winv, params) = (inverse_weight(&winv)?, sw.inner.params);
+    let out = interruptible(py, move || {
+        oddswim_core::jacobi::conjugate_times(&params, &pairs, winv, &l, tau_min, tau_max)
+    })?;
+    Ok(out
+        .into_iter()
+        .map(|t| t.unwrap_or(f64::INFINITY))
+        .collect::<Vec<_>>()
+        .into_pyarray(py))
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cartan_geodesic, m)?)?;
     m.add_function(wrap_pyfunction!(cartan_times, m)?)?;
     m.add_function(wrap_pyfunction!(cartan_candidates, m)?)?;
     m.add_function(wrap_pyfunction!(cartan_stratum, m)?)?;
+    m.add_function(wrap_pyfunction!(full_conjugate_times, m)?)?;
     Ok(())
 }

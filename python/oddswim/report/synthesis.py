@@ -135,7 +135,7 @@ def _pushforward_residual(psi, nilpotent, points) -> Fraction:
     grads = [[_derivative(c, m) for m in range(5)] for c in psi.components]
     worst = Fraction(0)
     for point in points:
-        frame = synthesis._cartan_frame(*(_value(c, point) for c in psi.components[:2]))
+        frame = synthesis.bridge._cartan_frame(*(_value(c, point) for c in psi.components[:2]))
         for word, target in [((1,), 0), ((2,), 1), ((1, 2), 2), ((1, 1, 2), 3), ((2, 1, 2), 4)]:
             field = [_value(nilpotent.brackets[word][m], point) for m in range(1, 6)]
             for j in range(5):
@@ -171,3 +171,28 @@ def cartan_isomorphism_of_the_nilpotent_model() -> Claim:
                  "residual exactly 0, geodesics within 1e-10", beyond(residual == 0 and worst < 1e-10),
                  "oddswim.synthesis.cartan_isomorphism (solved weight by weight over the rationals, sympy); "
                  "chi enters as a metric scale, chi_frame_change; docs/synthesis.md")
+
+
+@claim(cost=30.0)
+def full_model_conjugate_time_tends_to_the_cartan_value() -> Claim:
+    params, P, small = (2, 1, "3/5"), [0.6, 0.8, 0.5, 0.3, -0.2], [4e-4, 2e-4, 1e-4]
+    d = synthesis.deformation(*params, P, [0.02] + small, fit_below=1e-3)
+    dev = d.deviation
+    shrinks = bool(abs(dev[3]) < abs(dev[2]) < abs(dev[1]))
+    # the two-term expansion fitted on the three small amplitudes must reproduce them
+    model = d.first_order * d.epsilons[1:] + d.second_order * d.epsilons[1:] ** 2
+    residual = float(np.max(np.abs(model - dev[1:]) / np.abs(dev[1:])))
+    return Claim("open question 1 (the optimal synthesis): the full model, with the drift",
+                 "the full model's first conjugate time, in the dilation's scaling, tends to the Cartan value "
+                 "as the amplitude vanishes, and deforms away from it at finite amplitude",
+                 "asks for the finite-amplitude deformation in chi of the normal geodesics; no conjugate time given",
+                 f"at (nu, k, k_o) = (2, 1, 3/5), W = I, one covector P: Cartan value {d.cartan:.6f} (through the "
+                 f"isomorphism); t_conj / eps = {d.scaled[1]:.7f}, {d.scaled[2]:.7f}, {d.scaled[3]:.7f} at eps = "
+                 f"4e-4, 2e-4, 1e-4, and {d.scaled[0]:.4f} ({dev[0]:+.1%}) at eps = 0.02; deviation = "
+                 f"{d.first_order:.4f} eps + {d.second_order:.0f} eps^2 (fit residual {residual:.1e}): of first "
+                 f"order, from odd elasticity (at chi = 0 the eps term vanishes)",
+                 "the deviation shrinks with eps, is below 5e-4 at eps = 1e-4, and the two-term fit reproduces "
+                 "the three small amplitudes within 1e-2 with a first-order coefficient above 1",
+                 beyond(shrinks and abs(dev[3]) < 5e-4 and residual < 1e-2 and d.first_order > 1),
+                 "oddswim.synthesis.deformation: the extremal with its variational equation in the dilated "
+                 "variables, right-hand side in double-double; docs/synthesis.md")

@@ -1,0 +1,249 @@
+//! Jacobi fields along the full model's normal extremals from the straight shape at rest, and
+//! their first conjugate times: the swimmer's side of the optimal synthesis, with the drift.
+//!
+//! At a fixed horizon t the exponential map is p0 -> q(t), and t is conjugate where its
+//! differential dq(t)/dp0 is singular. The extremal is integrated with its variational
+//! equation, driven by the exact gradient and Hessian of H* ([`crate::steer`]'s order-2 jet),
+//! so that the Jacobi fields come with it.
+//!
+//! **In the dilation's variables.** Near q_e that differential is badly conditioned in the
+//! swimmer's coordinates: its rows of weight 3 are eps^2 below those of weight 1 at amplitude
+//! eps, and an integrator's relative tolerance on q cannot resolve them. So the flow is
+//! integrated in Y = E^-1 L^-1 q, Pi = D^-1 L^T p and tau = t / eps, with L the adapted frame
+//! at q_e, E = diag(eps^w) and D = diag(eps^(1 - w)) for the weights w = (1, 1, 2, 3, 3). There
+//! every component is of order one, and as eps -> 0 the flow tends to the nilpotent model's.
+//! Only the derivatives in the initial Pi are carried: dZ/dP, 10 x 5.
+
+use crate::cancel::par_map;
+use crate::dd::DD;
+use crate::error::{check_finite, check_positive, Error, Result};
+use crate::params::{Params, ParamsS};
+use crate::steer::hamiltonian_jet;
+use crate::synthesis::cartan::Trajectory;
+use nalgebra::Matrix5;
+
+/// Z = (Y, Pi) and dZ/dP (10 x 5, row by row).
+pub const N: usize = 60;
+
+/// The weights of the adapted coordinates at the straight shape: those of the fields, their
+/// bracket and the two brackets of length 3.
+pub const WEIGHTS: [i32; 5] = [1, 1, 2, 3, 3];
+
+type Dd10 = [[DD; 10]; 10];
+
+fn mat_mul<const A: usize, const B: usize, const C: usize>(
+    x: &[[DD; B]; A],
+    y: &[[DD; C]; B],
+) -> [[DD; C]; A] {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let mut acc = DD::ZERO;
+            for k in 0..B {
+                acc += x[i][k] * y[k][j];
+            }
+            acc
+        })
+    })
+}
+
+/// L^-1 in double-double for the f64 matrix L: the f64 inverse, then two Newton steps
+/// X <- X (2 I - L X), each of which squares the relative error.
+fn inverse_dd(l: &[[f64; 5]; 5]) -> Result<[[DD; 5]; 5]> {
+    let inv = Matrix5::from_fn(|r, c| l[r][c])
+        .try_inverse()
+        .ok_or(Error::Singular("the adapted frame L"))?;
+    let l_dd: [[DD; 5]; 5] = l.map(|row| row.map(DD::from_f64));
+    let mut x: [[DD; 5]; 5] =
+        std::array::from_fn(|r| std::array::from_fn(|c| DD::from_f64(inv[(r, c)])));
+    for _ in 0..2 {
+        let lx = mat_mul(&l_dd, &x);
+        let two_minus: [[DD; 5]; 5] = std::array::from_fn(|r| {
+            std::array::from_fn(|c| {
+                let id = if r == c { DD::from_f64(2.0) } else { DD::ZERO };
+                id - lx[r][c]
+            })
+        });
+        x = mat_mul(&x, &two_minus);
+    }
+    Ok(x)
+}
+
+/// The change of variables (q, p) = S (Y, Pi) at amplitude eps and its inverse, in
+/// double-double. The swimmer's q holds the weight-3 part of Y only eps^2 below its weight-1
+/// part, so in f64 the rounding of q, of the fields and of S^-1 would reach the dilated flow at
+/// about 1e-13 / eps^2: above any tight tolerance for eps below 1e-2, where the integrator then
+/// stalls on the noise. In double-double that floor is about 1e-29 / eps^2.
+pub struct Dilation {
+    s: Dd10,
+    s_inv: Dd10,
+    eps: DD,
+}
+
+impl Dilation {
+    /// From the adapted frame L at q_e (its columns f1, f2, [f1, f2] and the two brackets of
+    /// length 3) and the amplitude eps > 0.
+    pub fn new(l: &[[f64; 5]; 5], eps: f64) -> Result<Self> {
+        for v in l.iter().flatten() {
+            check_finite("adapted frame L", *v)?;
+        }
+        check_positive("eps", eps)?;
+        let l_inv = inverse_dd(l)?;
+        let e = DD::from_f64(eps);
+        let pow = |n: i32| {
+            let mut x = DD::ONE;
+            for _ in 0..n.unsigned_abs() {
+                x = if n > 0 { x * e } else { x / e };
+            }
+            x
+        };
+        let mut s = [[DD::ZERO; 10]; 10];
+        let mut s_inv = [[DD::ZERO; 10]; 10];
+        for r in 0..5 {
+            for c in 0..5 {
+                let w = WEIGHTS[c];
+                // q = L E Y, p = L^-T D Pi; Y = E^-1 L^-1 q, Pi = D^-1 L^T p
+                s[r][c] = DD::from_f64(l[r][c]) * pow(w);
+                s[5 + r][5 + c] = l_inv[c][r] * pow(1 - w);
+                let wr = WEIGHTS[r];
+                s_inv[r][c] = pow(-wr) * l_inv[r][c];
+                s_inv[5 + r][5 + c] = pow(wr - 1) * DD::from_f64(l[c][r]);
+            }
+        }
+        Ok(Dilation { s, s_inv, eps: e })
+    }
+
+    /// (q, p) of (Y, Pi).
+    pub fn to_swimmer(&self, z: &[f64; 10]) -> [DD; 10] {
+        std::array::from_fn(|i| {
+            let mut acc = DD::ZERO;
+            for k in 0..10 {
+                acc += self.s[i][k] * DD::from_f64(z[k]);
+            }
+            acc
+        })
+    }
+
+    /// (Y, Pi) of (q, p).
+    pub fn to_dilated(&self, y: &[DD; 10]) -> [f64; 10] {
+        std::array::from_fn(|i| {
+            let mut acc = DD::ZERO;
+            for k in 0..10 {
+                acc += self.s_inv[i][k] * y[k];
+            }
+            acc.to_f64()
+        })
+    }
+
+    /// dZ/dtau = eps S^-1 (Js grad H*) and its Jacobian eps S^-1 (Js Hess H*) S, with the
+    /// derivatives dZ/dP carried along.
+    fn rhs(&self, ps: &ParamsS<DD>, winv: &[[f64; 2]; 2], z: &[f64; N]) -> Result<[f64; N]> {
+        let y = self.to_swimmer(&std::array::from_fn(|k| z[k]));
+        let ham = hamiltonian_jet(ps, &y, winv)?;
+        let grad = ham.gradient();
+        let hess: [[DD; 10]; 10] = std::array::from_fn(|i| ham.deriv(i).gradient());
+        let flow: [[DD; 1]; 10] =
+            std::array::from_fn(|i| [if i < 5 { grad[5 + i] } else { -grad[i - 5] }]);
+        let a: Dd10 = std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                if i < 5 {
+                    hess[5 + i][j]
+                } else {
+                    -hess[i - 5][j]
+                }
+            })
+        });
+        let dz = mat_mul(&self.s_inv, &flow);
+        let a = mat_mul(&mat_mul(&self.s_inv, &a), &self.s);
+        let mut out = [0.0; N];
+        for i in 0..10 {
+            out[i] = (dz[i][0] * self.eps).to_f64();
+            for j in 0..5 {
+                let mut acc = 0.0;
+                for k in 0..10 {
+                    acc += (a[i][k] * self.eps).to_f64() * z[10 + 5 * k + j];
+                }
+                out[10 + 5 * i + j] = acc;
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// The determinant of dY/dP, equilibrated: three sweeps that scale every row, then every
+/// column, to unit length. The scalings are positive, so the sign is that of dq(t)/dp0's. The
+/// flag says whether the value is above rounding.
+pub fn scaled_determinant(z: &[f64; N]) -> (f64, bool) {
+    let mut a = Matrix5::from_fn(|r, c| z[10 + 5 * r + c]);
+    for _ in 0..3 {
+        for r in 0..5 {
+            let n = a.row(r).norm();
+            if n > 0.0 {
+                a.row_mut(r).scale_mut(1.0 / n);
+            }
+        }
+        for c in 0..5 {
+            let n = a.column(c).norm();
+            if n > 0.0 {
+                a.column_mut(c).scale_mut(1.0 / n);
+            }
+        }
+    }
+    let d = a.determinant();
+    (d, d.is_finite() && d.abs() > 1e-12)
+}
+
+/// The first conjugate time, in tau = t / eps, of the normal extremal from q_e with the
+/// covector p0 = L^-T diag(eps^(1 - w)) P, in (tau_min, tau_max], or None. Below tau_min no zero
+/// is sought (t = 0 is a zero of the unscaled determinant). With eps = 1, P = L^T p0 is the
+/// covector in the adapted coordinates and tau = t. `winv` is W^-1 of the cost.
+#[allow(clippy::too_many_arguments)]
+pub fn conjugate_time(
+    p: &Params,
+    cov: [f64; 5],
+    eps: f64,
+    winv: [[f64; 2]; 2],
+    l: &[[f64; 5]; 5],
+    tau_min: f64,
+    tau_max: f64,
+) -> Result<Option<f64>> {
+    for v in cov.iter().chain(winv.iter().flatten()) {
+        check_finite("extremal input", *v)?;
+    }
+    check_positive("tau_min", tau_min)?;
+    check_positive("tau_max", tau_max)?;
+    if tau_min >= tau_max {
+        return Err(Error::InvalidParameter {
+            name: "tau_min",
+            requirement: "below tau_max",
+            value: format!("{tau_min} (tau_max = {tau_max})"),
+        });
+    }
+    let dil = Dilation::new(l, eps)?;
+    let ps = p.to_scalar::<DD>();
+    let mut z0 = [0.0; N];
+    z0[5..10].copy_from_slice(&cov);
+    for j in 0..5 {
+        z0[10 + 5 * (5 + j) + j] = 1.0;
+    }
+    let traj = Trajectory::new(|z: &[f64; N]| dil.rhs(&ps, &winv, z), z0, tau_max)?;
+    let zeros = traj.zeros(&|_t, z: &[f64; N]| scaled_determinant(z), tau_min, 8)?;
+    Ok(zeros.first().copied())
+}
+
+/// [`conjugate_time`] for many (P, eps), in parallel. Each is integrated alone, so the result
+/// does not depend on the number of threads.
+pub fn conjugate_times(
+    p: &Params,
+    covs: &[([f64; 5], f64)],
+    winv: [[f64; 2]; 2],
+    l: &[[f64; 5]; 5],
+    tau_min: f64,
+    tau_max: f64,
+) -> Result<Vec<Option<f64>>> {
+    if covs.is_empty() {
+        return Err(Error::Empty("the covectors"));
+    }
+    par_map(covs.len(), |i| {
+        conjugate_time(p, covs[i].0, covs[i].1, winv, l, tau_min, tau_max)
+    })
+}

@@ -1,0 +1,49 @@
+//! The full model's first conjugate times (jacobi): the same extremal described at two
+//! amplitudes, and the reflection symmetry.
+
+use oddswim_core::jacobi::{conjugate_time, Dilation, WEIGHTS};
+use oddswim_core::{Params, Result};
+
+/// The adapted frame at the straight shape for (nu, k, k_o) = (2, 1, 3/5), from the exact
+/// nilpotent model (structure.nilpotent), as floats: its columns f1, f2, [f1, f2] and the two
+/// brackets of length 3. Any invertible frame gives the same times in exact arithmetic; the
+/// adapted one makes every dilated component of order one, which the integrator needs.
+const L: [[f64; 5]; 5] = [
+    [0.0, 0.0, 4.08, 0.0, 0.0],
+    [0.8, -0.2, 0.0, -23.59872, -94.39488],
+    [-1.68, -6.72, 0.0, -77.55264, 19.38816],
+    [5.64, 12.36, 0.0, 31.72608, -412.43904],
+    [0.84, 13.56, 0.0, 222.08256, 348.98688],
+];
+const ID: [[f64; 2]; 2] = [[1.0, 0.0], [0.0, 1.0]];
+
+#[test]
+fn one_extremal_at_two_amplitudes_has_one_conjugate_time() -> Result<()> {
+    // p0 = L^-T diag(eps^(1 - w)) P at eps, or with eps = 1 and the covector diag(eps^(1 - w)) P:
+    // the same extremal, so tau_c(eps) eps = t_c.
+    let p = Params::new(2.0, 1.0, 0.6)?;
+    let cov = [0.6, 0.8, 0.5, 0.3, -0.2];
+    let eps = 0.02;
+    let tau = conjugate_time(&p, cov, eps, ID, &L, 0.5, 40.0)?.expect("a conjugate time");
+    let scaled: [f64; 5] = std::array::from_fn(|k| cov[k] * eps.powi(1 - WEIGHTS[k]));
+    let t =
+        conjugate_time(&p, scaled, 1.0, ID, &L, 0.5 * eps, 40.0 * eps)?.expect("a conjugate time");
+    assert!((tau * eps - t).abs() < 1e-8 * t, "{} vs {t}", tau * eps);
+    Ok(())
+}
+
+#[test]
+fn the_dilation_and_its_inverse_are_inverse() -> Result<()> {
+    let d = Dilation::new(&L, 1e-3)?;
+    let z = [0.3, -0.2, 0.7, 1.1, -0.4, 0.5, 0.9, -1.3, 0.2, 0.6];
+    let back = d.to_dilated(&d.to_swimmer(&z));
+    for k in 0..10 {
+        assert!(
+            (back[k] - z[k]).abs() < 1e-14,
+            "{k}: {} vs {}",
+            back[k],
+            z[k]
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,103 @@
+"""``oddswim cartan``: the Cartan group's strata, Maxwell, cut and conjugate times as JSON."""
+
+from __future__ import annotations
+
+import math
+from typing import Optional
+
+import numpy as np
+
+from .cartan import cartan_stratum, cartan_times, sachkov_maxwell_time_z  # noqa: F401 (the doctest's)
+
+__all__ = ["main"]
+
+def _json_time(t: float) -> Optional[float]:
+    return None if math.isinf(t) else float(t)
+
+
+def add_arguments(ap) -> None:
+    """The options of ``oddswim cartan``."""
+    ap.add_argument("--covector", action="append", default=[], metavar="THETA0,C0,ALPHA,BETA",
+                    help="one pendulum at t = 0 (repeat for more)")
+    ap.add_argument("--file", help="a text file of covectors, one row 'theta0 c0 alpha beta' per line")
+    ap.add_argument("--t-max", type=float, help="one horizon for all (default: each covector's own)")
+    ap.add_argument("--out", help="write the JSON here (default: standard output)")
+
+
+def run_cli(args) -> int:
+    """``oddswim cartan``: the strata, Maxwell, conjugate and cut times of Cartan geodesics, as
+    JSON (``null`` for none within the horizon); exit status 2 for bad input."""
+    import json
+    import sys
+
+    try:
+        rows = []
+        for text in args.covector:
+            parts = text.split(",")
+            if len(parts) != 4:
+                raise ValueError(f"--covector takes four numbers theta0,c0,alpha,beta, got {text!r}")
+            try:
+                rows.append([float(p) for p in parts])
+            except ValueError:
+                raise ValueError(f"--covector takes four numbers theta0,c0,alpha,beta, got {text!r}") from None
+        if args.file:
+            table = np.loadtxt(args.file, ndmin=2)
+            if table.shape[1] != 4:
+                raise ValueError(f"--file {args.file}: rows of four numbers expected, got {table.shape[1]}")
+            rows.extend(table.tolist())
+        if not rows:
+            raise ValueError("no covector: give --covector or --file")
+        r = cartan_times(rows, args.t_max)
+        strata = [cartan_stratum(*row) for row in rows]
+    except (ValueError, OSError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    doc = [{"covector": row, "stratum": s, "k": k, "maxwell_z": _json_time(z), "maxwell_v": _json_time(v),
+            "cut": _json_time(c), "conjugate": _json_time(j), "horizon": _json_time(h)}
+           for row, (s, k), z, v, c, j, h in zip(rows, strata, r.maxwell_z, r.maxwell_v, r.cut, r.conjugate, r.horizon)]
+    text = json.dumps(doc, indent=1)
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write(text + "\n")
+    else:
+        print(text)
+    return 0
+
+
+def main(argv=None) -> int:
+    """``oddswim cartan`` as a program.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (default: the command line's).
+
+    Returns
+    -------
+    int
+        The exit status: 0, or 2 for bad input.
+
+    Raises
+    ------
+    SystemExit
+        From argparse, for unknown options.
+
+    Examples
+    --------
+    >>> import json, os, tempfile
+    >>> path = os.path.join(tempfile.mkdtemp(), "times.json")
+    >>> main(["--covector", "0,0.5,1,0", "--out", path])
+    0
+    >>> row = json.load(open(path))[0]
+    >>> row["stratum"], abs(row["cut"] - sachkov_maxwell_time_z(row["k"], 1.0)) < 1e-8
+    ('C1', True)
+    """
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="oddswim cartan", description="Sub-Riemannian geodesics of the Cartan group "
+                                 "(pendulum theta' = c, c' = -alpha sin(theta - beta)): their stratum, the first "
+                                 "Maxwell times of the reflections z and V, the cut time and the first conjugate "
+                                 "time, as JSON.",
+                                 epilog="Example: oddswim cartan --covector 0,0.5,1,0 --covector 0,3,1,0")
+    add_arguments(ap)
+    return run_cli(ap.parse_args(argv))
