@@ -54,6 +54,11 @@ def full_conjugate_times(nu: RationalLike, k: RationalLike, ko: RationalLike, p0
     """The first conjugate times of the full model's normal extremals from the straight shape at
     rest, with the drift, for the energy cost with W = I.
 
+    The core integrates in the adapted coordinates at unit amplitude. For extremals of small
+    amplitude eps (below about 1e-2), whose rows of weight 3 are eps^2 below the others, give
+    the covector to :func:`deformation` instead: it integrates in the dilated variables, where
+    every component is of order one.
+
     Parameters
     ----------
     nu, k, ko : int, Fraction or str
