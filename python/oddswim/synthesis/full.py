@@ -138,7 +138,7 @@ class Deformation:
 
 
 def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons: Sequence[float],
-                fit_below: float = 0.005) -> Deformation:
+                fit_below: float = 0.005, horizon: float = 1.5) -> Deformation:
     """The full model's first conjugate time in the dilation's scaling, against the amplitude.
 
     Parameters
@@ -153,6 +153,10 @@ def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons
         scaled by 1 / eps.
     fit_below : float, optional
         The rate is fitted over the amplitudes at or below it (at least two of them).
+    horizon : float, optional
+        The conjugate time is sought in (0.1, horizon] times the Cartan value (horizon > 0.1).
+        The integration's cost grows with it; times up to 1.18 times the Cartan value are
+        documented (docs/synthesis.md).
 
     Returns
     -------
@@ -162,7 +166,7 @@ def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons
     ------
     ValueError
         For invalid parameters or amplitudes, fewer than two amplitudes to fit, or a covector
-        whose extremal has no conjugate time within three times the Cartan value.
+        whose extremal has no conjugate time within ``horizon`` times the Cartan value.
 
     Examples
     --------
@@ -175,6 +179,9 @@ def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons
     if eps.size == 0 or not np.all(np.isfinite(eps)) or not np.all(eps > 0):
         raise ValueError(f"epsilons must be positive and finite, got {epsilons!r}")
     fit_below = _real("fit_below", fit_below)
+    horizon = _real("horizon", horizon)
+    if not horizon > 0.1:
+        raise ValueError(f"horizon must be above 0.1 (times the Cartan value), got {horizon}")
     P_a = _floats("P", P)
     if P_a.shape != (5,) or not np.all(np.isfinite(P_a)):
         raise ValueError(f"P must be five finite numbers, got {P!r}")
@@ -183,10 +190,11 @@ def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons
     if not math.isfinite(tau):
         raise ValueError(f"P = {list(P_a)} is a straight line of the Cartan group: no conjugate time")
     scaled = _core.full_conjugate_times(s._core, np.tile(P_a, (eps.size, 1)), eps, np.eye(2), L, 0.1 * tau,
-                                        3.0 * tau)
+                                        horizon * tau)
     if not np.all(np.isfinite(scaled)):
         bad = eps[~np.isfinite(scaled)]
-        raise ValueError(f"no conjugate time within 3 times the Cartan value at eps = {bad.tolist()}")
+        raise ValueError(f"no conjugate time within horizon = {horizon} times the Cartan value at eps = "
+                         f"{bad.tolist()}")
     fit = eps <= fit_below
     if fit.sum() < 2:
         raise ValueError(f"need at least two amplitudes at or below fit_below = {fit_below}, got {eps.tolist()}")
