@@ -103,7 +103,7 @@ def test_bad_input_is_a_clear_error():
     with pytest.raises(ValueError, match="epsilons"):
         S.deformation(2, 1, 0, P, [0.01, -0.01])
     with pytest.raises(ValueError, match="straight line"):
-        S.deformation(2, 1, 0, [1.0, 0.0, 0.0, 0.0, 0.0], [0.01, 0.005])
+        S.deformation(2, 1, 0, [1.0, 0.0, 0.0, 0.0, 0.0], [0.005, 0.0025])
 
 
 SMALL = [4e-4, 2e-4, 1e-4]

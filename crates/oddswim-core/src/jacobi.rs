@@ -153,16 +153,14 @@ impl Dilation {
             })
         });
         let dz = mat_mul(&self.s_inv, &flow);
-        let a = mat_mul(&mat_mul(&self.s_inv, &a), &self.s);
+        // The dilated Jacobian is of order one: the derivatives dZ/dP need no double-double.
+        let a: [[f64; 10]; 10] = mat_mul(&mat_mul(&self.s_inv, &a), &self.s)
+            .map(|row| row.map(|v| (v * self.eps).to_f64()));
         let mut out = [0.0; N];
         for i in 0..10 {
             out[i] = (dz[i][0] * self.eps).to_f64();
             for j in 0..5 {
-                let mut acc = 0.0;
-                for k in 0..10 {
-                    acc += (a[i][k] * self.eps).to_f64() * z[10 + 5 * k + j];
-                }
-                out[10 + 5 * i + j] = acc;
+                out[10 + 5 * i + j] = (0..10).map(|k| a[i][k] * z[10 + 5 * k + j]).sum();
             }
         }
         Ok(out)

@@ -179,6 +179,9 @@ def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons
     if eps.size == 0 or not np.all(np.isfinite(eps)) or not np.all(eps > 0):
         raise ValueError(f"epsilons must be positive and finite, got {epsilons!r}")
     fit_below = _real("fit_below", fit_below)
+    fit = eps <= fit_below
+    if fit.sum() < 2:
+        raise ValueError(f"need at least two amplitudes at or below fit_below = {fit_below}, got {eps.tolist()}")
     horizon = _real("horizon", horizon)
     if not horizon > 0.1:
         raise ValueError(f"horizon must be above 0.1 (times the Cartan value), got {horizon}")
@@ -195,9 +198,6 @@ def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons
         bad = eps[~np.isfinite(scaled)]
         raise ValueError(f"no conjugate time within horizon = {horizon} times the Cartan value at eps = "
                          f"{bad.tolist()}")
-    fit = eps <= fit_below
-    if fit.sum() < 2:
-        raise ValueError(f"need at least two amplitudes at or below fit_below = {fit_below}, got {eps.tolist()}")
     dev = scaled[fit] / tau - 1.0
     if np.any(dev == 0):
         raise ValueError("a deviation is exactly zero: no rate can be fitted")

@@ -1,5 +1,6 @@
 //! The full model's first conjugate times (jacobi): the same extremal described at two
-//! amplitudes, and the reflection symmetry.
+//! amplitudes, and the dilation against its inverse. The exact symmetries (reflection, mirror,
+//! K-scaling) are tested from Python, tests/test_synthesis_full.py.
 
 use oddswim_core::jacobi::{conjugate_time, Dilation, WEIGHTS};
 use oddswim_core::{Params, Result};
