@@ -69,6 +69,19 @@ def _count(name: str, value, lowest: int) -> int:
     return int(value)
 
 
+def control_weight(W) -> np.ndarray:
+    """The control weight W of the energy (1/2) int u^T W u dt: the identity for None, otherwise a
+    finite symmetric positive definite 2 x 2 matrix (a ValueError names it if not)."""
+    w = np.eye(2) if W is None else _floats("W", W)
+    if w.shape != (2, 2) or not np.all(np.isfinite(w)):
+        raise ValueError(f"W must be a finite 2 x 2 matrix, got {W!r}")
+    if not np.allclose(w, w.T, rtol=0, atol=1e-12 * max(1.0, np.abs(w).max())):
+        raise ValueError(f"W must be symmetric, got {w.tolist()}")
+    if np.linalg.eigvalsh(w).min() <= 0:
+        raise ValueError(f"W must be positive definite, got eigenvalues {np.linalg.eigvalsh(w).tolist()}")
+    return w
+
+
 def _real(name: str, value) -> float:
     """A real-number argument: TypeError naming it for anything else."""
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating, Fraction)):

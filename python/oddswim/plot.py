@@ -86,9 +86,9 @@ def det_l_heatmap(swimmer: "Swimmer", n: int = 256, curves: Optional[Sequence] =
         for seg in np.split(pts, jumps):
             ax.plot(seg[:, 0], seg[:, 1], color="black", lw=1.4)
     if weak_drift is not None and weak_drift is not False:
-        from .structure import _weight_matrix
+        from ._args import control_weight
 
-        w = _weight_matrix(None if weak_drift is True else weak_drift)
+        w = control_weight(None if weak_drift is True else weak_drift)
         # The ellipse alpha^T W alpha = 1: alpha = W^{-1/2} (cos t, sin t).
         vals, vecs = np.linalg.eigh(w)
         t = np.linspace(0, 2 * np.pi, 400)

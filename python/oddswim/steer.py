@@ -28,7 +28,11 @@ therefore done by multiple shooting as well:
   through all nodes; ``refined_miss`` is its residual (continuity and both end states) and
   ``costate_change`` how far its costate moved from the direct method's;
 * ``refined_single_shot_miss``: single shooting from the refined p(0) over the whole horizon,
-  which lands on the target where the amplification allows it.
+  which lands on the target where the amplification allows it;
+* ``conjugate_time`` (where the refinement succeeded): the refined extremal's first conjugate
+  time, by :func:`oddswim.jacobi.conjugate_time`, ``inf`` if it has none in
+  (``conjugate_search_from``, T]: before that time the Jacobi fields are not resolved. An
+  extremal with a conjugate point before T is not a local minimum.
 """
 
 from __future__ import annotations
@@ -39,7 +43,8 @@ from typing import Dict, List, Optional, Tuple
 import numpy as np
 
 from . import PiecewiseLinear, Swimmer, _core
-from ._args import _count, _floats, _real
+from ._args import _count, _floats, _real, control_weight
+from .jacobi import _transitions, conjugate_time
 
 __all__ = ["Steering", "steer", "manoeuvres", "SteeringCurve", "cost_curve"]
 
@@ -72,15 +77,6 @@ class Steering:
     target_miss: float
     pmp: Dict[str, object]
     runs: List[dict]
-
-
-def _weight(W) -> np.ndarray:
-    w = np.eye(2) if W is None else _floats("W", W)
-    if w.shape != (2, 2) or not np.all(np.isfinite(w)) or not np.allclose(w, w.T):
-        raise ValueError(f"W must be a finite symmetric 2 x 2 matrix, got {W!r}")
-    if np.linalg.eigvalsh(w)[0] <= 0:
-        raise ValueError(f"W must be positive definite, got eigenvalues {np.linalg.eigvalsh(w)}")
-    return w
 
 
 def _state(name: str, q) -> np.ndarray:
@@ -190,13 +186,6 @@ def _start(s: Swimmer, q_start, control: PiecewiseLinear, T: float, t: np.ndarra
     return Q, control.u(t)
 
 
-def _transitions(s: Swimmer, Y, h: float, winv) -> np.ndarray:
-    _, phi = _core.extremal_flows(s._core, Y, h, winv, _FLOW_JACOBIAN, True)
-    if phi is None:  # requested with its Jacobian above; a guard that survives python -O
-        raise RuntimeError("the extremal flow returned no transition Jacobians")
-    return phi
-
-
 def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
     """The Pontryagin check of a direct solution (see the module's docstring)."""
     from scipy.optimize import root
@@ -215,7 +204,7 @@ def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
         return np.r_[(ends - Y[1:]).ravel(), Y[0, :5] - q_start, Y[-1, :5] - q_target]
 
     ends0, _ = _core.extremal_flows(s._core, Y0[:-1], h, winv, _METHOD, False)
-    phi0 = _transitions(s, Y0[:-1], h, winv)
+    phi0 = _transitions(s, Y0[:-1], h, winv, _FLOW_JACOBIAN)
     # Newton's first residual and Jacobian are at Y0, already computed for the diagnostics.
     first = Y0.ravel().tobytes()
 
@@ -226,7 +215,7 @@ def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
         return defects(Y, _core.extremal_flows(s._core, Y[:-1], h, winv, _METHOD, False)[0])
 
     def jacobian(y):
-        phi = phi0 if y.tobytes() == first else _transitions(s, y.reshape(n, 10)[:-1], h, winv)
+        phi = phi0 if y.tobytes() == first else _transitions(s, y.reshape(n, 10)[:-1], h, winv, _FLOW_JACOBIAN)
         J = np.zeros((10 * n, 10 * n))
         for k in range(n - 1):
             J[10 * k:10 * k + 10, 10 * k:10 * k + 10] = phi[k]
@@ -251,6 +240,11 @@ def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
     out.update(refined=bool(miss <= 1e-9), refined_miss=miss, refined_states=Y[:, :5], refined_costate=Y[:, 5:],
                costate_change=float(np.abs(Y[:, 5:] - P).max() / max(np.abs(P).max(), 1e-300)),
                message=str(r.message), refined_single_shot_miss=single_shot(Y[0, 5:]))
+    if out["refined"]:
+        # The second-order condition: a normal extremal is no local minimum past its first
+        # conjugate time.
+        found = conjugate_time(s, times, Y[:, :5], Y[:, 5:], W)
+        out.update(conjugate_time=found.time, conjugate_search_from=found.resolved_from)
     return out
 
 
@@ -308,7 +302,7 @@ def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40
     T = _real("T", T)
     if not np.isfinite(T) or T <= 0:
         raise ValueError(f"T must be positive and finite, got {T}")
-    W = _weight(W)
+    W = control_weight(W)
     nodes = _count("nodes", nodes, 4)
     starts = _count("starts", starts, 1)
     maxiter = _count("maxiter", maxiter, 1)

@@ -27,7 +27,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from . import Swimmer, _core, _floats, _vector
-from ._args import RationalLike, as_fraction, fraction_strings
+from ._args import RationalLike, as_fraction, control_weight, fraction_strings
 
 __all__ = ["Growth", "growth_vector", "AbnormalBasis", "abnormal_basis", "annihilator", "drift_brackets",
            "leibniz_residual", "Nilpotent", "nilpotent", "WEIGHTS", "metric_scaling", "weak_drift",
@@ -520,20 +520,9 @@ def weak_drift(alpha, W=None):
         raise ValueError(f"alpha must have shape (2,) or (..., 2), got shape {a.shape}")
     if not np.all(np.isfinite(a)):
         raise ValueError("alpha must be finite")
-    w = _weight_matrix(W)
+    w = control_weight(W)
     val = np.einsum("...i,ij,...j->...", a, w, a)
     return bool(val < 1) if a.ndim == 1 else val < 1
-
-
-def _weight_matrix(W) -> np.ndarray:
-    w = np.eye(2) if W is None else _floats("W", W)
-    if w.shape != (2, 2) or not np.all(np.isfinite(w)):
-        raise ValueError(f"W must be a finite 2 x 2 matrix, got {W!r}")
-    if not np.allclose(w, w.T, rtol=0, atol=1e-12 * max(1.0, np.abs(w).max())):
-        raise ValueError(f"W must be symmetric, got {w.tolist()}")
-    if np.linalg.eigvalsh(w).min() <= 0:
-        raise ValueError(f"W must be positive definite, got eigenvalues {np.linalg.eigvalsh(w).tolist()}")
-    return w
 
 
 #: The shapes fixed by alpha -> -alpha (mod 2 pi), as multiples of pi.
