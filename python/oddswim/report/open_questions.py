@@ -96,18 +96,23 @@ def steering() -> Claim:
     for name, (a, b) in pairs.items():
         miss = max(a.target_miss, b.target_miss)
         refined = bool(a.pmp.get("refined") and b.pmp.get("refined"))
-        ok = ok and a.converged and b.converged and miss <= 1e-8 and refined and a.cost > 0 and b.cost > 0
+        # The second-order condition: no conjugate point on (search start, T].
+        second = refined and min(a.pmp["conjugate_time"], b.pmp["conjugate_time"]) > 2.0
+        ok = ok and a.converged and b.converged and miss <= 1e-8 and refined and second and a.cost > 0 and b.cost > 0
+        start = max(a.pmp.get("conjugate_search_from", 0.0), b.pmp.get("conjugate_search_from", 0.0))
         rows.append(f"{name}: J*(0) = {a.cost:.5f}, J*(0.6)/J*(0) = {b.cost / a.cost:.3f} (re-simulated miss "
-                    f"{miss:.0e}; Pontryagin extremal through every node: {refined})")
+                    f"{miss:.0e}; Pontryagin extremal through every node: {refined}; no conjugate point on "
+                    f"({start:.2f}, 2]: {second})")
     small = table2(steady=True)[1]
     return Claim("Problem 6.3 (open), Thm. 6.4", "the least energy of a finite point-to-point manoeuvre, in the full model",
                  "open: Thm. 6.4 covers vanishing closed strokes only",
                  "from rest in T = 2, 40 shooting nodes, nu = 2: " + "; ".join(rows)
                  + f"; Table 2's small-amplitude steady-orbit +x ratio at chi = 0.6 is {small:.3f}",
                  "both solvers converged; the re-simulated controls reach the target within 1e-8; the Pontryagin "
-                 "check refined", beyond(ok),
+                 "check refined, and the refined extremals have no conjugate point before T", beyond(ok),
                  "multiple shooting with exact Jacobians and Hessians (trust-constr), then Newton on the Pontryagin "
-                 "boundary-value problem of eq. (H) from the direct costate; a manoeuvre from rest to rest is not a "
+                 "boundary-value problem of eq. (H) from the direct costate, and Jacobi fields along the refined "
+                 "extremal for its first conjugate time; a manoeuvre from rest to rest is not a "
                  "steady cycle, so its ratio need not be Table 2's")
 
 
