@@ -7,26 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from oddswim import Swimmer, _core
+from oddswim import Swimmer
 from oddswim.jacobi import conjugate_time
 from oddswim.steer import manoeuvres, steer
+
+from _extremal_fd import fd_determinant
 
 SW = Swimmer(2.0, 1.0, 0.0)
 REST = np.zeros(5)
 TARGET = [0.01, 0, 0, 0, 0]
-ACCURATE = ("dopri", 0, 1e-12, 1e-14)
-
-
-def fd_det(sw, p0, t, step=1e-6):
-    """det dq(t)/dp0 by central differences of the extremal from rest, integrated as a whole."""
-    jac = np.zeros((5, 5))
-    for i in range(5):
-        e = np.zeros(5)
-        e[i] = step * max(1.0, abs(p0[i]))
-        plus, _ = _core.extremal(sw._core, REST, p0 + e, t, np.eye(2), ACCURATE)
-        minus, _ = _core.extremal(sw._core, REST, p0 - e, t, np.eye(2), ACCURATE)
-        jac[:, i] = (plus - minus) / (2 * e[i])
-    return np.linalg.det(jac)
 
 
 @pytest.fixture(scope="module")
@@ -49,12 +38,12 @@ def test_a_conjugate_point_before_t_is_where_central_differences_change_sign(coa
     t_c = coarse.pmp["conjugate_time"]
     assert 0.05 < t_c < 1.0
     p0 = coarse.pmp["refined_costate"][0]
-    before, after = fd_det(SW, p0, t_c * 0.99), fd_det(SW, p0, t_c * 1.01)
+    before, after = fd_determinant(SW, p0, t_c * 0.99), fd_determinant(SW, p0, t_c * 1.01)
     assert before * after < 0, (before, after)
     # The extremal without one: the differences keep their sign over [0.3, T] (before, their
     # values are below the differences' rounding) ...
     assert math.isinf(fine.pmp["conjugate_time"])
-    dets = [fd_det(SW, fine.pmp["refined_costate"][0], t) for t in np.linspace(0.3, 1.0, 8)]
+    dets = [fd_determinant(SW, fine.pmp["refined_costate"][0], t) for t in np.linspace(0.3, 1.0, 8)]
     assert all(d > 0 for d in dets) or all(d < 0 for d in dets), dets
     # ... and it is the cheaper of the two.
     assert fine.cost < coarse.cost
@@ -114,7 +103,7 @@ def test_refined_steering_solutions_have_no_conjugate_point_before_t_or_are_name
             if t_c <= 1.0:
                 found.add((chi, name, 1.0, 10))
                 p0 = r.pmp["refined_costate"][0]
-                assert fd_det(sw, p0, 0.99 * t_c) * fd_det(sw, p0, 1.01 * t_c) < 0, (chi, name)
+                assert fd_determinant(sw, p0, 0.99 * t_c) * fd_determinant(sw, p0, 1.01 * t_c) < 0, (chi, name)
     assert checked >= 4 and found == CONJUGATE_BEFORE_T, (checked, found)
 
 

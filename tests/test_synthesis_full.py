@@ -10,12 +10,13 @@ import numpy as np
 import pytest
 
 import oddswim
-from oddswim import _core, structure
+from oddswim import structure
 from oddswim import synthesis as S
+
+from _extremal_fd import fd_determinant
 
 W = np.array(structure.WEIGHTS, dtype=float)
 P = np.array([0.6, 0.8, 0.5, 0.3, -0.2])
-TIGHT = ("dopri", 0, 1e-12, 1e-14)
 #: An amplitude where the conjugate time lies well inside the horizon T_MAX (about 0.23 at nu = 2).
 EPS, T_MAX = 0.02, 0.4
 
@@ -28,21 +29,6 @@ def covector(L, eps, p=P) -> np.ndarray:
     return np.linalg.solve(L.T, p * eps ** (1 - W))
 
 
-def fd_determinant(sw, L, p0, t, h=1e-6) -> float:
-    """det of L^-1 (dq(t)/dp0) L^-T by central differences of the plain extremal (no
-    variational equation), steps h relative to each covector component's own size."""
-    P0 = L.T @ p0
-    cols = []
-    for j in range(5):
-        d = np.zeros(5)
-        d[j] = h * abs(P0[j])
-        ends = [np.linalg.solve(L, _core.extremal(sw._core, np.zeros(5), np.linalg.solve(L.T, P0 + s * d), t,
-                                                  np.eye(2), TIGHT)[0]) for s in (1, -1)]
-        cols.append((ends[0] - ends[1]) / (2 * d[j]))
-    m = np.array(cols).T / t ** W[:, None]
-    return float(np.linalg.det(m / np.linalg.norm(m, axis=0)))
-
-
 def test_the_conjugate_time_is_where_differences_of_the_plain_extremal_turn_singular():
     # Independent method: the determinant of a finite-difference Jacobian of q(t) in p0, from
     # the f64 extremal alone (no variational equation, no dilation), keeps one sign before the
@@ -53,8 +39,8 @@ def test_the_conjugate_time_is_where_differences_of_the_plain_extremal_turn_sing
     p0 = covector(L, EPS)
     t_c = float(S.full_conjugate_times(2, 1, ko, p0, t_max=T_MAX))
     assert 0.05 < t_c < T_MAX
-    signs = [np.sign(fd_determinant(sw, L, p0, f * t_c)) for f in (0.3, 0.6, 0.9)]
-    after = np.sign(fd_determinant(sw, L, p0, 1.1 * t_c))
+    signs = [np.sign(fd_determinant(sw, p0, f * t_c, L)) for f in (0.3, 0.6, 0.9)]
+    after = np.sign(fd_determinant(sw, p0, 1.1 * t_c, L))
     assert len(set(signs)) == 1 and after == -signs[0], (signs, after)
 
 

@@ -48,6 +48,7 @@ class ConjugateTime:
     time: float
     resolved_from: float
 
+
 # Transition matrices for sampling the sign (fixed-step RK4), and Dormand-Prince for the zero.
 _SAMPLE = ("rk4", 20, 0.0, 0.0)
 _REFINE = ("dopri", 0, 1e-11, 1e-13)
@@ -133,8 +134,6 @@ def conjugate_time(swimmer: Swimmer, times, states, costates, W=None, t_min: Opt
     >>> bool(0.90 < t_c.time < 0.95)
     True
     """
-    from scipy.optimize import brentq
-
     if not isinstance(swimmer, Swimmer):
         raise TypeError(f"swimmer must be an oddswim.Swimmer, got {type(swimmer).__name__}")
     t = _floats("times", times).ravel()
@@ -160,6 +159,16 @@ def conjugate_time(swimmer: Swimmer, times, states, costates, W=None, t_min: Opt
     if miss.max() > 1e-6:
         raise ValueError(f"the nodes are not on one extremal: segment {int(miss.argmax())} misses its end by "
                          f"{miss.max():.3g} (relative)")
+    return _first_conjugate(swimmer, float(t[0]), h, Y, winv, t_min, m)
+
+
+def _first_conjugate(swimmer: Swimmer, t0: float, h: float, Y: np.ndarray, winv: np.ndarray, t_min: float,
+                     m: int) -> ConjugateTime:
+    """:func:`conjugate_time` on nodes already checked: Y = (q, p) at t0 + k h, on one extremal
+    (steering's refinement has checked that itself, to 1e-9)."""
+    from scipy.optimize import brentq
+
+    n = len(Y)
     # phis[j][k]: the transition matrix from node k over (j + 1) h / m.
     phis = [_transitions(swimmer, Y[:-1], (j + 1) * h / m, winv, _SAMPLE) for j in range(m)]
     basis = np.r_[np.zeros((5, 5)), np.eye(5)]
@@ -168,12 +177,14 @@ def conjugate_time(swimmer: Swimmer, times, states, costates, W=None, t_min: Opt
     for k in range(n - 1):
         for j in range(m):
             s = (j + 1) * h / m
+            if k * h + s < t_min:
+                continue
             fields = phis[j][k] @ basis
-            if k * h + s < t_min or _resolution(fields) < RESOLVED:
+            if _resolution(fields) < RESOLVED:
                 continue
             d = _hadamard(fields)
             if resolved_from is None:
-                resolved_from = float(t[0] + k * h + s)
+                resolved_from = t0 + k * h + s
             if previous is not None and previous[1] * d <= 0:
                 s0, _, k0, b0 = previous
 
@@ -185,7 +196,7 @@ def conjugate_time(swimmer: Swimmer, times, states, costates, W=None, t_min: Opt
                 # coarse flow's error.
                 right = s + (k - k0) * h
                 if det_at(s0) * det_at(right) <= 0:
-                    return ConjugateTime(float(t[0] + k0 * h + brentq(det_at, s0, right, xtol=1e-14,
+                    return ConjugateTime(float(t0 + k0 * h + brentq(det_at, s0, right, xtol=1e-14,
                                                                        rtol=4 * np.finfo(float).eps)),
                                          resolved_from)
             previous = (s, d, k, basis)

@@ -44,7 +44,7 @@ import numpy as np
 
 from . import PiecewiseLinear, Swimmer, _core
 from ._args import _count, _floats, _real, control_weight
-from .jacobi import _transitions, conjugate_time
+from .jacobi import _first_conjugate, _transitions
 
 __all__ = ["Steering", "steer", "manoeuvres", "SteeringCurve", "cost_curve"]
 
@@ -243,7 +243,9 @@ def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
     if out["refined"]:
         # The second-order condition: a normal extremal is no local minimum past its first
         # conjugate time.
-        found = conjugate_time(s, times, Y[:, :5], Y[:, 5:], W)
+        # Its nodes are on one extremal (refined_miss <= 1e-9): conjugate_time's own check of
+        # that would integrate every segment once more.
+        found = _first_conjugate(s, float(times[0]), h, Y, winv, (times[-1] - times[0]) / 20, 4)
         out.update(conjugate_time=found.time, conjugate_search_from=found.resolved_from)
     return out
 
