@@ -150,3 +150,38 @@ def test_rust_version_covers_the_locked_dependencies():
     ours = re.search(r'^rust-version = "([0-9.]+)"', (ROOT / "Cargo.toml").read_text(), re.M).group(1)
     needed = max((p["rust_version"] for p in meta["packages"] if p.get("rust_version")), key=key)
     assert key(ours) >= key(needed), f"rust-version {ours} is below {needed}, which a dependency declares"
+
+
+def _readme_commands():
+    """The code blocks of README's section "The two commands"."""
+    text = (ROOT / "README.md").read_text()
+    section = text.split("## The two commands", 1)[1].split("\n## ", 1)[0]
+    return re.findall(r"```\n(.*?)\n```", section, re.S)
+
+
+def test_ci_runs_readme_s_two_commands_verbatim():
+    commands = _readme_commands()
+    ci = (ROOT / ".ci" / "run").read_text()
+    assert len(commands) == 2 and all("\n" not in c for c in commands)
+    assert all(c in ci.splitlines() for c in commands), commands
+
+
+def _features(*args):
+    """{package: features} of one resolution of the workspace, for the host."""
+    out = subprocess.run(["cargo", "tree", *args, "-f", "{p}|{f}", "--prefix", "none"], cwd=ROOT,
+                         capture_output=True, text=True, check=True).stdout
+    return {line.split("|")[0].split(" (")[0]: line.split("|")[1].split(" (")[0] for line in out.splitlines() if "|" in line}
+
+
+@pytest.mark.skipif(shutil.which("cargo") is None, reason="needs cargo")
+def test_the_rust_tests_resolve_the_engine_as_the_wheel_does():
+    # Command 2's `cargo test --profile wheel --workspace` reuses command 1's compiled engine
+    # only if every crate the engine is built from has the same features in both resolutions
+    # (a dev-dependency of a benchmark once turned on a feature of `either`, so the engine was
+    # compiled twice, for about 5 minutes).
+    engine = _features("-p", "oddswim-core", "-e", "normal,build")
+    wheel = _features("-p", "oddswim-py", "-e", "normal,build")
+    tests = _features("--workspace", "-e", "normal,build,dev")
+    assert len(engine) > 20 and set(engine) <= set(wheel) & set(tests)
+    differ = {p: (wheel[p], tests[p]) for p in engine if wheel[p] != tests[p]}
+    assert differ == {}, f"features of the wheel's build and of the tests' differ: {differ}"
