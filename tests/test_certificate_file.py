@@ -80,9 +80,14 @@ def _steps_of_a_tiling(doc, lo, hi):
     return steps
 
 
-def test_the_slabs_tile_the_range_and_cover_the_torus(doc):
+@pytest.fixture(scope="module")
+def steps(doc):
+    """The step of each slab of [1.1, 10], checked once for the tests here (about 8 s)."""
+    return _steps_of_a_tiling(doc, Fraction(11, 10), Fraction(10))
+
+
+def test_the_slabs_tile_the_range_and_cover_the_torus(doc, steps):
     assert "frame" not in doc  # the body frame
-    steps = _steps_of_a_tiling(doc, Fraction(11, 10), Fraction(10))
     # Degree 5 only on the slab that holds nu* = 1.198446973422.
     five = [s for s, d in zip(doc["slabs"], steps) if d == 5]
     assert len(five) == 1
@@ -116,9 +121,9 @@ def unpacked(tmp_path_factory, doc):
     return path
 
 
-def test_a_sample_check_of_the_committed_file_finds_no_fault_and_is_no_proof(unpacked):
+def test_a_sample_check_of_the_committed_file_finds_no_fault_and_is_no_proof(unpacked, doc):
     r = certify.check_range(unpacked, sample=0.001, seed=1)
-    n = sum(len(s["boxes"]) for s in json.loads(unpacked.read_text())["slabs"])
+    n = sum(len(s["boxes"]) for s in doc["slabs"])
     assert r.claims == n and 0.0007 * n < r.enclosed < 0.0013 * n
     assert r.sample_holds is True and r.certified is False  # a sample is not the proof
     assert r.nu_max == 10 and len(r.slabs) == 101
@@ -186,10 +191,10 @@ def test_near_1_a_sample_holds_and_a_flipped_claim_or_the_body_frame_fails(near_
     assert not r.certified and [s[4] for s in r.slabs] == [0, 0, 1]
 
 
-def _runs(doc, lo, hi):
+def _runs(doc, steps):
     """(lo, hi, step) per run of slabs of the same step, from the tiling checked by hand."""
     runs = []
-    for s, step in zip(doc["slabs"], _steps_of_a_tiling(doc, lo, hi)):
+    for s, step in zip(doc["slabs"], steps):
         a, b = Fraction(s["nu_lo"]), Fraction(s["nu_hi"])
         if runs and runs[-1][2] == step and runs[-1][1] == a:
             runs[-1] = (runs[-1][0], b, step)
@@ -203,15 +208,16 @@ def _ends(text):
     return Fraction(a), Fraction(b)
 
 
-def test_the_whole_claim_joins_the_two_proofs_into_1_to_10(doc, near_one):
+def test_the_whole_claim_joins_the_two_proofs_into_1_to_10(doc, steps, near_one):
     p = certify.check_all(sample=0.001, seed=5, reference=False)
     assert p.holds and p.sampled and not p.certified
     assert [x["file"].rsplit("/", 1)[-1] for x in p.parts] == [NEAR_ONE.name, FILE.name]
     assert (p.covered, p.uncovered) == (["(1, 10]"], ["(10, infinity)"])
     # The runs of equal step, from the two files read here with fractions: the end at 1 is
     # open (the scaled frame's limit), and the runs that meet at 11/10 are one.
-    runs = _runs(json.loads(near_one.read_text()), Fraction(1), Fraction(11, 10))
-    runs += _runs(doc, Fraction(11, 10), Fraction(10))
+    d = json.loads(near_one.read_text())
+    runs = _runs(d, _steps_of_a_tiling(d, Fraction(1), Fraction(11, 10)))
+    runs += _runs(doc, steps)
     joined = [runs[0]]
     for a, b, step in runs[1:]:
         if joined[-1][2] == step and joined[-1][1] == a:
