@@ -192,13 +192,16 @@ def _first_conjugate(swimmer: Swimmer, t0: float, h: float, Y: np.ndarray, winv:
                     return _hadamard(_transitions(swimmer, Y[k:k + 1], x, winv, _REFINE)[0] @ b)
 
                 # The zero is refined with the accurate flow, from the node of the bracket's left
-                # end; where that flow puts both ends on one side, the sampled change was the
-                # coarse flow's error.
-                right = s + (k - k0) * h
-                if det_at(s0) * det_at(right) <= 0:
-                    return ConjugateTime(float(t0 + k0 * h + brentq(det_at, s0, right, xtol=1e-14,
-                                                                       rtol=4 * np.finfo(float).eps)),
-                                         resolved_from)
+                # end; where that flow puts both ends on one side (brentq's own check of the
+                # ends, which spares two integrations), the sampled change was the coarse flow's
+                # error.
+                try:
+                    zero = brentq(det_at, s0, s + (k - k0) * h, xtol=1e-14, rtol=4 * np.finfo(float).eps)
+                except ValueError as e:
+                    if "different signs" not in str(e):
+                        raise
+                else:
+                    return ConjugateTime(float(t0 + k0 * h + zero), resolved_from)
             previous = (s, d, k, basis)
         basis = _oriented(phis[m - 1][k] @ basis)
     if resolved_from is None:

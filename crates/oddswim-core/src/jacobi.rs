@@ -17,17 +17,15 @@
 use crate::cancel::par_map;
 use crate::dd::DD;
 use crate::error::{check_finite, check_positive, Error, Result};
+use crate::linalg::equilibrated_determinant;
 use crate::params::{Params, ParamsS};
 use crate::steer::hamiltonian_jet;
+use crate::structure::WEIGHTS;
 use crate::synthesis::cartan::Trajectory;
 use nalgebra::Matrix5;
 
 /// Z = (Y, Pi) and dZ/dP (10 x 5, row by row).
 pub const N: usize = 60;
-
-/// The weights of the adapted coordinates at the straight shape: those of the fields, their
-/// bracket and the two brackets of length 3.
-pub const WEIGHTS: [i32; 5] = [1, 1, 2, 3, 3];
 
 type Dd10 = [[DD; 10]; 10];
 
@@ -100,11 +98,11 @@ impl Dilation {
         let mut s_inv = [[DD::ZERO; 10]; 10];
         for r in 0..5 {
             for c in 0..5 {
-                let w = WEIGHTS[c];
+                let w = i32::from(WEIGHTS[c]);
                 // q = L E Y, p = L^-T D Pi; Y = E^-1 L^-1 q, Pi = D^-1 L^T p
                 s[r][c] = DD::from_f64(l[r][c]) * pow(w);
                 s[5 + r][5 + c] = l_inv[c][r] * pow(1 - w);
-                let wr = WEIGHTS[r];
+                let wr = i32::from(WEIGHTS[r]);
                 s_inv[r][c] = pow(-wr) * l_inv[r][c];
                 s_inv[5 + r][5 + c] = pow(wr - 1) * DD::from_f64(l[c][r]);
             }
@@ -171,23 +169,7 @@ impl Dilation {
 /// column, to unit length. The scalings are positive, so the sign is that of dq(t)/dp0's. The
 /// flag says whether the value is above rounding.
 pub fn scaled_determinant(z: &[f64; N]) -> (f64, bool) {
-    let mut a = Matrix5::from_fn(|r, c| z[10 + 5 * r + c]);
-    for _ in 0..3 {
-        for r in 0..5 {
-            let n = a.row(r).norm();
-            if n > 0.0 {
-                a.row_mut(r).scale_mut(1.0 / n);
-            }
-        }
-        for c in 0..5 {
-            let n = a.column(c).norm();
-            if n > 0.0 {
-                a.column_mut(c).scale_mut(1.0 / n);
-            }
-        }
-    }
-    let d = a.determinant();
-    (d, d.is_finite() && d.abs() > 1e-12)
+    equilibrated_determinant(Matrix5::from_fn(|r, c| z[10 + 5 * r + c]), true)
 }
 
 /// The first conjugate time, in tau = t / eps, of the normal extremal from q_e with the

@@ -237,3 +237,27 @@ mod tests {
         assert!(SmallLu::new([[1.0, 2.0], [2.0, 4.0]]).is_err());
     }
 }
+
+/// The determinant of a 5 x 5 matrix equilibrated to unit lengths: every column once, or, with
+/// `rows_too`, three sweeps of every row and then every column. The scalings are positive, so
+/// the sign is the matrix's; the flag says whether the value is finite and above rounding.
+pub fn equilibrated_determinant(mut a: nalgebra::Matrix5<f64>, rows_too: bool) -> (f64, bool) {
+    for _ in 0..if rows_too { 3 } else { 1 } {
+        if rows_too {
+            for r in 0..5 {
+                let n = a.row(r).norm();
+                if n > 0.0 {
+                    a.row_mut(r).scale_mut(1.0 / n);
+                }
+            }
+        }
+        for c in 0..5 {
+            let n = a.column(c).norm();
+            if n > 0.0 {
+                a.column_mut(c).scale_mut(1.0 / n);
+            }
+        }
+    }
+    let d = a.determinant();
+    (d, d.is_finite() && d.abs() > 1e-12)
+}

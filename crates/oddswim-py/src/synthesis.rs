@@ -40,12 +40,7 @@ fn cartan_times<'py>(
         .map(|r| Covector::new(r[0], r[1], r[2], r[3]))
         .collect::<oddswim_core::Result<Vec<_>>>()?;
     let out = interruptible(py, move || maxwell::times_many(&covs, t_max))?;
-    let col = |f: &dyn Fn(&maxwell::Times) -> Option<f64>| {
-        out.iter()
-            .map(|t| f(t).unwrap_or(f64::INFINITY))
-            .collect::<Vec<_>>()
-            .into_pyarray(py)
-    };
+    let col = |f: &dyn Fn(&maxwell::Times) -> Option<f64>| none_as_inf(py, out.iter().map(f));
     Ok([
         col(&|t| t.maxwell_z),
         col(&|t| t.maxwell_v),
@@ -146,11 +141,18 @@ fn full_conjugate_times<'py>(
     let out = interruptible(py, move || {
         oddswim_core::jacobi::conjugate_times(&params, &pairs, winv, &l, tau_min, tau_max)
     })?;
-    Ok(out
-        .into_iter()
+    Ok(none_as_inf(py, out.into_iter()))
+}
+
+/// Times to a NumPy array, with inf where there is none (within the horizon).
+fn none_as_inf<'py>(
+    py: Python<'py>,
+    times: impl Iterator<Item = Option<f64>>,
+) -> Bound<'py, PyArray1<f64>> {
+    times
         .map(|t| t.unwrap_or(f64::INFINITY))
         .collect::<Vec<_>>()
-        .into_pyarray(py))
+        .into_pyarray(py)
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -8,6 +8,8 @@
 use super::cartan::{initial_state, rhs, Covector, Trajectory};
 use crate::error::{check_positive, Result};
 use crate::jet::Jet;
+use crate::linalg::equilibrated_determinant;
+use crate::structure::WEIGHTS;
 use nalgebra::Matrix5;
 
 type J = Jet<f64, 4, 1, 5>;
@@ -75,17 +77,9 @@ pub fn endpoint_differential(y: &[f64; N]) -> [[f64; 5]; 5] {
 /// says whether it is above rounding.
 pub fn scaled_determinant(t: f64, y: &[f64; N]) -> (f64, bool) {
     let m = endpoint_differential(y);
-    let row = [1, 1, 2, 3, 3];
     let col = [0, -1, -2, -2, 1];
-    let mut a = Matrix5::from_fn(|r, c| m[r][c] * t.powi(col[c] - row[r]));
-    for c in 0..5 {
-        let n = a.column(c).norm();
-        if n > 0.0 {
-            a.column_mut(c).scale_mut(1.0 / n);
-        }
-    }
-    let d = a.determinant();
-    (d, d.abs() > 1e-12)
+    let a = Matrix5::from_fn(|r, c| m[r][c] * t.powi(col[c] - i32::from(WEIGHTS[r])));
+    equilibrated_determinant(a, false)
 }
 
 /// The time below which no zero is sought: t = 0 is a zero of every Maxwell function and of

@@ -2,7 +2,8 @@
 //! amplitudes, and the dilation against its inverse. The exact symmetries (reflection, mirror,
 //! K-scaling) are tested from Python, tests/test_synthesis_full.py.
 
-use oddswim_core::jacobi::{conjugate_time, Dilation, WEIGHTS};
+use oddswim_core::jacobi::{conjugate_time, Dilation};
+use oddswim_core::structure::WEIGHTS;
 use oddswim_core::{Params, Result};
 
 /// The adapted frame at the straight shape for (nu, k, k_o) = (2, 1, 3/5), from the exact
@@ -26,7 +27,7 @@ fn one_extremal_at_two_amplitudes_has_one_conjugate_time() -> Result<()> {
     let cov = [0.6, 0.8, 0.5, 0.3, -0.2];
     let eps = 0.02;
     let tau = conjugate_time(&p, cov, eps, ID, &L, 0.5, 40.0)?.expect("a conjugate time");
-    let scaled: [f64; 5] = std::array::from_fn(|k| cov[k] * eps.powi(1 - WEIGHTS[k]));
+    let scaled: [f64; 5] = std::array::from_fn(|k| cov[k] * eps.powi(1 - i32::from(WEIGHTS[k])));
     let t =
         conjugate_time(&p, scaled, 1.0, ID, &L, 0.5 * eps, 40.0 * eps)?.expect("a conjugate time");
     assert!((tau * eps - t).abs() < 1e-8 * t, "{} vs {t}", tau * eps);
