@@ -16,17 +16,19 @@ from _extremal_fd import fd_determinant
 SW = Swimmer(2.0, 1.0, 0.0)
 REST = np.zeros(5)
 TARGET = [0.01, 0, 0, 0, 0]
+# The extremals studied here are those of one start (a loop of sense +1), not the cheapest of
+# steer's default two: these tests are about the second-order check, not the choice of start.
 
 
 @pytest.fixture(scope="module")
 def coarse():
     # Six nodes: the refined extremal is not the minimum (see the docstring's example).
-    return steer(SW, REST, TARGET, 1.0, nodes=6)
+    return steer(SW, REST, TARGET, 1.0, nodes=6, starts=1)
 
 
 @pytest.fixture(scope="module")
 def fine():
-    return steer(SW, REST, TARGET, 1.0, nodes=40)
+    return steer(SW, REST, TARGET, 1.0, nodes=40, starts=1)
 
 
 def nodes(r):
@@ -62,7 +64,7 @@ def test_the_reflection_and_the_front_back_mirror_keep_the_time():
     # the costate in the same way; the front-back mirror C = (x, y, theta, a1, a2) ->
     # (-x, -y, theta, a2, a1) sends k_o to -k_o.
     sw = Swimmer(2.0, 1.0, 0.6)
-    r = steer(sw, REST, [0.01, 0.003, 0.02, 0, 0], 1.0, nodes=6)
+    r = steer(sw, REST, [0.01, 0.003, 0.02, 0, 0], 1.0, nodes=6, starts=1)
     assert r.pmp["refined"]
     t, q, p = nodes(r)
     t_c = conjugate_time(sw, t, q, p, t_min=0.02).time
@@ -95,7 +97,7 @@ def test_refined_steering_solutions_have_no_conjugate_point_before_t_or_are_name
         for name, qt in manoeuvres(sw).items():
             if name == "sigma":
                 continue
-            r = steer(sw, REST, qt, 1.0, nodes=10)
+            r = steer(sw, REST, qt, 1.0, nodes=10, starts=1)
             if not r.pmp["refined"]:
                 continue
             checked += 1

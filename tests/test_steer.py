@@ -46,7 +46,7 @@ def test_costate_is_second_order_accurate():
     # The direct costate is second-order accurate, so the extremal from it, integrated over one
     # segment of length h, misses the next node by h * O(h^2): halving the spacing must divide the
     # miss by about 8 (orders 2.6 to 3.8 accepted), where an inconsistent costate would not shrink.
-    miss = [optimal.steer(SW, REST, [0.02, 0, 0, 0, 0], 2.0, nodes=n).pmp["segment_miss"] for n in (11, 21)]
+    miss = [optimal.steer(SW, REST, [0.02, 0, 0, 0, 0], 2.0, nodes=n, starts=1).pmp["segment_miss"] for n in (11, 21)]
     assert 6.0 < miss[0] / miss[1] < 14.0
 
 
@@ -164,3 +164,17 @@ def test_new_bindings_refuse_bad_input():
         _core.steer_segments_hessians(SW._core, np.zeros((3, 5)), np.zeros((2, 2)), 0.1, m)
     with pytest.raises(TypeError, match="guess"):
         optimal.steer(SW, REST, [0.01, 0, 0, 0, 0], 1.0, guess=np.zeros((4, 2)))
+
+
+def test_the_default_weighs_both_loop_senses_and_returns_the_cheapest_minimum_found():
+    # Issue 22's case, as a new user tried it: nu = 2, chi = 0.6, from rest to
+    # (0.015, 0.004, -0.04, 0, 0) in T = 4. One start (a loop of sense +1) converges to
+    # J = 0.613481; the cheapest of six starts and of six random guesses, measured there, is
+    # J = 0.612396. The default must reach it, and say what it weighed.
+    q = [0.015, 0.004, -0.04, 0, 0]
+    one = optimal.steer(SW, REST, q, 4.0, starts=1, check=False)
+    r = optimal.steer(SW, REST, q, 4.0, check=False)
+    assert one.converged and r.converged
+    assert len(one.runs) == 1 and len(r.runs) == 2
+    assert r.cost <= 0.612396 + 5e-7 < one.cost - 1e-3
+    assert r.cost == min(run["cost"] for run in r.runs if run["success"])

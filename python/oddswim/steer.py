@@ -250,14 +250,16 @@ def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
     return out
 
 
-def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40, starts: int = 1,
+def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40, starts: int = 2,
           maxiter: int = 1000, check: bool = True, guess: Optional[PiecewiseLinear] = None) -> Steering:
     """The least-energy control from ``q_start`` to ``q_target`` in time ``T``.
 
     Minimise (1/2) int_0^T u^T W u dt under the full nonlinear dynamics, by multiple shooting on
     ``nodes`` nodes with exact derivatives and scipy's ``trust-constr``. ``starts`` initial
     controls are tried (two circular loops of either sense, then more loops); the cheapest
-    converged run wins. A ``guess`` replaces them.
+    converged run wins, and ``runs`` lists every candidate weighed. The default weighs both
+    senses: one alone can settle in a local minimum that the other avoids. A ``guess``
+    replaces them.
 
     Parameters
     ----------
@@ -271,7 +273,7 @@ def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40
     nodes : int
         Shooting nodes, at least 4.
     starts : int
-        Initial controls tried, at least 1.
+        Initial controls tried, at least 1 (default 2: a loop of each sense).
     maxiter : int
         trust-constr's iterations per grid.
     check : bool
