@@ -212,3 +212,31 @@ def test_fixed_shape_bad_input():
         structure.sigma_through_fixed_shapes(width=0.0)
     with pytest.raises(ValueError, match="ko"):
         structure.sigma_through_fixed_shapes(ko=0.5)
+
+
+def _det_l_dd(nu, alpha):
+    return sum(Swimmer(nu, 1.0, 0.0).det_l_dd(list(alpha)))
+
+
+@pytest.mark.parametrize("alpha", [(0.3, -0.5), (2.0, -1.0), (0.6, 0.6)])
+def test_det_l_falls_like_nu_to_the_minus_10_at_generic_shapes(alpha):
+    # As nu -> infinity the normal drag dominates: away from the aligned shapes R/nu has the
+    # invertible limit R_n, so the fields scale as 1/nu (time runs nu times slower), a bracket
+    # of length w as nu^-w, and det L, of weights 1 + 1 + 2 + 3 + 3, as nu^-10 (docs/certificate.md).
+    # The correction is of order 1/nu: the local slope's distance from -10 shrinks tenfold a
+    # decade.
+    d = np.log10(np.abs([_det_l_dd(nu, alpha) for nu in (1e4, 1e5, 1e6, 1e7)]))
+    off = np.diff(d) + 10
+    assert abs(off[-1]) < 1e-3
+    assert off[1:] / off[:-1] == pytest.approx([0.1, 0.1], rel=0.1)
+
+
+def test_near_the_straight_shape_det_l_lives_on_the_scale_one_over_sqrt_nu():
+    # Measured (docs/certificate.md): nu^7 det L at alpha = beta / sqrt(nu) tends to a limit
+    # G(beta) as nu -> infinity, with corrections of order 1/nu; G changes sign along the
+    # diagonal, so Sigma comes to the straight shape at distance of order nu^-1/2.
+    for beta in [(1.0, -1.0), (3.0, 0.0), (0.9, -2.4)]:
+        g = [nu**7 * _det_l_dd(nu, np.array(beta) / np.sqrt(nu)) for nu in (1e5, 1e6)]
+        assert g[1] == pytest.approx(g[0], rel=1e-3)
+    along = [1e6**7 * _det_l_dd(1e6, (b / 1e3, b / 1e3)) for b in (1.0, 3.0)]
+    assert along[0] > 0 > along[1]
