@@ -24,6 +24,7 @@ is sought below ``t_min``, nor at a sample where the smallest singular value of 
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from typing import Optional
 
@@ -188,20 +189,19 @@ def _first_conjugate(swimmer: Swimmer, t0: float, h: float, Y: np.ndarray, winv:
             if previous is not None and previous[1] * d <= 0:
                 s0, _, k0, b0 = previous
 
+                # Cached, so that brentq's own evaluation of the ends costs no integration.
+                @functools.lru_cache(maxsize=None)
                 def det_at(x, k=k0, b=b0):
                     return _hadamard(_transitions(swimmer, Y[k:k + 1], x, winv, _REFINE)[0] @ b)
 
                 # The zero is refined with the accurate flow, from the node of the bracket's left
-                # end; where that flow puts both ends on one side (brentq's own check of the
-                # ends, which spares two integrations), the sampled change was the coarse flow's
-                # error.
-                try:
-                    zero = brentq(det_at, s0, s + (k - k0) * h, xtol=1e-14, rtol=4 * np.finfo(float).eps)
-                except ValueError as e:
-                    if "different signs" not in str(e):
-                        raise
-                else:
-                    return ConjugateTime(float(t0 + k0 * h + zero), resolved_from)
+                # end; where that flow puts both ends on one side, the sampled change was the
+                # coarse flow's error.
+                right = s + (k - k0) * h
+                if det_at(s0) * det_at(right) <= 0:
+                    return ConjugateTime(float(t0 + k0 * h + brentq(det_at, s0, right, xtol=1e-14,
+                                                                       rtol=4 * np.finfo(float).eps)),
+                                         resolved_from)
             previous = (s, d, k, basis)
         basis = _oriented(phis[m - 1][k] @ basis)
     if resolved_from is None:

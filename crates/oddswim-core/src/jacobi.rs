@@ -17,7 +17,7 @@
 use crate::cancel::par_map;
 use crate::dd::DD;
 use crate::error::{check_finite, check_positive, Error, Result};
-use crate::linalg::equilibrated_determinant;
+use crate::linalg::{signed_determinant, unit_columns, unit_rows};
 use crate::params::{Params, ParamsS};
 use crate::steer::hamiltonian_jet;
 use crate::structure::WEIGHTS;
@@ -169,7 +169,12 @@ impl Dilation {
 /// column, to unit length. The scalings are positive, so the sign is that of dq(t)/dp0's. The
 /// flag says whether the value is above rounding.
 pub fn scaled_determinant(z: &[f64; N]) -> (f64, bool) {
-    equilibrated_determinant(Matrix5::from_fn(|r, c| z[10 + 5 * r + c]), true)
+    let mut a = Matrix5::from_fn(|r, c| z[10 + 5 * r + c]);
+    for _ in 0..3 {
+        unit_rows(&mut a);
+        unit_columns(&mut a);
+    }
+    signed_determinant(&a)
 }
 
 /// The first conjugate time, in tau = t / eps, of the normal extremal from q_e with the

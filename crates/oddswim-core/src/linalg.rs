@@ -200,6 +200,34 @@ fn det_unconditioned<S: Scalar, const N: usize>(mut a: [[S; N]; N]) -> S {
     }
 }
 
+/// Scales every nonzero row of `a` to unit length. The factors are positive, so the sign of
+/// the determinant is kept.
+pub fn unit_rows(a: &mut nalgebra::Matrix5<f64>) {
+    for r in 0..5 {
+        let n = a.row(r).norm();
+        if n > 0.0 {
+            a.row_mut(r).scale_mut(1.0 / n);
+        }
+    }
+}
+
+/// Scales every nonzero column of `a` to unit length, keeping the sign of the determinant.
+pub fn unit_columns(a: &mut nalgebra::Matrix5<f64>) {
+    for c in 0..5 {
+        let n = a.column(c).norm();
+        if n > 0.0 {
+            a.column_mut(c).scale_mut(1.0 / n);
+        }
+    }
+}
+
+/// The determinant of an equilibrated matrix, and whether it is finite and above rounding
+/// (1e-12), so that its sign can be trusted.
+pub fn signed_determinant(a: &nalgebra::Matrix5<f64>) -> (f64, bool) {
+    let d = a.determinant();
+    (d, d.is_finite() && d.abs() > 1e-12)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -236,28 +264,4 @@ mod tests {
     fn singular_is_an_error() {
         assert!(SmallLu::new([[1.0, 2.0], [2.0, 4.0]]).is_err());
     }
-}
-
-/// The determinant of a 5 x 5 matrix equilibrated to unit lengths: every column once, or, with
-/// `rows_too`, three sweeps of every row and then every column. The scalings are positive, so
-/// the sign is the matrix's; the flag says whether the value is finite and above rounding.
-pub fn equilibrated_determinant(mut a: nalgebra::Matrix5<f64>, rows_too: bool) -> (f64, bool) {
-    for _ in 0..if rows_too { 3 } else { 1 } {
-        if rows_too {
-            for r in 0..5 {
-                let n = a.row(r).norm();
-                if n > 0.0 {
-                    a.row_mut(r).scale_mut(1.0 / n);
-                }
-            }
-        }
-        for c in 0..5 {
-            let n = a.column(c).norm();
-            if n > 0.0 {
-                a.column_mut(c).scale_mut(1.0 / n);
-            }
-        }
-    }
-    let d = a.determinant();
-    (d, d.is_finite() && d.abs() > 1e-12)
 }

@@ -8,7 +8,7 @@
 use super::cartan::{initial_state, rhs, Covector, Trajectory};
 use crate::error::{check_positive, Result};
 use crate::jet::Jet;
-use crate::linalg::equilibrated_determinant;
+use crate::linalg::{signed_determinant, unit_columns};
 use crate::structure::WEIGHTS;
 use nalgebra::Matrix5;
 
@@ -78,8 +78,9 @@ pub fn endpoint_differential(y: &[f64; N]) -> [[f64; 5]; 5] {
 pub fn scaled_determinant(t: f64, y: &[f64; N]) -> (f64, bool) {
     let m = endpoint_differential(y);
     let col = [0, -1, -2, -2, 1];
-    let a = Matrix5::from_fn(|r, c| m[r][c] * t.powi(col[c] - i32::from(WEIGHTS[r])));
-    equilibrated_determinant(a, false)
+    let mut a = Matrix5::from_fn(|r, c| m[r][c] * t.powi(col[c] - i32::from(WEIGHTS[r])));
+    unit_columns(&mut a);
+    signed_determinant(&a)
 }
 
 /// The time below which no zero is sought: t = 0 is a zero of every Maxwell function and of
