@@ -29,7 +29,7 @@ fn fields(p: &ParamsS<f64>, alpha: [f64; 2], derivatives: bool) -> Result<[[[f64
 
 /// The velocity G(alpha) (u - alpha) in the body frame: (x, y, theta) rates, then alphadot.
 #[inline]
-pub(crate) fn body_velocity(p: &ParamsS<f64>, alpha: [f64; 2], u: [f64; 2]) -> Result<[f64; 5]> {
+pub fn body_velocity(p: &ParamsS<f64>, alpha: [f64; 2], u: [f64; 2]) -> Result<[f64; 5]> {
     let g = fields(p, alpha, false)?.map(|gi| gi[0]);
     let v = [u[0] - alpha[0], u[1] - alpha[1]];
     Ok(std::array::from_fn(|c| g[0][c] * v[0] + g[1][c] * v[1]))
@@ -37,7 +37,7 @@ pub(crate) fn body_velocity(p: &ParamsS<f64>, alpha: [f64; 2], u: [f64; 2]) -> R
 
 /// The shape equation's right-hand side S(alpha)(u - alpha) and its Jacobian in alpha
 /// (d f_c / d alpha_j), with D S from order-1 jets of the fields.
-pub(crate) fn shape_velocity(
+pub fn shape_velocity(
     p: &ParamsS<f64>,
     alpha: [f64; 2],
     u: [f64; 2],

@@ -109,12 +109,12 @@ pub fn minor_enclosure(
 /// Run f with at least 16 MB of stack: the models over a slab of nu (84 interval coefficients
 /// each, held by value in arrays of jets) need more than the 2 MB of a default thread, such
 /// as a rayon worker's or a caller's. stacker grows the stack in place when it runs short.
-pub(super) fn on_large_stack<T>(f: impl FnOnce() -> T) -> T {
+pub fn on_large_stack<T>(f: impl FnOnce() -> T) -> T {
     stacker::maybe_grow(16 << 20, 64 << 20, f)
 }
 
 /// The Taylor models' degree over the box x, by its half-width (see [`Family`]): 6, 4 or 3.
-pub(super) fn model_degree(x: &[Iv; 2]) -> usize {
+pub fn model_degree(x: &[Iv; 2]) -> usize {
     let (_, rad) = centre_radius(x);
     let r = rad[0].max(rad[1]);
     if r > 0.03 {

@@ -106,10 +106,10 @@ impl Default for StructureOptions {
 
 /// The enclosures of one box: det L, its two partial derivatives, and whether each order of
 /// the growth vector has a minor that excludes 0.
-struct Evaluation {
-    det_l: Iv,
-    gradient: [Iv; 2],
-    growth: bool,
+pub struct Evaluation {
+    pub det_l: Iv,
+    pub gradient: [Iv; 2],
+    pub growth: bool,
 }
 
 fn excludes_zero(v: &Iv) -> bool {
@@ -129,7 +129,7 @@ fn some_minor<C: Coefficient, const N: usize, const L: usize, const K: usize>(
 }
 
 /// The k-subsets of 0..n, in lexicographic order.
-fn subsets<const K: usize>(n: usize) -> Vec<[usize; K]> {
+pub fn subsets<const K: usize>(n: usize) -> Vec<[usize; K]> {
     let mut out = Vec::new();
     let mut s: [usize; K] = std::array::from_fn(|i| i);
     if K > n {
@@ -148,7 +148,7 @@ fn subsets<const K: usize>(n: usize) -> Vec<[usize; K]> {
 }
 
 /// The enclosures over the box x that `need` asks for.
-fn evaluate_with<C: Coefficient, const N: usize, const L: usize>(
+pub fn evaluate_with<C: Coefficient, const N: usize, const L: usize>(
     p: &ParamsS<Iv>,
     x: &[Iv; 2],
     need: Need,
@@ -209,7 +209,7 @@ fn evaluate_with<C: Coefficient, const N: usize, const L: usize>(
 
 /// What an evaluation must enclose beyond det L.
 #[derive(Clone, Copy, PartialEq)]
-enum Need {
+pub enum Need {
     /// The gradient and the growth, unless det L keeps one sign (then nothing else).
     OffSigmaNothing,
     /// The gradient whatever det L does, and no growth.
@@ -344,77 +344,4 @@ pub fn sigma_structure(p: &ParamsS<Iv>, options: &StructureOptions) -> Result<St
         covered,
         symmetry,
     })
-}
-
-#[cfg(test)]
-pub(crate) mod tests {
-    use super::*;
-
-    pub(crate) fn at(nu: f64) -> ParamsS<Iv> {
-        ParamsS {
-            nu: Iv::point(nu),
-            k: Iv::point(1.0),
-            ko: Iv::point(0.0),
-        }
-    }
-
-    #[test]
-    fn the_gradient_enclosure_holds_the_finite_difference_of_det_l() {
-        // Central differences of the f64 det L (an independent method), step 1e-4: their error
-        // is about 1e-8 of the value's scale, far inside the tolerance below.
-        let p = crate::params::Params::new(2.0, 1.0, 0.0).expect("valid");
-        for (a, b) in [(0.3, -0.5), (2.0, 1.0), (-1.2, 2.5)] {
-            let x = [
-                Iv::point(a).hull(Iv::point(a + 1e-9)),
-                Iv::point(b).hull(Iv::point(b + 1e-9)),
-            ];
-            let e = evaluate_with::<f64, 3, 10>(&at(2.0), &x, Need::Gradient).expect("evaluates");
-            let h = 1e-4;
-            let d = |da: f64, db: f64| crate::detl::det_l(&p, [a + da, b + db]).expect("det L");
-            let fd = [
-                (d(h, 0.0) - d(-h, 0.0)) / (2.0 * h),
-                (d(0.0, h) - d(0.0, -h)) / (2.0 * h),
-            ];
-            for (g, f) in e.gradient.iter().zip(fd) {
-                let tol = 1e-6 * f.abs().max(d(0.0, 0.0).abs());
-                assert!(
-                    g.inf() - tol <= f && f <= g.sup() + tol,
-                    "({a}, {b}): {f} not in {g:?}"
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn at_nu_star_the_growth_on_sigma_is_not_2_3_4_5_near_pi_0() {
-        // nu* = 1.198446973422 (docs/certificate.md, "Degree 5"): Sigma passes through the
-        // shape (pi, 0), fixed by alpha -> -alpha, where the degree-4 family has rank 4.
-        let options = StructureOptions {
-            max_level: 10,
-            ..StructureOptions::default()
-        };
-        let s = sigma_structure(&at(1.198446973422), &options).expect("runs");
-        assert!(s.covered && !s.certified());
-        let failing: Vec<&StructureBox> = s
-            .boxes
-            .iter()
-            .filter(|b| !matches!(b.verdict, Verdict::Regular(_) | Verdict::Smooth { .. }))
-            .collect();
-        assert!(!failing.is_empty());
-        for b in failing {
-            let [a, c] = b.cell.sides();
-            // Within a box or so of (pi, 0) on the torus (pi and -pi are one point).
-            let near_pi =
-                a.sup() > std::f64::consts::PI - 0.02 || a.inf() < -std::f64::consts::PI + 0.02;
-            assert!(near_pi && c.inf() < 0.02 && c.sup() > -0.02, "{:?}", b.cell);
-        }
-    }
-
-    #[test]
-    fn subsets_are_all_k_subsets_in_order() {
-        assert_eq!(subsets::<2>(3), vec![[0, 1], [0, 2], [1, 2]]);
-        assert_eq!(subsets::<4>(5).len(), 5);
-        assert_eq!(subsets::<5>(9).len(), 126);
-        assert!(subsets::<3>(2).is_empty());
-    }
 }

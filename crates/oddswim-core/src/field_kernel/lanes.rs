@@ -12,16 +12,16 @@ pub const LANES_AVX2: usize = 4;
 
 /// W values, one per shape (lane).
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Lanes<const W: usize>(pub(crate) [f64; W]);
+pub struct Lanes<const W: usize>(pub [f64; W]);
 
 impl<const W: usize> Lanes<W> {
-    pub(crate) const ZERO: Self = Lanes([0.0; W]);
+    pub const ZERO: Self = Lanes([0.0; W]);
     #[inline(always)]
-    pub(crate) fn splat(x: f64) -> Self {
+    pub fn splat(x: f64) -> Self {
         Lanes([x; W])
     }
     #[inline(always)]
-    pub(crate) fn map2(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
+    pub fn map2(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
         Lanes(std::array::from_fn(|i| f(self.0[i], o.0[i])))
     }
 }
@@ -63,12 +63,12 @@ impl<const W: usize> Neg for Lanes<W> {
 }
 
 /// A function of one angle as a jet in its offset d: coefficients of 1, d, ..., d^(T-1).
-pub(crate) type AngleJet<const W: usize, const T: usize> = [Lanes<W>; T];
+pub type AngleJet<const W: usize, const T: usize> = [Lanes<W>; T];
 
 /// sin, cos, sin 2x, cos 2x of the angles x + d, as jets of T terms in d (T <= 4). Each
 /// coefficient is the derivative's sign pattern times 2^m / m! (exact for m <= 2).
 #[inline(always)]
-pub(crate) fn trig<const W: usize, const T: usize>(
+pub fn trig<const W: usize, const T: usize>(
     s: Lanes<W>,
     c: Lanes<W>,
     s2: Lanes<W>,
@@ -95,9 +95,7 @@ pub(crate) fn trig<const W: usize, const T: usize>(
 }
 
 #[inline(always)]
-pub(crate) fn combine<const W: usize, const T: usize>(
-    terms: &[(f64, &AngleJet<W, T>)],
-) -> AngleJet<W, T> {
+pub fn combine<const W: usize, const T: usize>(terms: &[(f64, &AngleJet<W, T>)]) -> AngleJet<W, T> {
     let mut t = [Lanes::ZERO; T];
     for (w, f) in terms {
         for m in 0..T {
@@ -107,5 +105,5 @@ pub(crate) fn combine<const W: usize, const T: usize>(
     t
 }
 
-pub(crate) type Mat5<const W: usize> = [[Lanes<W>; 5]; 5];
-pub(crate) type Vec5<const W: usize> = [Lanes<W>; 5];
+pub type Mat5<const W: usize> = [[Lanes<W>; 5]; 5];
+pub type Vec5<const W: usize> = [Lanes<W>; 5];

@@ -14,5 +14,5 @@ pub mod lanes;
 pub mod series;
 
 pub use lanes::{LANES_AVX2, LANES_AVX512};
-pub(crate) use series::fields_at;
+pub use series::fields_at;
 pub use series::{angle_trig, fields_f64, KernelParams};

@@ -9,7 +9,7 @@ use super::lanes::{combine, trig, AngleJet, Lanes, Mat5, Vec5};
 /// of `resistance::r_loc_of`, collected the same way), with rows and columns permuted into the
 /// elimination order.
 #[inline(always)]
-pub(crate) fn minus_resistance<const W: usize, const T: usize, const P: usize>(
+pub fn minus_resistance<const W: usize, const T: usize, const P: usize>(
     nu: f64,
     ta: &[AngleJet<W, T>; 4],
     tb: &[AngleJet<W, T>; 4],
@@ -102,7 +102,7 @@ pub(crate) fn minus_resistance<const W: usize, const T: usize, const P: usize>(
 
 /// LDL^T of a symmetric positive definite A0: unit lower L and 1/D.
 #[inline(always)]
-pub(crate) fn ldl<const W: usize>(a: &Mat5<W>) -> (Mat5<W>, Vec5<W>) {
+pub fn ldl<const W: usize>(a: &Mat5<W>) -> (Mat5<W>, Vec5<W>) {
     let mut l = [[Lanes::ZERO; 5]; 5];
     let mut d = [Lanes::ZERO; 5];
     let mut inv = [Lanes::ZERO; 5];
@@ -198,7 +198,7 @@ const STEPS: [Step; 9] = [
 /// B K's column c, (0, 0, 0, k_0c, k_1c), in the elimination order: the right-hand side of the
 /// series solve for g_(c+1).
 #[inline(always)]
-pub(crate) fn stiffness_column<const W: usize>(k: &[[f64; 2]; 2], c: usize) -> Vec5<W> {
+pub fn stiffness_column<const W: usize>(k: &[[f64; 2]; 2], c: usize) -> Vec5<W> {
     ORDER.map(|i| {
         if i >= 3 {
             Lanes::splat(k[i - 3][c])
@@ -212,7 +212,7 @@ pub(crate) fn stiffness_column<const W: usize>(k: &[[f64; 2]; 2], c: usize) -> V
 /// the order) and rhs are in the elimination order; g comes out in the model's. Only the first
 /// C coefficients (1: the value, 3: order 1, 6: order 2, 10: order 3) are computed.
 #[inline(always)]
-pub(crate) fn field_series<const W: usize, const C: usize>(
+pub fn field_series<const W: usize, const C: usize>(
     a: &[Mat5<W>],
     l: &Mat5<W>,
     inv: &Vec5<W>,
@@ -264,7 +264,7 @@ impl KernelParams {
 /// Jets of g1 and g2 about one shape (theta = 0), their first C graded coefficients in plain
 /// f64 (1, x, y, x^2, ...), from R's jet to T terms per angle (P = 2T - 1 parts of A).
 #[inline(always)]
-pub(crate) fn fields_at<const T: usize, const P: usize, const C: usize>(
+pub fn fields_at<const T: usize, const P: usize, const C: usize>(
     p: &KernelParams,
     alpha: [f64; 2],
 ) -> [[[f64; 5]; C]; 2] {

@@ -2,9 +2,9 @@
 //! degrees, and the index tables of products and derivatives, so that the arithmetic in
 //! `jet` is loops over precomputed triples.
 
-pub(super) const NONE: u16 = u16::MAX;
+pub const NONE: u16 = u16::MAX;
 
-pub(super) const fn binomial(n: usize, k: usize) -> usize {
+pub const fn binomial(n: usize, k: usize) -> usize {
     let mut r = 1usize;
     let mut i = 0usize;
     while i < k {
@@ -16,7 +16,7 @@ pub(super) const fn binomial(n: usize, k: usize) -> usize {
 
 /// Exponent vectors in graded order: degree by degree, and within a degree in base-(ORD+1)
 /// counting order of the exponent vector.
-pub(super) const fn exponents<const NV: usize, const LEN: usize>(ord: usize) -> [[u8; NV]; LEN] {
+pub const fn exponents<const NV: usize, const LEN: usize>(ord: usize) -> [[u8; NV]; LEN] {
     // Every vector of total degree <= ord in increasing code order: an odometer that, when a
     // digit pushes the sum past ord, clears it and carries (every code it skips is infeasible).
     let mut all = [[0u8; NV]; LEN];
@@ -116,9 +116,7 @@ const fn sort_key<const NV: usize>(e: &[u16; NV], ord: usize) -> u128 {
     deg * scale + code
 }
 
-pub(super) const fn degrees<const NV: usize, const LEN: usize>(
-    table: &[[u8; NV]; LEN],
-) -> [u8; LEN] {
+pub const fn degrees<const NV: usize, const LEN: usize>(table: &[[u8; NV]; LEN]) -> [u8; LEN] {
     let mut out = [0u8; LEN];
     let mut i = 0;
     while i < LEN {
@@ -149,10 +147,10 @@ const fn product_index<const NV: usize, const LEN: usize>(
 }
 
 /// The product table in a form that loops fast: see [`product_triples`].
-pub(super) struct Triples {
-    pub(super) list: [(u16, u16, u16); MAX_TRIPLES],
-    pub(super) starts: [usize; 16],
-    pub(super) skip_constant: [usize; 16],
+pub struct Triples {
+    pub list: [(u16, u16, u16); MAX_TRIPLES],
+    pub starts: [usize; 16],
+    pub skip_constant: [usize; 16],
 }
 
 /// Capacity of the product-triple table (8 variables at order 2 need 153; 10 at order 3, 1771).
@@ -161,7 +159,7 @@ const MAX_TRIPLES: usize = 4096;
 /// Every product of monomials that stays within the order, as (i, j, index of the product),
 /// sorted by the degree of the product; `starts[d]..starts[d + 1]` are those of degree d.
 /// Degrees above 14 are not supported (far beyond any use here).
-pub(super) const fn product_triples<const NV: usize, const LEN: usize>(
+pub const fn product_triples<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],
     ord: usize,
 ) -> Triples {
@@ -213,7 +211,7 @@ pub(super) const fn product_triples<const NV: usize, const LEN: usize>(
 }
 
 /// For each variable v and monomial m: the index of m + e_v (or NONE) and the exponent factor.
-pub(super) const fn derivative_table<const NV: usize, const LEN: usize>(
+pub const fn derivative_table<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],
     ord: usize,
 ) -> [[(u16, u8); LEN]; NV] {

@@ -11,7 +11,7 @@ use faer::Mat;
 use nalgebra::Complex;
 use std::f64::consts::PI;
 
-type C64 = Complex<f64>;
+pub type C64 = Complex<f64>;
 
 /// The first node count, and the largest (odd, so that the interpolant of degree (N - 1) / 2 is
 /// unique). The factorisation costs O(N^3): beyond 129 nodes (a Newton matrix of order 258)
@@ -23,32 +23,32 @@ const RESOLVED: f64 = 1e-13;
 const MAX_ITERATIONS: usize = 40;
 
 /// N equispaced times over one period of a gait.
-pub(super) struct Grid {
-    pub(super) n: usize,
+pub struct Grid {
+    pub n: usize,
     omega: f64,
     /// twiddle[k] = exp(-2 pi i k / n).
     twiddle: Vec<C64>,
 }
 
 impl Grid {
-    pub(super) fn new(n: usize, omega: f64) -> Grid {
+    pub fn new(n: usize, omega: f64) -> Grid {
         let twiddle = (0..n)
             .map(|k| C64::from_polar(1.0, -2.0 * PI * k as f64 / n as f64))
             .collect();
         Grid { n, omega, twiddle }
     }
 
-    fn half(&self) -> usize {
+    pub fn half(&self) -> usize {
         (self.n - 1) / 2
     }
 
-    pub(super) fn time(&self, j: usize) -> f64 {
+    pub fn time(&self, j: usize) -> f64 {
         2.0 * PI / self.omega * j as f64 / self.n as f64
     }
 
     /// Fourier coefficients c_m, m = -M..=M (index m + M), of samples at the nodes. A direct
     /// sum: at most 129 nodes, and the Newton factorisation costs O(N^3) anyway.
-    pub(super) fn dft(&self, x: &[C64]) -> Vec<C64> {
+    pub fn dft(&self, x: &[C64]) -> Vec<C64> {
         let (n, half) = (self.n, self.half() as i64);
         (-half..=half)
             .map(|m| {
@@ -62,7 +62,7 @@ impl Grid {
 
     /// Entry (j, k) of the differentiation matrix of trigonometric interpolants at the nodes:
     /// (w / 2) (-1)^(j - k) / sin(pi (j - k) / N) off the diagonal, 0 on it (N odd).
-    fn derivative(&self, j: usize, k: usize) -> f64 {
+    pub fn derivative(&self, j: usize, k: usize) -> f64 {
         if j == k {
             return 0.0;
         }
@@ -73,7 +73,7 @@ impl Grid {
 }
 
 /// The value at t of the series with coefficients c (index m + M).
-pub(super) fn series_at(c: &[C64], omega: f64, t: f64) -> C64 {
+pub fn series_at(c: &[C64], omega: f64, t: f64) -> C64 {
     let half = (c.len() - 1) / 2;
     c.iter()
         .enumerate()
@@ -216,18 +216,18 @@ fn tail(c: &[Vec<C64>; 2]) -> f64 {
 }
 
 /// A resolved orbit at its nodes.
-pub(super) struct Resolved {
-    pub(super) grid: Grid,
-    pub(super) shapes: Vec<[f64; 2]>,
+pub struct Resolved {
+    pub grid: Grid,
+    pub shapes: Vec<[f64; 2]>,
     /// The shapes' Fourier coefficients, per component.
-    pub(super) coefficients: [Vec<C64>; 2],
+    pub coefficients: [Vec<C64>; 2],
     /// Newton iterations at the finest grid.
-    pub(super) iterations: usize,
-    pub(super) tail: f64,
+    pub iterations: usize,
+    pub tail: f64,
 }
 
 /// The steady orbit at nodes fine enough to resolve it.
-pub(super) fn resolve(p: &ParamsS<f64>, gait: &Gait) -> Result<Resolved> {
+pub fn resolve(p: &ParamsS<f64>, gait: &Gait) -> Result<Resolved> {
     let harmonics = gait.harmonics().len();
     let mut n = FIRST_NODES.max(8 * harmonics + 1) | 1;
     let mut grid = Grid::new(n, gait.omega());
@@ -264,39 +264,5 @@ pub(super) fn resolve(p: &ParamsS<f64>, gait: &Gait) -> Result<Resolved> {
             })
             .collect();
         grid = finer;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn differentiation_matrix_is_exact_on_the_band() {
-        // d/dt of cos(m w t + 0.3) for every m the interpolant holds, against the derivative
-        // by hand: -m w sin(m w t + 0.3).
-        let grid = Grid::new(17, 1.7);
-        for m in 0..=grid.half() {
-            let x: Vec<f64> = (0..17)
-                .map(|j| (m as f64 * 1.7 * grid.time(j) + 0.3).cos())
-                .collect();
-            for j in 0..17 {
-                let dx: f64 = (0..17).map(|k| grid.derivative(j, k) * x[k]).sum();
-                let exact = -(m as f64) * 1.7 * (m as f64 * 1.7 * grid.time(j) + 0.3).sin();
-                assert!((dx - exact).abs() < 1e-12, "m {m} j {j}: {dx} vs {exact}");
-            }
-        }
-    }
-
-    #[test]
-    fn dft_inverts_series_at() {
-        let grid = Grid::new(9, 2.0);
-        let x: Vec<C64> = (0..9)
-            .map(|j| C64::new((j as f64 * 0.7).sin(), j as f64 * 0.1))
-            .collect();
-        let c = grid.dft(&x);
-        for j in 0..9 {
-            assert!((series_at(&c, 2.0, grid.time(j)) - x[j]).norm() < 1e-14);
-        }
     }
 }

@@ -9,6 +9,7 @@ mod certify;
 mod connection;
 mod detl_kernel;
 mod family_kernel;
+mod internals;
 mod jacobi;
 mod model;
 mod properties;
