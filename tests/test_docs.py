@@ -18,7 +18,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 MODULES = ["oddswim", "oddswim.gait", "oddswim.structure", "oddswim.cost", "oddswim.connection", "oddswim.certify",
            "oddswim.optimal", "oddswim.steer", "oddswim.jacobi", "oddswim.synthesis", "oddswim.synthesis.cartan",
-           "oddswim.synthesis.bridge", "oddswim.synthesis.sphere", "oddswim.synthesis.full", "oddswim.synthesis.cli",
+           "oddswim.synthesis.bridge", "oddswim.synthesis.sphere", "oddswim.synthesis.full", "oddswim.synthesis.targets",
+           "oddswim.synthesis.cli",
            "oddswim.plot", "oddswim.paper",
            "oddswim.reproduce", "oddswim.report"]
 SECTIONS = ("Parameters", "Returns", "Raises", "Examples")

@@ -46,7 +46,7 @@ from . import PiecewiseLinear, Swimmer, _core
 from ._args import _count, _floats, _real, control_weight
 from .jacobi import _first_conjugate, _transitions
 
-__all__ = ["Steering", "steer", "manoeuvres", "SteeringCurve", "cost_curve"]
+__all__ = ["Steering", "steer", "pontryagin_check", "loop_start", "loop_start_names", "manoeuvres", "SteeringCurve", "cost_curve"]
 
 # The segments' tolerance; the Hessians only shape the steps, so fixed-step RK4 suffices there.
 _METHOD = ("dopri", 0, 1e-10, 1e-12)
@@ -173,8 +173,63 @@ class _Shooting:
         return P
 
 
-def _loops(T: float, sense: float, loops: int) -> PiecewiseLinear:
-    """Circular loops of the control about the straight shape."""
+def loop_start_names(starts: int) -> List[str]:
+    """The names of the first ``starts`` initial controls of :func:`steer`, as its ``runs`` give them.
+
+    Parameters
+    ----------
+    starts : int
+        How many, at least 1.
+
+    Returns
+    -------
+    list of str
+
+    Raises
+    ------
+    ValueError
+        If starts is below 1 or not an integer.
+
+    Examples
+    --------
+    >>> loop_start_names(3)
+    ['2 loops of sense +1', '2 loops of sense -1', '3 loops of sense +1']
+    """
+    return [f"{2 + i // 2} loops of sense {(-1) ** i:+d}" for i in range(_count("starts", starts, 1))]
+
+
+def loop_start(T: float, i: int) -> PiecewiseLinear:
+    """The i-th initial control of :func:`steer` (i from 0): 2 + i // 2 circular loops of the
+    control of radius 1/2 about the straight shape, of sense (-1)^i, on [0, T].
+
+    Parameters
+    ----------
+    T : float
+        The horizon, positive.
+    i : int
+        Which start, from 0.
+
+    Returns
+    -------
+    PiecewiseLinear
+        16 nodes a loop.
+
+    Raises
+    ------
+    ValueError
+        If T is not positive and finite, or i is negative or not an integer.
+
+    Examples
+    --------
+    >>> u = loop_start(2.0, 1)
+    >>> u.values.shape, float(u.values[:, 1].min()) < 0
+    ((33, 2), True)
+    """
+    T = _real("T", T)
+    if not np.isfinite(T) or T <= 0:
+        raise ValueError(f"T must be positive and finite, got {T}")
+    i = _count("i", i, 0)
+    loops, sense = 2 + i // 2, (-1.0) ** i
     t = np.linspace(0.0, T, 16 * loops + 1)
     phase = 2 * np.pi * loops * t / T
     return PiecewiseLinear(t, 0.5 * np.stack([np.cos(phase) - 1, sense * np.sin(phase)], axis=1))
@@ -250,6 +305,49 @@ def _pmp(s: Swimmer, times, Q, P, q_start, q_target, W) -> Dict[str, object]:
     return out
 
 
+def pontryagin_check(swimmer: Swimmer, result: Steering, q_start, q_target, W=None) -> Dict[str, object]:
+    """The Pontryagin check of a result of ``steer(..., check=False)``: the dict that ``check=True``
+    would have put in its ``pmp`` (see the module's docstring), for the same start, target and W.
+
+    Parameters
+    ----------
+    swimmer : Swimmer
+        The swimmer ``result`` was computed for.
+    result : Steering
+        A result of :func:`steer`.
+    q_start, q_target : array_like, shape (5,)
+        Its start and target.
+    W : array_like, shape (2, 2), optional
+        Its control weight (default: the identity).
+
+    Returns
+    -------
+    dict
+        ``refined``, ``refined_miss``, ``amplification``, ``conjugate_time`` (where refined), ...
+
+    Raises
+    ------
+    ValueError
+        For states that are not five finite numbers or a bad W.
+    TypeError
+        If swimmer is not a Swimmer or result not a Steering.
+
+    Examples
+    --------
+    >>> from oddswim import Swimmer
+    >>> s = Swimmer(nu=2.0)
+    >>> r = steer(s, np.zeros(5), [0.01, 0, 0, 0, 0], T=1.0, nodes=6, check=False)
+    >>> pontryagin_check(s, r, np.zeros(5), [0.01, 0, 0, 0, 0])["refined"]
+    True
+    """
+    if not isinstance(swimmer, Swimmer):
+        raise TypeError(f"swimmer must be an oddswim.Swimmer, got {type(swimmer).__name__}")
+    if not isinstance(result, Steering):
+        raise TypeError(f"result must be an oddswim.steer.Steering, got {type(result).__name__}")
+    qs, qt = _state("q_start", q_start), _state("q_target", q_target)
+    return _pmp(swimmer, result.times, result.states, result.costate, qs, qt, control_weight(W))
+
+
 def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40, starts: int = 2,
           maxiter: int = 1000, check: bool = True, guess: Optional[PiecewiseLinear] = None) -> Steering:
     """The least-energy control from ``q_start`` to ``q_target`` in time ``T``.
@@ -316,7 +414,7 @@ def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40
     if guess is not None and not isinstance(guess, PiecewiseLinear):
         raise TypeError(f"guess must be an oddswim.PiecewiseLinear, got {type(guess).__name__}")
     tries = [("guess", guess)] if guess is not None else [
-        (f"{2 + i // 2} loops of sense {(-1) ** i:+d}", _loops(T, (-1.0) ** i, 2 + i // 2)) for i in range(starts)]
+        (name, loop_start(T, i)) for i, name in enumerate(loop_start_names(starts))]
     for name, first in tries:
         t0 = np.linspace(0.0, T, grids[0])
         Q, U = _start(swimmer, qs, first, T, t0)

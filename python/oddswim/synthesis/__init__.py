@@ -32,6 +32,11 @@ The full model, with the drift (:mod:`oddswim.synthesis.full`):
 * :func:`deformation`: those times in the dilation's scaling, against the amplitude, with
   their limit (the Cartan value through the isomorphism) and the fitted rate.
 
+Which extremal is optimal, target by target (:mod:`oddswim.synthesis.targets`):
+
+* :func:`target_synthesis`: over a grid of targets, the cheapest of the local minima that the
+  direct method reaches from many starts and by continuation, against ``steer``'s default.
+
 Times on the Cartan group are in the geodesic's arc length. A straight line (strata C4, C5, C7)
 is optimal for all time: its times are ``math.inf``. See ``docs/synthesis.md`` for the method
 and its limits.
@@ -46,9 +51,10 @@ from .cartan import (STRAIGHT, CartanTimes, MaxwellCandidate, cartan_conjugate_t
 from .cli import add_arguments, main, run_cli
 from .full import Deformation, deformation, full_conjugate_times
 from .sphere import NilpotentSphere, nilpotent_sphere
+from .targets import TargetSynthesis, target_synthesis
 
 __all__ = ["MaxwellCandidate", "CartanTimes", "cartan_stratum", "cartan_geodesic",
            "cartan_maxwell_candidates", "cartan_times", "cartan_conjugate_time", "cartan_maxwell_time",
            "cartan_cut_time", "sachkov_maxwell_time_z", "CartanIsomorphism", "cartan_isomorphism",
            "nilpotent_geodesic", "chi_frame_change", "NilpotentSphere", "nilpotent_sphere", "dilate",
-           "full_conjugate_times", "Deformation", "deformation"]
+           "full_conjugate_times", "Deformation", "deformation", "TargetSynthesis", "target_synthesis"]
