@@ -18,7 +18,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 MODULES = ["oddswim", "oddswim.gait", "oddswim.structure", "oddswim.cost", "oddswim.connection", "oddswim.certify",
            "oddswim.optimal", "oddswim.steer", "oddswim.jacobi", "oddswim.synthesis", "oddswim.synthesis.cartan",
-           "oddswim.synthesis.bridge", "oddswim.synthesis.sphere", "oddswim.synthesis.full", "oddswim.synthesis.targets",
+           "oddswim.synthesis.bridge", "oddswim.synthesis.sphere", "oddswim.synthesis.full", "oddswim.synthesis.front", "oddswim.synthesis.targets",
            "oddswim.synthesis.cli",
            "oddswim.plot", "oddswim.paper",
            "oddswim.reproduce", "oddswim.report"]

@@ -520,3 +520,60 @@ def sphere_figure(nu: RationalLike = 2, k: RationalLike = 1, kos: Sequence[Ratio
         bottom.set(xlabel=r"$\alpha_{-1}$", ylabel=r"$\alpha_{+1}$", aspect="equal")
         bottom.legend(fontsize=7, loc="lower left")
     return fig
+
+
+def front_figure(nu: RationalLike = 2, k: RationalLike = 1, kos: Sequence[RationalLike] = (0, "3/5", 1),
+                 eps: float = 4e-3, tau: float = 2.0, n: int = 150) -> "Figure":
+    """The full model's wave front at amplitude eps beside its nilpotent limit, one column per
+    odd modulus (:func:`oddswim.synthesis.full_front`): the ends of the extremals of length tau
+    (cost about eps tau / 2, horizon eps tau) projected onto (x, y, theta) above, onto the shape
+    below; grey is the nilpotent model's front of the same covectors at the same eps.
+
+    Parameters
+    ----------
+    nu, k : int, Fraction or str
+        Rational drag ratio and stiffness.
+    kos : sequence of int, Fraction or str
+        Rational odd moduli, one column each.
+    eps : float
+        The amplitude.
+    tau : float
+        The geodesics' length in the dilated time.
+    n : int
+        Covectors per column.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        For a parameter out of range.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> len(front_figure(kos=(0,), n=4).axes)
+    2
+    """
+    from fractions import Fraction
+
+    from .synthesis import full_front
+
+    fig = _figure(figsize=(4.6 * len(kos), 8.4), layout="constrained")
+    for col, ko in enumerate(kos):
+        f = full_front(nu, k, ko, eps=eps, tau=tau, n=n, progress=False)
+        chi = float(Fraction(ko) / Fraction(k))
+        top = fig.add_subplot(2, len(kos), col + 1, projection="3d")
+        bottom = fig.add_subplot(2, len(kos), len(kos) + col + 1)
+        for pts, colour, label in ((f.nilpotent_ends, "0.6", "nilpotent model"),
+                                   (f.ends, "tab:blue", "full model, with the drift")):
+            top.scatter(pts[:, 0], pts[:, 1], pts[:, 2], s=3, c=colour, label=label, depthshade=False)
+            bottom.scatter(pts[:, 3], pts[:, 4], s=3, c=colour, label=label)
+        top.set(xlabel="x", ylabel="y", zlabel=r"$\vartheta$",
+                title=rf"front, $\varepsilon$ = {eps:g}, $\tau$ = {tau:g}, $\chi$ = {chi:g}")
+        bottom.set(xlabel=r"$\alpha_{-1}$", ylabel=r"$\alpha_{+1}$")
+        bottom.legend(fontsize=7, loc="lower left")
+    return fig

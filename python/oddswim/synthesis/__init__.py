@@ -30,7 +30,9 @@ The full model, with the drift (:mod:`oddswim.synthesis.full`):
 * :func:`full_conjugate_times`: the first conjugate times of the energy problem's normal
   extremals from the straight shape at rest;
 * :func:`deformation`: those times in the dilation's scaling, against the amplitude, with
-  their limit (the Cartan value through the isomorphism) and the fitted rate.
+  their limit (the Cartan value through the isomorphism) and the fitted rate;
+* :func:`full_front`: the ends of many extremals of one length at amplitude eps (the wave
+  front, which holds the sphere), beside the nilpotent model's front, their eps -> 0 limit.
 
 Which extremal is optimal, target by target (:mod:`oddswim.synthesis.targets`):
 
@@ -50,6 +52,7 @@ from .cartan import (STRAIGHT, CartanTimes, MaxwellCandidate, cartan_conjugate_t
                      sachkov_maxwell_time_z)
 from .cli import add_arguments, main, run_cli
 from .full import Deformation, deformation, full_conjugate_times
+from .front import FullFront, full_front, unit_speed_covectors
 from .sphere import NilpotentSphere, nilpotent_sphere
 from .targets import TargetSynthesis, target_synthesis
 
@@ -57,4 +60,4 @@ __all__ = ["MaxwellCandidate", "CartanTimes", "cartan_stratum", "cartan_geodesic
            "cartan_maxwell_candidates", "cartan_times", "cartan_conjugate_time", "cartan_maxwell_time",
            "cartan_cut_time", "sachkov_maxwell_time_z", "CartanIsomorphism", "cartan_isomorphism",
            "nilpotent_geodesic", "chi_frame_change", "NilpotentSphere", "nilpotent_sphere", "dilate",
-           "full_conjugate_times", "Deformation", "deformation", "TargetSynthesis", "target_synthesis"]
+           "full_conjugate_times", "Deformation", "deformation", "FullFront", "full_front", "unit_speed_covectors", "TargetSynthesis", "target_synthesis"]
