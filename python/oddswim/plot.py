@@ -509,17 +509,25 @@ def sphere_figure(nu: RationalLike = 2, k: RationalLike = 1, kos: Sequence[Ratio
     for col, ko in enumerate(kos):
         sph = nilpotent_sphere(nu, k, ko, radius=radius, n=n, progress=False)
         chi = float(Fraction(ko) / Fraction(k))
-        top = fig.add_subplot(2, len(kos), col + 1, projection="3d")
-        bottom = fig.add_subplot(2, len(kos), len(kos) + col + 1)
-        for pts, colour, label, size in ((sph.inside, "0.6", "reached optimally", 3),
-                                         (sph.maxwell, "tab:red", "Maxwell points (cut locus)", 5)):
-            top.scatter(pts[:, 0], pts[:, 1], pts[:, 2], s=size, c=colour, label=label, depthshade=False)
-            bottom.scatter(pts[:, 3], pts[:, 4], s=size, c=colour, label=label)
-        top.set(xlabel="x", ylabel="y", zlabel=r"$\vartheta$",
-                title=rf"nilpotent sphere, r = {radius:g}, $\chi$ = {chi:g}")
-        bottom.set(xlabel=r"$\alpha_{-1}$", ylabel=r"$\alpha_{+1}$", aspect="equal")
-        bottom.legend(fontsize=7, loc="lower left")
+        _projections(fig, len(kos), col, ((sph.inside, "0.6", "reached optimally", 3),
+                                          (sph.maxwell, "tab:red", "Maxwell points (cut locus)", 5)),
+                     rf"nilpotent sphere, r = {radius:g}, $\chi$ = {chi:g}", equal=True)
     return fig
+
+
+def _projections(fig, columns: int, col: int, layers, title: str, equal: bool = False) -> None:
+    """Column col of a two-row figure: points q projected onto (x, y, theta) above and onto the
+    shape below, one scatter per (points, colour, label, size) layer."""
+    top = fig.add_subplot(2, columns, col + 1, projection="3d")
+    bottom = fig.add_subplot(2, columns, columns + col + 1)
+    for pts, colour, label, size in layers:
+        top.scatter(pts[:, 0], pts[:, 1], pts[:, 2], s=size, c=colour, label=label, depthshade=False)
+        bottom.scatter(pts[:, 3], pts[:, 4], s=size, c=colour, label=label)
+    top.set(xlabel="x", ylabel="y", zlabel=r"$\vartheta$", title=title)
+    bottom.set(xlabel=r"$\alpha_{-1}$", ylabel=r"$\alpha_{+1}$")
+    if equal:
+        bottom.set_aspect("equal")
+    bottom.legend(fontsize=7, loc="lower left")
 
 
 def front_figure(nu: RationalLike = 2, k: RationalLike = 1, kos: Sequence[RationalLike] = (0, "3/5", 1),
@@ -566,14 +574,7 @@ def front_figure(nu: RationalLike = 2, k: RationalLike = 1, kos: Sequence[Ration
     for col, ko in enumerate(kos):
         f = full_front(nu, k, ko, eps=eps, tau=tau, n=n, progress=False)
         chi = float(Fraction(ko) / Fraction(k))
-        top = fig.add_subplot(2, len(kos), col + 1, projection="3d")
-        bottom = fig.add_subplot(2, len(kos), len(kos) + col + 1)
-        for pts, colour, label in ((f.nilpotent_ends, "0.6", "nilpotent model"),
-                                   (f.ends, "tab:blue", "full model, with the drift")):
-            top.scatter(pts[:, 0], pts[:, 1], pts[:, 2], s=3, c=colour, label=label, depthshade=False)
-            bottom.scatter(pts[:, 3], pts[:, 4], s=3, c=colour, label=label)
-        top.set(xlabel="x", ylabel="y", zlabel=r"$\vartheta$",
-                title=rf"front, $\varepsilon$ = {eps:g}, $\tau$ = {tau:g}, $\chi$ = {chi:g}")
-        bottom.set(xlabel=r"$\alpha_{-1}$", ylabel=r"$\alpha_{+1}$")
-        bottom.legend(fontsize=7, loc="lower left")
+        _projections(fig, len(kos), col, ((f.nilpotent_ends, "0.6", "nilpotent model", 3),
+                                          (f.ends, "tab:blue", "full model, with the drift", 3)),
+                     rf"front, $\varepsilon$ = {eps:g}, $\tau$ = {tau:g}, $\chi$ = {chi:g}")
     return fig
