@@ -1,7 +1,7 @@
-"""Point-to-point steering at least energy (Problem prob:opt): J*(chi)/J*(0) for a translation, a
-turn, a lateral shift and a move onto Sigma, each from rest in T = 2, by multiple shooting (20
-nodes and the two ends chi = 0 and 1 here, to keep the example short; the documentation's table
-uses 40 nodes), and the optimal x control at chi = 0.6 re-simulated."""
+"""Point-to-point steering at least energy (Problem prob:opt): J*(chi)/J*(0) for a translation and
+a turn, each from rest in T = 2, by multiple shooting (20 nodes and the two ends chi = 0 and 1
+here, to keep the example short; the documentation's table has four manoeuvres on 40 nodes),
+and the optimal x control at chi = 0.6 re-simulated."""
 
 import numpy as np
 from _common import out_path
@@ -11,7 +11,7 @@ from oddswim import steer
 from oddswim.plot import _figure
 
 chis = np.array([0.0, 1.0])
-curve = steer.cost_curve(2.0, 1.0, chis, T=2.0, nodes=20, starts=1, progress=False)
+curve = steer.cost_curve(2.0, 1.0, chis, T=2.0, names=("x", "turn"), nodes=20, starts=1, progress=False)
 print("manoeuvre  " + "  ".join(f"chi={c:.2f}" for c in chis))
 for name in curve.cost:
     print(f"{name:9s}  " + "  ".join(f"{j:8.5f}" for j in curve.cost[name]),

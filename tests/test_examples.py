@@ -1,4 +1,4 @@
-"""The examples run (the steering one takes about a minute and a half) and each saves its figure."""
+"""The examples run (each in seconds, the slowest in about 15) and each saves its figure."""
 
 import pathlib
 import subprocess
