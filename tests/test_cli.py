@@ -22,7 +22,8 @@ def test_version_is_the_package_version():
     assert r.returncode == 0 and r.stdout.strip() == f"oddswim {oddswim.__version__}"
 
 
-@pytest.mark.parametrize("sub", ["detl", "sigma", "exact", "cycle", "certify", "optimise", "curvature", "cartan"])
+@pytest.mark.parametrize("sub", ["detl", "sigma", "exact", "cycle", "certify", "optimise", "curvature", "cartan",
+                                 "synthesis"])
 def test_every_subcommand_has_an_example(sub):
     r = run(sub, "--help")
     assert r.returncode == 0 and "Example" in r.stdout and f"oddswim {sub}" in r.stdout
@@ -111,4 +112,25 @@ def test_cartan_writes_the_times(tmp_path):
                         (["--covector", "0,1,-1,0"], "alpha"), ([], "no covector"),
                         (["--covector", "0,0.5,1,0", "--t-max", "-1"], "t_max")):
         r = run("cartan", *bad)
+        assert r.returncode == 2 and needle in r.stderr, (bad, r.stderr)
+
+
+def test_synthesis_writes_the_cheapest_minimum_found(tmp_path):
+    from oddswim import Swimmer, synthesis
+
+    table = tmp_path / "targets.txt"
+    table.write_text("0.012 0.001 0 0 0\n")
+    out = tmp_path / "s.json"
+    r = run("synthesis", "--ko", "0.6", "--T", "1", "--nodes", "6", "--starts", "2", "--target", "0.01,0,0,0,0",
+            "--file", str(table), "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(out.read_text())
+    want = synthesis.target_synthesis(Swimmer(2.0, 1.0, 0.6), [[0.01, 0, 0, 0, 0], [0.012, 0.001, 0, 0, 0]], 1.0,
+                                      starts=2, nodes=6, progress=False)
+    assert [d["cost"] for d in doc] == list(want.cost) and [d["winner"] for d in doc] == want.winner
+    assert [d["default_cost"] for d in doc] == list(want.default_cost)
+    for bad, needle in ((["--target", "0,1,1"], "--target"), (["--target", "0,1,x,0,0"], "--target"), ([], "no target"),
+                        (["--target", "0.01,0,0,0,0", "--T", "-1"], "T"),
+                        (["--target", "0.01,0,0,0,0", "--nodes", "2"], "nodes")):
+        r = run("synthesis", "--T", "1", *bad) if "--T" not in bad else run("synthesis", *bad)
         assert r.returncode == 2 and needle in r.stderr, (bad, r.stderr)

@@ -19,6 +19,7 @@ ROOT = Path(__file__).resolve().parents[1]
 MODULES = ["oddswim", "oddswim.gait", "oddswim.structure", "oddswim.cost", "oddswim.connection", "oddswim.certify",
            "oddswim.optimal", "oddswim.steer", "oddswim.jacobi", "oddswim.synthesis", "oddswim.synthesis.cartan",
            "oddswim.synthesis.bridge", "oddswim.synthesis.sphere", "oddswim.synthesis.full", "oddswim.synthesis.front", "oddswim.synthesis.targets",
+           "oddswim.synthesis.targets_cli",
            "oddswim.synthesis.cli",
            "oddswim.plot", "oddswim.paper",
            "oddswim.reproduce", "oddswim.report"]
@@ -151,7 +152,8 @@ def test_the_site_builds_with_warnings_as_errors_and_covers_every_public_name(tm
     for name, _, _ in public_callables():
         assert name.rsplit(".", 1)[-1] in everything, name
     cli = (tmp_path / "site" / "cli" / "index.html").read_text()
-    for command in ("detl", "sigma", "exact", "certify", "cycle", "reproduce", "optimise", "curvature", "cartan"):
+    for command in ("detl", "sigma", "exact", "certify", "cycle", "reproduce", "optimise", "curvature", "cartan",
+                    "synthesis"):
         # clap writes "Usage:", argparse (the Python subcommands) "usage:"
         assert f"sage: oddswim {command}" in cli or f"python -m oddswim {command}" in cli, command
     examples = (tmp_path / "site" / "examples" / "index.html").read_text()

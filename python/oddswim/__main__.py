@@ -1,7 +1,9 @@
 """``python -m oddswim reproduce [--out DIR] [--grid N]``: the main job (:mod:`oddswim.reproduce`);
 ``python -m oddswim optimise``: one energy-optimal stroke, as JSON (:mod:`oddswim.optimal`);
 ``python -m oddswim curvature``: the connection's curvature maps (:mod:`oddswim.connection`);
-``python -m oddswim cartan``: Maxwell, cut and conjugate times on the Cartan group (:mod:`oddswim.synthesis`)."""
+``python -m oddswim cartan``: Maxwell, cut and conjugate times on the Cartan group (:mod:`oddswim.synthesis`);
+``python -m oddswim synthesis``: the cheapest steering minimum found for each target
+(:mod:`oddswim.synthesis.targets_cli`)."""
 
 from __future__ import annotations
 
@@ -26,6 +28,11 @@ def main(argv=None) -> int:
     from . import synthesis
 
     synthesis.add_arguments(sub.add_parser("cartan", help="cut and conjugate times on the Cartan group, as JSON"))
+    from .synthesis import targets_cli
+
+    targets_cli.add_arguments(sub.add_parser("synthesis", help="the cheapest steering minimum found for each target, "
+                                             "as JSON", description=targets_cli.DESCRIPTION,
+                                             epilog=targets_cli.EPILOG))
     args = ap.parse_args(argv)
     if args.command == "optimise":
         return run_cli(args)
@@ -33,6 +40,8 @@ def main(argv=None) -> int:
         return connection.run_cli(args)
     if args.command == "cartan":
         return synthesis.run_cli(args)
+    if args.command == "synthesis":
+        return targets_cli.run_cli(args)
     if args.grid < 2:
         ap.error(f"--grid must be at least 2, got {args.grid}")
     from .reproduce import FiguresFailed, reproduce

@@ -7,8 +7,8 @@ from . import _core
 
 def main() -> None:
     # The optimiser drives scipy, the curvature maps numpy's FFT, the Cartan times scipy's
-    # elliptic functions and a range search dask.distributed, so those live in Python; the rest
-    # is the Rust CLI.
+    # elliptic functions, the target synthesis scipy's optimiser and a range search
+    # dask.distributed, so those live in Python; the rest is the Rust CLI.
     if sys.argv[1:2] == ["optimise"]:
         from .optimal import main as optimise
 
@@ -21,6 +21,10 @@ def main() -> None:
         from .synthesis import main as cartan
 
         raise SystemExit(cartan(sys.argv[2:]))
+    if sys.argv[1:2] == ["synthesis"]:
+        from .synthesis.targets_cli import synthesis_main
+
+        raise SystemExit(synthesis_main(sys.argv[2:]))
     args = sys.argv[2:]
     if sys.argv[1:2] == ["certify"] and _range_search(args):
         from .certify import main as certify_range

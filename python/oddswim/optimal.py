@@ -26,6 +26,7 @@ import numpy as np
 
 from . import Gait, Swimmer, _core, cost
 from ._args import _count, _floats, _real
+from ._output import emit_json
 from .gait import SteadyCycle
 from .steer import Steering, steer
 
@@ -381,7 +382,6 @@ def add_arguments(ap) -> None:
 
 def run_cli(args) -> int:
     """``oddswim optimise``: one optimal stroke as JSON; exit status 2 for bad input."""
-    import json
     import sys
 
     try:
@@ -396,13 +396,7 @@ def run_cli(args) -> int:
            "coeffs": st.coefficients.reshape(-1, 2, 2).tolist(),
            "cycle": {"dx": c.dx, "dy": c.dy, "dtheta": c.dtheta, "area": c.area, "alpha0": list(c.alpha0)},
            "runs": [{k: v for k, v in r.items() if k != "x"} for r in st.runs]}
-    text = json.dumps(doc, indent=2)
-    if args.out:
-        with open(args.out, "w") as fh:
-            fh.write(text + "\n")
-    else:
-        print(text)
-    return 0
+    return emit_json(doc, args.out, indent=2)
 
 
 def main(argv=None) -> int:

@@ -22,9 +22,11 @@ use std::sync::{Arc, OnceLock};
     version,
     about = "Geometric control of the odd-elastic Purcell swimmer",
     after_help = "The optimiser, `oddswim optimise`, drives scipy, the curvature maps, `oddswim \
-                  curvature`, numpy's FFT, and the Cartan group's cut and conjugate times, `oddswim \
-                  cartan`, scipy's elliptic functions: they come with the Python package (the oddswim \
-                  command that pip installs, or python -m oddswim optimise / curvature / cartan)."
+                  curvature`, numpy's FFT, the Cartan group's cut and conjugate times, `oddswim \
+                  cartan`, scipy's elliptic functions, and the steering synthesis over targets, \
+                  `oddswim synthesis`, scipy's optimiser: they come with the Python package (the \
+                  oddswim command that pip installs, or python -m oddswim optimise / curvature / \
+                  cartan / synthesis)."
 )]
 struct Cli {
     #[command(subcommand)]

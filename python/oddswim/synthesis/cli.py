@@ -2,18 +2,12 @@
 
 from __future__ import annotations
 
-import math
-from typing import Optional
-
 import numpy as np
 
+from .._output import emit_json, json_time
 from .cartan import cartan_stratum, cartan_times, sachkov_maxwell_time_z  # noqa: F401 (the doctest's)
 
 __all__ = ["main"]
-
-def _json_time(t: float) -> Optional[float]:
-    return None if math.isinf(t) else float(t)
-
 
 def add_arguments(ap) -> None:
     """The options of ``oddswim cartan``."""
@@ -27,7 +21,6 @@ def add_arguments(ap) -> None:
 def run_cli(args) -> int:
     """``oddswim cartan``: the strata, Maxwell, conjugate and cut times of Cartan geodesics, as
     JSON (``null`` for none within the horizon); exit status 2 for bad input."""
-    import json
     import sys
 
     try:
@@ -52,16 +45,10 @@ def run_cli(args) -> int:
     except (ValueError, OSError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    doc = [{"covector": row, "stratum": s, "k": k, "maxwell_z": _json_time(z), "maxwell_v": _json_time(v),
-            "cut": _json_time(c), "conjugate": _json_time(j), "horizon": _json_time(h)}
+    doc = [{"covector": row, "stratum": s, "k": k, "maxwell_z": json_time(z), "maxwell_v": json_time(v),
+            "cut": json_time(c), "conjugate": json_time(j), "horizon": json_time(h)}
            for row, (s, k), z, v, c, j, h in zip(rows, strata, r.maxwell_z, r.maxwell_v, r.cut, r.conjugate, r.horizon)]
-    text = json.dumps(doc, indent=1)
-    if args.out:
-        with open(args.out, "w") as f:
-            f.write(text + "\n")
-    else:
-        print(text)
-    return 0
+    return emit_json(doc, args.out)
 
 
 def main(argv=None) -> int:
