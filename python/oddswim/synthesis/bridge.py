@@ -290,10 +290,8 @@ def _sympy_fields(n: "structure.Nilpotent"):
 
 
 @functools.lru_cache(maxsize=32)
-@functools.lru_cache(maxsize=16)
 def _nilpotent_hamiltonian_flow(nu: Fraction, k: Fraction, ko: Fraction):
-    """(q, p)' of H = (<p, f1hat>^2 + <p, f2hat>^2) / 2, as a numpy function made by sympy
-    (kept per model: making it costs far more than one geodesic)."""
+    """(q, p)' of H = (<p, f1hat>^2 + <p, f2hat>^2) / 2, as a numpy function made by sympy."""
     import sympy as sp
 
     y, f = _sympy_fields(structure.nilpotent(nu, k, ko))
