@@ -173,6 +173,15 @@ class _Shooting:
         return P
 
 
+#: How many of the loop starts :func:`steer` weighs by default: a loop of each sense.
+DEFAULT_STARTS = 2
+
+
+def _loop_spec(i: int) -> Tuple[int, int]:
+    """The loops and the sense of start i: 2, 2, 3, 3, ... loops, of sense +1, -1, +1, ..."""
+    return 2 + i // 2, (-1) ** i
+
+
 def loop_start_names(starts: int) -> List[str]:
     """The names of the first ``starts`` initial controls of :func:`steer`, as its ``runs`` give them.
 
@@ -195,7 +204,7 @@ def loop_start_names(starts: int) -> List[str]:
     >>> loop_start_names(3)
     ['2 loops of sense +1', '2 loops of sense -1', '3 loops of sense +1']
     """
-    return [f"{2 + i // 2} loops of sense {(-1) ** i:+d}" for i in range(_count("starts", starts, 1))]
+    return ["{} loops of sense {:+d}".format(*_loop_spec(i)) for i in range(_count("starts", starts, 1))]
 
 
 def loop_start(T: float, i: int) -> PiecewiseLinear:
@@ -229,7 +238,7 @@ def loop_start(T: float, i: int) -> PiecewiseLinear:
     if not np.isfinite(T) or T <= 0:
         raise ValueError(f"T must be positive and finite, got {T}")
     i = _count("i", i, 0)
-    loops, sense = 2 + i // 2, (-1.0) ** i
+    loops, sense = _loop_spec(i)
     t = np.linspace(0.0, T, 16 * loops + 1)
     phase = 2 * np.pi * loops * t / T
     return PiecewiseLinear(t, 0.5 * np.stack([np.cos(phase) - 1, sense * np.sin(phase)], axis=1))
@@ -348,7 +357,7 @@ def pontryagin_check(swimmer: Swimmer, result: Steering, q_start, q_target, W=No
     return _pmp(swimmer, result.times, result.states, result.costate, qs, qt, control_weight(W))
 
 
-def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40, starts: int = 2,
+def steer(swimmer: Swimmer, q_start, q_target, T: float, W=None, nodes: int = 40, starts: int = DEFAULT_STARTS,
           maxiter: int = 1000, check: bool = True, guess: Optional[PiecewiseLinear] = None) -> Steering:
     """The least-energy control from ``q_start`` to ``q_target`` in time ``T``.
 

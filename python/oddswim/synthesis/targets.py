@@ -28,7 +28,7 @@ import numpy as np
 
 from .. import PiecewiseLinear, Swimmer
 from .._args import _count, _real
-from ..steer import loop_start, loop_start_names, pontryagin_check, steer
+from ..steer import DEFAULT_STARTS, Steering, loop_start, loop_start_names, pontryagin_check, steer
 
 __all__ = ["TargetSynthesis", "target_synthesis"]
 
@@ -81,6 +81,15 @@ class TargetSynthesis:
                 f"is only a local minimum at {len(bad)}" + (f": {where}" if where else ""))
 
 
+def _default_cost(loops: List[Steering], swimmer: Swimmer, qs, q, T: float, nodes: int) -> float:
+    """What ``steer``'s default returns at q. Its starts are the first loops run here, each run
+    alone from the same control: pick among them as it does (the first of the converged
+    runs of least cost) instead of solving them again."""
+    if len(loops) < DEFAULT_STARTS:
+        return steer(swimmer, qs, q, T, nodes=nodes, check=False).cost
+    return max(loops[:DEFAULT_STARTS], key=lambda r: (r.runs[0]["success"], -r.cost)).cost
+
+
 def _time(pmp: dict) -> float:
     t = pmp.get("conjugate_time", np.nan)
     return float(t) if isinstance(t, (int, float)) else np.nan
@@ -93,7 +102,8 @@ def target_synthesis(swimmer: Swimmer, targets, T: float, q_start=None, starts: 
     For each target, in the order given, the direct method runs from ``starts`` loops of the
     control and from the cheapest solutions of the ``continuation`` targets before it (order the
     targets so that neighbours follow each other). The cheapest converged run wins; its
-    Pontryagin check is run. ``steer``'s default is run too, for the comparison.
+    Pontryagin check is run. ``steer``'s default, for the comparison, is read off the loop runs
+    it shares with these (it is run alone only when ``starts`` is below its default count).
 
     Parameters
     ----------
@@ -174,7 +184,7 @@ def target_synthesis(swimmer: Swimmer, targets, T: float, q_start=None, starts: 
         cost.append(best_cost)
         winner.append(name)
         count.append(len(ok))
-        default.append(steer(swimmer, qs, q, T, nodes=nodes, check=False).cost)
+        default.append(_default_cost([r for _, r in runs[:starts]], swimmer, qs, q, T, nodes))
         refined.append(bool(checked["refined"]))
         # A winner that is not refined has no conjugate time; ``refined`` says so.
         tconj.append(_time(checked))
