@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import numpy as np
-
-from .._output import emit_json, json_time
+from .._output import emit_json, json_time, read_rows
 from .cartan import cartan_stratum, cartan_times, sachkov_maxwell_time_z  # noqa: F401 (the doctest's)
 
 __all__ = ["main"]
@@ -24,22 +22,7 @@ def run_cli(args) -> int:
     import sys
 
     try:
-        rows = []
-        for text in args.covector:
-            parts = text.split(",")
-            if len(parts) != 4:
-                raise ValueError(f"--covector takes four numbers theta0,c0,alpha,beta, got {text!r}")
-            try:
-                rows.append([float(p) for p in parts])
-            except ValueError:
-                raise ValueError(f"--covector takes four numbers theta0,c0,alpha,beta, got {text!r}") from None
-        if args.file:
-            table = np.loadtxt(args.file, ndmin=2)
-            if table.shape[1] != 4:
-                raise ValueError(f"--file {args.file}: rows of four numbers expected, got {table.shape[1]}")
-            rows.extend(table.tolist())
-        if not rows:
-            raise ValueError("no covector: give --covector or --file")
+        rows = read_rows(args.covector, args.file, "--covector", "theta0,c0,alpha,beta")
         r = cartan_times(rows, args.t_max)
         strata = [cartan_stratum(*row) for row in rows]
     except (ValueError, OSError) as e:

@@ -3,28 +3,13 @@ default, as JSON (:func:`oddswim.synthesis.target_synthesis`)."""
 
 from __future__ import annotations
 
-from typing import List
-
-import numpy as np
-
-from .._output import emit_json, json_time
+from .._output import emit_json, json_time, read_rows
 
 __all__ = ["synthesis_main"]
 
 DESCRIPTION = ("The cheapest steering minimum found for each target, from rest in time T (loops of the control, "
                "continuation from the targets before, and the reflection), beside steer's default, as JSON.")
 EPILOG = "Example: oddswim synthesis --ko 0.6 --T 4 --target 0.015,0.004,-0.04,0,0 --target 0.015,-0.004,0.04,0,0"
-
-
-def _target(text: str) -> List[float]:
-    parts = text.split(",")
-    try:
-        values = [float(p) for p in parts]
-    except ValueError:
-        values = []
-    if len(values) != 5:
-        raise ValueError(f"--target takes five numbers x,y,theta,alpha_m1,alpha_p1, got {text!r}")
-    return values
 
 
 def add_arguments(ap) -> None:
@@ -93,14 +78,7 @@ def run_cli(args) -> int:
     from .targets import target_synthesis
 
     try:
-        rows = [_target(t) for t in args.target]
-        if args.file:
-            table = np.loadtxt(args.file, ndmin=2)
-            if table.shape[1] != 5:
-                raise ValueError(f"--file {args.file}: rows of five numbers expected, got {table.shape[1]}")
-            rows.extend(table.tolist())
-        if not rows:
-            raise ValueError("no target: give --target or --file")
+        rows = read_rows(args.target, args.file, "--target", "x,y,theta,alpha_m1,alpha_p1")
         r = target_synthesis(Swimmer(args.nu, args.k, args.ko), rows, args.T, starts=args.starts,
                              continuation=args.continuation, nodes=args.nodes)
     except (ValueError, OSError, RuntimeError) as e:
