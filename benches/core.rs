@@ -79,6 +79,33 @@ fn bench(c: &mut Criterion) {
         });
     }
     g.finish();
+    // The Cartan exponential map at one (covector, time): an oscillation and a rotation in closed
+    // form, and a short phase that falls back to the integrated flow.
+    use oddswim_core::synthesis::{cartan::Covector, exponential};
+    let mut g = c.benchmark_group("cartan exponential");
+    for (name, cov, t) in [
+        (
+            "oscillation closed form",
+            Covector::new(0.3, 0.5, 1.0, -0.4),
+            2.5,
+        ),
+        (
+            "rotation closed form",
+            Covector::new(-1.0, -3.0, 0.3, 2.0),
+            2.5,
+        ),
+        (
+            "short phase integrated",
+            Covector::new(0.3, 0.5, 1e-4, -0.4),
+            2.5,
+        ),
+    ] {
+        let cov = cov.expect("valid covector");
+        g.bench_function(name, |b| {
+            b.iter(|| exponential::exponential(black_box(&cov), t))
+        });
+    }
+    g.finish();
 }
 
 criterion_group!(benches, bench);

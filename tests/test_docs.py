@@ -17,7 +17,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 MODULES = ["oddswim", "oddswim.gait", "oddswim.structure", "oddswim.cost", "oddswim.connection", "oddswim.certify",
-           "oddswim.optimal", "oddswim.steer", "oddswim.jacobi", "oddswim.synthesis", "oddswim.synthesis.cartan",
+           "oddswim.optimal", "oddswim.steer", "oddswim.jacobi", "oddswim.synthesis", "oddswim.synthesis.cartan", "oddswim.synthesis.exponential",
            "oddswim.synthesis.bridge", "oddswim.synthesis.sphere", "oddswim.synthesis.full", "oddswim.synthesis.front", "oddswim.synthesis.targets",
            "oddswim.synthesis.targets_cli",
            "oddswim.synthesis.cli",

@@ -41,7 +41,8 @@ EXPECTED = {
     "bracket_generation_through_nu_star": BP, "bracket_generation_for_every_nu_above_1": BP,
     "sigma_structure_at_nu_2": BP, "step_at_the_reflection_fixed_shapes": BP,
     # the first open question's anchor, the Cartan group
-    "cartan_maxwell_time_of_z": BP, "cartan_conjugate_time_after_the_cut_time": BP,
+    "cartan_maxwell_time_of_z": BP, "cartan_exponential_in_closed_form": BP,
+    "cartan_conjugate_time_after_the_cut_time": BP,
     "cartan_isomorphism_of_the_nilpotent_model": BP, "full_model_conjugate_time_tends_to_the_cartan_value": BP,
     # the third open question, and the connection's estimate of Table 1
     "isotropic_rotator": BP, "table1_curvature_estimate": BP,

@@ -45,6 +45,7 @@ __all__ = [
     "degree_five_singular_values",
     "cartan_geodesic",
     "cartan_times",
+    "cartan_exponential",
     "cartan_candidates",
     "cartan_stratum",
     "full_conjugate_times",
@@ -266,6 +267,9 @@ def degree_five_singular_values(
 def cartan_geodesic(
     theta0: float, c0: float, alpha: float, beta: float, times: npt.NDArray[np.float64]
 ) -> npt.NDArray[np.float64]: ...
+def cartan_exponential(
+    covectors: npt.NDArray[np.float64], times: npt.NDArray[np.float64]
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.bool_]]: ...
 def cartan_times(
     covectors: npt.NDArray[np.float64], t_max: Optional[float] = None
 ) -> list[npt.NDArray[np.float64]]: ...

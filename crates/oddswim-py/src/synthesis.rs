@@ -7,6 +7,7 @@ use crate::swimmer::PySwimmer;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use oddswim_core::synthesis::cartan::{self, Covector, Stratum};
+use oddswim_core::synthesis::exponential;
 use oddswim_core::synthesis::maxwell::{self, MaxwellFunction, Outcome};
 use pyo3::prelude::*;
 
@@ -24,6 +25,27 @@ fn cartan_geodesic<'py>(
     let ts = times.as_array().to_vec();
     let states = interruptible(py, move || cartan::geodesic(&cov, &ts))?;
     Ok(Array2::from_shape_fn((states.len(), 7), |(i, j)| states[i][j]).into_pyarray(py))
+}
+
+/// The exponential map at covector rows (theta0, c0, alpha, beta) and one time each: the closed
+/// form where it keeps its digits, the flow elsewhere; states (theta, c, x, y, z, v, w), shape
+/// (n, 7), and whether each came from the closed form.
+#[pyfunction]
+fn cartan_exponential<'py>(
+    py: Python<'py>,
+    covectors: PyReadonlyArray2<'py, f64>,
+    times: PyReadonlyArray1<'py, f64>,
+) -> CoreResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<bool>>)> {
+    let covs = rows::<4>(&covectors, "columns of covectors (theta0, c0, alpha, beta)")?
+        .into_iter()
+        .map(|r| Covector::new(r[0], r[1], r[2], r[3]))
+        .collect::<oddswim_core::Result<Vec<_>>>()?;
+    let ts = times.as_array().to_vec();
+    let out = interruptible(py, move || exponential::exponential_many(&covs, &ts))?;
+    Ok((
+        Array2::from_shape_fn((out.len(), 7), |(i, j)| out[i].0[j]).into_pyarray(py),
+        out.iter().map(|o| o.1).collect::<Vec<_>>().into_pyarray(py),
+    ))
 }
 
 /// The first Maxwell times of z and V, the first conjugate time (inf where none lies within
@@ -158,6 +180,7 @@ fn none_as_inf<'py>(
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cartan_geodesic, m)?)?;
     m.add_function(wrap_pyfunction!(cartan_times, m)?)?;
+    m.add_function(wrap_pyfunction!(cartan_exponential, m)?)?;
     m.add_function(wrap_pyfunction!(cartan_candidates, m)?)?;
     m.add_function(wrap_pyfunction!(cartan_stratum, m)?)?;
     m.add_function(wrap_pyfunction!(full_conjugate_times, m)?)?;

@@ -92,6 +92,36 @@ def cartan_maxwell_time_of_z() -> Claim:
                  "integrating the reflected geodesic; docs/synthesis.md")
 
 
+@claim(cost=0.5)
+def cartan_exponential_in_closed_form() -> Claim:
+    rng = np.random.default_rng(22)
+    n, checked = 20000, 24
+    cov = np.column_stack([rng.uniform(-np.pi, np.pi, n), rng.normal(0, 1.5, n), rng.exponential(1.0, n),
+                           rng.uniform(-np.pi, np.pi, n)])
+    t = rng.uniform(0.5, 5.0, n)
+    q, closed = synthesis.cartan_exponential(cov[:, 0], cov[:, 1], cov[:, 2], cov[:, 3], t, with_method=True)
+    share = float(np.mean(closed))
+    # The first `checked` geodesics that the closed form gave, against DOP853 on (q, p) in R^10.
+    idx = np.flatnonzero(closed)[:checked]
+    gaps = []
+    for i in idx:
+        theta0, c0, alpha, beta = cov[i]
+        end = _ends((theta0, c0, alpha * math.sin(beta), -alpha * math.cos(beta)), [t[i]])[:5, -1]
+        gaps.append(np.max(np.abs(q[i, 2:] - end) / t[i] ** WEIGHTS))
+    worst = float(np.max(gaps))
+    return Claim("open question 1 (the optimal synthesis): its anchor",
+                 "the Cartan group's exponential map in closed form (Jacobi's elliptic functions)",
+                 "not addressed (the synthesis needs the exponential map; Sachkov gives it in elliptic functions)",
+                 f"{n} random covectors at t in (0.5, 5): {share * 100:.1f} % in closed form (the rest, short "
+                 f"phases or within 1e-6 of the separatrix, integrated); {len(idx)} closed-form end points "
+                 f"against scipy's DOP853 on the full Hamiltonian system: largest gap {worst:.1e} in the "
+                 f"dilation-invariant norm max |dq_i| / t^(w_i)",
+                 "gap below 1e-10 at every point checked, and at least 90 % in closed form",
+                 beyond(worst < 1e-10 and share >= 0.9),
+                 "oddswim.synthesis.cartan_exponential; the derivation and the fallback rule are in "
+                 "docs/synthesis.md; BENCHMARKS.md times 10^6 geodesics")
+
+
 @claim(cost=4.0)
 def cartan_conjugate_time_after_the_cut_time() -> Claim:
     rng = np.random.default_rng(22)

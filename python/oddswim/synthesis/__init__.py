@@ -8,6 +8,8 @@ given by its pendulum at t = 0: ``theta0``, ``c0``, ``alpha >= 0`` and ``beta``,
 ``theta' = c``, ``c' = -alpha sin(theta - beta)``.
 
 * :func:`cartan_geodesic`: the states (theta, c, x, y, z, v, w) along a geodesic.
+* :func:`cartan_exponential`: the exponential map in closed form, through Jacobi's elliptic
+  functions, for many geodesics at once (:mod:`oddswim.synthesis.exponential`).
 * :func:`cartan_conjugate_time`: the first zero of the Jacobian of the endpoint map, from
   Jacobi fields carried as jets.
 * :func:`cartan_maxwell_candidates`, :func:`cartan_maxwell_time`: the zeros of z and of
@@ -50,13 +52,14 @@ from .bridge import WEIGHTS, CartanIsomorphism, cartan_isomorphism, chi_frame_ch
 from .cartan import (STRAIGHT, CartanTimes, MaxwellCandidate, cartan_conjugate_time, cartan_cut_time,
                      cartan_geodesic, cartan_maxwell_candidates, cartan_maxwell_time, cartan_stratum, cartan_times,
                      sachkov_maxwell_time_z)
+from .exponential import cartan_exponential
 from .cli import add_arguments, main, run_cli
 from .full import Deformation, deformation, full_conjugate_times
 from .front import FullFront, full_front, unit_speed_covectors
 from .sphere import NilpotentSphere, nilpotent_sphere
 from .targets import TargetSynthesis, target_synthesis
 
-__all__ = ["MaxwellCandidate", "CartanTimes", "cartan_stratum", "cartan_geodesic",
+__all__ = ["MaxwellCandidate", "CartanTimes", "cartan_stratum", "cartan_geodesic", "cartan_exponential",
            "cartan_maxwell_candidates", "cartan_times", "cartan_conjugate_time", "cartan_maxwell_time",
            "cartan_cut_time", "sachkov_maxwell_time_z", "CartanIsomorphism", "cartan_isomorphism",
            "nilpotent_geodesic", "chi_frame_change", "NilpotentSphere", "nilpotent_sphere", "dilate",

@@ -8,6 +8,7 @@ mod centroid;
 mod certify;
 mod connection;
 mod detl_kernel;
+mod exponential;
 mod family_kernel;
 mod internals;
 mod jacobi;
