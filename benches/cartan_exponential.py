@@ -17,6 +17,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
 from baselines.closed_cartan import exponential_mpmath, exponential_numpy  # noqa: E402
+from bench import best_of  # noqa: E402
 from oddswim.synthesis import cartan_exponential  # noqa: E402
 
 WEIGHTS = np.array([0, 0, 1, 1, 2, 3, 3])
@@ -28,23 +29,14 @@ def sample(n, seed=0):
             rng.uniform(-np.pi, np.pi, n), rng.uniform(0.5, 5, n))
 
 
-def best(f, repeat=3):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = f()
-        times.append(time.perf_counter() - t0)
-    return min(times), out
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--n", type=int, default=1_000_000)
     ap.add_argument("--mp", type=int, default=200)
     a = ap.parse_args()
     args = sample(a.n)
-    t_engine, (q, closed) = best(lambda: cartan_exponential(*args, with_method=True))
-    t_numpy, q_np = best(lambda: exponential_numpy(*args))
+    t_engine, (q, closed) = best_of(lambda: cartan_exponential(*args, with_method=True))
+    t_numpy, q_np = best_of(lambda: exponential_numpy(*args))
     print(f"{a.n} geodesics: engine {t_engine:.3f} s ({closed.mean() * 100:.2f} % in closed form), "
           f"NumPy/scipy {t_numpy:.3f} s: {t_numpy / t_engine:.1f}x")
     t = args[4][:, None]

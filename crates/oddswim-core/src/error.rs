@@ -58,3 +58,17 @@ pub fn check_positive(name: &'static str, value: f64) -> Result<f64> {
         })
     }
 }
+
+/// Reject anything but a non-negative finite number, naming the value.
+pub fn check_non_negative(name: &'static str, value: f64) -> Result<f64> {
+    check_finite(name, value)?;
+    if value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            requirement: "non-negative",
+            value: value.to_string(),
+        })
+    }
+}

@@ -5,7 +5,7 @@
 //! within a guard band of zero is redone in double-double.
 
 use crate::detl::{det_l_generic, det_l_with_gradient};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, check_non_negative, Error, Result};
 use crate::params::Params;
 use crate::svd::singular_values;
 use crate::{Method, Swimmer, DD};
@@ -75,13 +75,7 @@ pub fn bisect(p: &Params, a: [f64; 2], b: [f64; 2], tol: f64) -> Result<SigmaPoi
     ] {
         check_finite(name, v)?;
     }
-    if tol < 0.0 {
-        return Err(Error::InvalidParameter {
-            name: "tol",
-            requirement: "non-negative",
-            value: tol.to_string(),
-        });
-    }
+    check_non_negative("tol", tol)?;
     let ev = Evaluator::new(p);
     let (fa, fb) = (ev.value(a)?, ev.value(b)?);
     if fa == 0.0 {

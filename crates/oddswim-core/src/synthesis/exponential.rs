@@ -22,7 +22,7 @@
 //! so [`jacobi`] computes them by the arithmetic-geometric mean, as Cephes and scipy do.
 
 use super::cartan::{self, Covector};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_non_negative, Error, Result};
 use crate::ode::dopri;
 use rayon::prelude::*;
 
@@ -342,15 +342,7 @@ fn reduced(angle: f64) -> f64 {
 }
 
 fn check_time(t: f64) -> Result<f64> {
-    check_finite("t", t)?;
-    if t < 0.0 {
-        return Err(Error::InvalidParameter {
-            name: "t",
-            requirement: "non-negative",
-            value: t.to_string(),
-        });
-    }
-    Ok(t)
+    check_non_negative("t", t)
 }
 
 /// The closed form alone, (theta, c, x, y, z, v, w) at time t >= 0, whatever its accuracy.
