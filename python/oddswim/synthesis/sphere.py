@@ -12,7 +12,8 @@ import numpy as np
 from .. import structure
 from .._args import RationalLike, _count, _real
 from .bridge import cartan_isomorphism, dilate
-from .cartan import cartan_geodesic, cartan_times
+from .cartan import cartan_times
+from .exponential import cartan_exponential
 
 __all__ = ["NilpotentSphere", "nilpotent_sphere"]
 
@@ -91,9 +92,10 @@ def nilpotent_sphere(nu: RationalLike = 2, k: RationalLike = 1, ko: RationalLike
     frac = rng.uniform(0.05, 1.0, count)
     found = np.isfinite(cut)  # a cut time beyond the default horizon is not drawn
     cov, cut, frac = cov[found], cut[found], frac[found]
-    ends = np.array([cartan_geodesic(c[0], c[1], c[2], c[3], [0.0, f * t, t])[1:, 2:]
-                     for c, f, t in zip(cov, frac, cut)])
-    ends_in, ends_cut = ends[:, 0], ends[:, 1]
+    # The ends at s t_c and at t_c, by the exponential map (closed form) in one call.
+    both = np.tile(cov, (2, 1))
+    ends = cartan_exponential(both[:, 0], both[:, 1], both[:, 2], both[:, 3], np.concatenate([frac * cut, cut]))[:, 2:]
+    ends_in, ends_cut = ends[:len(cut)], ends[len(cut):]
     maxwell_c = dilate(ends_cut, r / cut)
     inside_c = dilate(ends_in, r / (frac * cut))
     L = np.array(structure.nilpotent(nu, k, ko).L, dtype=float)
