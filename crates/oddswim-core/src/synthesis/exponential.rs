@@ -37,75 +37,105 @@ pub const MIN_PHASE: f64 = 0.1;
 /// 1e-16 / dn: the primitives, read off the amplitude, lose as much.
 pub const MIN_MC: f64 = 1e-6;
 
-/// am(u | m), sn, cn and dn for 0 <= m < 1, given m and mc = 1 - m (each computed where it
-/// keeps its digits), by the descending AGM (Abramowitz and Stegun 16.4).
-pub fn jacobi(u: f64, m: f64, mc: f64) -> [f64; 4] {
-    let mut a = [0.0f64; 16];
-    let mut c = [0.0f64; 16];
-    let (mut an, mut bn) = (1.0f64, mc.sqrt());
-    a[0] = 1.0;
-    c[0] = m.sqrt();
-    let mut n = 0;
-    while n < 15 && c[n].abs() > f64::EPSILON * a[n] {
-        let a1 = 0.5 * (an + bn);
-        let b1 = (an * bn).sqrt();
-        n += 1;
-        a[n] = a1;
-        c[n] = 0.5 * (an - bn);
-        (an, bn) = (a1, b1);
-    }
-    let mut phi = f64::from(1u32 << n) * a[n] * u;
-    for j in (1..=n).rev() {
-        phi = 0.5 * (phi + (c[j] / a[j] * phi.sin()).asin());
-    }
-    let (sn, cn) = phi.sin_cos();
-    // dn^2 = mc + m cn^2 has no cancellation where dn is small (m near 1, sn near 1).
-    [phi, sn, cn, (mc + m * cn * cn).sqrt()]
-}
-
-/// F(phi | m) and D(phi | m) = int_0^phi sin^2 / Delta (so that E = F - m D), through ellip's
-/// Carlson R_F and R_D with Delta^2 = mc + m cos^2 phi: ellip's own F, E and D form 1 - m sin^2
-/// and lose about 1e-13 near phi = pi/2 as m tends to 1.
-pub fn legendre_f_d(phi: f64, m: f64, mc: f64) -> Result<(f64, f64)> {
-    Legendre::new(m, mc)?.f_d(phi)
-}
-
-fn carlson(x: f64, y: f64) -> Result<(f64, f64)> {
-    Ok((
-        elliptic("elliprf", ellip::elliprf(x, y, 1.0))?,
-        elliptic("elliprd", ellip::elliprd(x, y, 1.0))?,
-    ))
-}
-
-/// F and D of one modulus, with the complete integrals K = R_F(0, mc, 1) and
-/// D(pi/2) = R_D(0, mc, 1) / 3 computed once for the half-periods.
-struct Legendre {
+/// One modulus: m and mc = 1 - m (each computed where it keeps its digits), its descending AGM
+/// (Abramowitz and Stegun 16.4 and 17.6), and the complete integrals K and D(pi/2) read off it.
+pub struct Modulus {
     m: f64,
     mc: f64,
+    a: [f64; 16],
+    c: [f64; 16],
+    n: usize,
     k: f64,
     dk: f64,
 }
 
-impl Legendre {
-    fn new(m: f64, mc: f64) -> Result<Self> {
-        let (k, rd) = carlson(0.0, mc)?;
-        Ok(Legendre {
+impl Modulus {
+    /// The AGM of (1, sqrt(mc)), with c_n = c_(n-1)^2 / (4 a_n): the difference a - b would lose
+    /// c's relative digits for small m. K = pi / (2 a_N), and
+    /// D(pi/2) = (K - E) / m = (K / 2) sum 2^n c_n^2 / m, summed without the cancellation.
+    pub fn new(m: f64, mc: f64) -> Self {
+        let mut a = [0.0f64; 16];
+        let mut c = [0.0f64; 16];
+        let (mut an, mut bn) = (1.0f64, mc.sqrt());
+        a[0] = 1.0;
+        c[0] = m.sqrt();
+        let (mut n, mut ratio, mut sum) = (0, 1.0f64, 1.0f64);
+        while n < 15 && c[n] > f64::EPSILON * a[n] {
+            let a1 = 0.5 * (an + bn);
+            bn = (an * bn).sqrt();
+            an = a1;
+            n += 1;
+            a[n] = a1;
+            c[n] = c[n - 1] * c[n - 1] / (4.0 * a1);
+            // ratio = c_n^2 / m, from c_n^2 = c_(n-1)^4 / (16 a_n^2).
+            ratio *= c[n - 1] * c[n - 1] / (16.0 * a1 * a1);
+            sum += f64::from(1u32 << n) * ratio;
+        }
+        let k = std::f64::consts::FRAC_PI_2 / a[n];
+        Modulus {
             m,
             mc,
+            a,
+            c,
+            n,
             k,
-            dk: rd / 3.0,
-        })
+            dk: 0.5 * k * sum,
+        }
     }
 
-    fn f_d(&self, phi: f64) -> Result<(f64, f64)> {
+    /// am(u | m), sn, cn and dn.
+    pub fn jacobi(&self, u: f64) -> [f64; 4] {
+        let (a, c) = (&self.a, &self.c);
+        let mut phi = f64::from(1u32 << self.n) * a[self.n] * u;
+        for j in (1..=self.n).rev() {
+            phi = 0.5 * (phi + (c[j] / a[j] * phi.sin()).asin());
+        }
+        let (sn, cn) = phi.sin_cos();
+        // dn^2 = mc + m cn^2 has no cancellation where dn is small (m near 1, sn near 1).
+        [phi, sn, cn, (self.mc + self.m * cn * cn).sqrt()]
+    }
+
+    /// phi reduced to [-pi/2, pi/2]: its half-periods n, sin, cos^2 and Delta^2 = mc + m cos^2.
+    fn reduce(&self, phi: f64) -> (f64, f64, f64, f64) {
         let n = (phi / std::f64::consts::PI).round();
         let (s, c) = (phi - n * std::f64::consts::PI).sin_cos();
-        let (rf, rd) = carlson(c * c, self.mc + self.m * c * c)?;
-        Ok((
-            s * rf + 2.0 * n * self.k,
-            s * s * s * rd / 3.0 + 2.0 * n * self.dk,
-        ))
+        (n, s, c * c, self.mc + self.m * c * c)
     }
+
+    /// F(phi | m) and D(phi | m) = int_0^phi sin^2 / Delta (so that E = F - m D), through ellip's
+    /// Carlson R_F and R_D with Delta^2 = mc + m cos^2 phi: ellip's own F, E and D form
+    /// 1 - m sin^2 and lose about 1e-13 near phi = pi/2 as m tends to 1.
+    pub fn f_d(&self, phi: f64) -> Result<(f64, f64)> {
+        let (n, s, c2, d2) = self.reduce(phi);
+        let rf = elliptic("elliprf", ellip::elliprf(c2, d2, 1.0))?;
+        Ok((s * rf + 2.0 * n * self.k, self.d_reduced(n, s, c2, d2)?))
+    }
+
+    /// D(phi | m) alone (one R_D).
+    pub fn d(&self, phi: f64) -> Result<f64> {
+        let (n, s, c2, d2) = self.reduce(phi);
+        self.d_reduced(n, s, c2, d2)
+    }
+
+    fn d_reduced(&self, n: f64, s: f64, c2: f64, d2: f64) -> Result<f64> {
+        let rd = elliptic("elliprd", ellip::elliprd(c2, d2, 1.0))?;
+        Ok(s * s * s * rd / 3.0 + 2.0 * n * self.dk)
+    }
+
+    /// The complete integrals K and D(pi/2).
+    pub fn complete(&self) -> (f64, f64) {
+        (self.k, self.dk)
+    }
+}
+
+/// am(u | m), sn, cn and dn for 0 <= m < 1 (see [`Modulus`]).
+pub fn jacobi(u: f64, m: f64, mc: f64) -> [f64; 4] {
+    Modulus::new(m, mc).jacobi(u)
+}
+
+/// F(phi | m) and D(phi | m) (see [`Modulus::f_d`]).
+pub fn legendre_f_d(phi: f64, m: f64, mc: f64) -> Result<(f64, f64)> {
+    Modulus::new(m, mc).f_d(phi)
 }
 
 fn elliptic(what: &'static str, r: std::result::Result<f64, &'static str>) -> Result<f64> {
@@ -151,12 +181,12 @@ fn oscillation(m: f64, mc: f64, sigma: f64, phi0: f64, c0: f64, t: f64) -> Resul
             -2.0 * k * (xh * sn * dn - (2.0 * m - 1.0) * cn + 2.0 * m / 3.0 * cn * cn * cn),
         ]
     };
-    let legendre = Legendre::new(m, mc)?;
-    let (u0, d0) = legendre.f_d(am0)?;
+    let modulus = Modulus::new(m, mc);
+    let (u0, d0) = modulus.f_d(am0)?;
     let p0 = prim(u0, u0 - m * d0, sn0, cn0, dn0);
     let u = u0 + sigma * t;
-    let [am, sn, cn, dn] = jacobi(u, m, mc);
-    let (_, d) = legendre.f_d(am)?;
+    let [am, sn, cn, dn] = modulus.jacobi(u);
+    let d = modulus.d(am)?;
     let p = prim(u, u - m * d, sn, cn, dn);
     let q = assemble(1.0 / sigma, &p0, &p, p[0] - p0[0], -2.0 * k * (cn - cn0));
     let phi = 2.0 * (k * sn).atan2(dn);
@@ -168,8 +198,8 @@ fn rotation(m: f64, mc: f64, sigma: f64, phi0: f64, c0: f64, t: f64) -> Result<[
     let k = m.sqrt();
     let s = c0.signum();
     let am0 = 0.5 * phi0;
-    let legendre = Legendre::new(m, mc)?;
-    let (u0, d0) = legendre.f_d(am0)?;
+    let modulus = Modulus::new(m, mc);
+    let (u0, d0) = modulus.f_d(am0)?;
     let (sn0, cn0) = am0.sin_cos();
     let dn0 = (mc + m * cn0 * cn0).sqrt();
     // int_0^u sn^2 = D(am u | m): u - 2 D keeps its digits for small m, as (1 - 2/m) u + 2 E / m does not.
@@ -187,8 +217,8 @@ fn rotation(m: f64, mc: f64, sigma: f64, phi0: f64, c0: f64, t: f64) -> Result<[
     };
     let p0 = prim(u0, d0, sn0, cn0, dn0);
     let u = u0 + s * sigma * t / k;
-    let [am, sn, cn, dn] = jacobi(u, m, mc);
-    let (_, d) = legendre.f_d(am)?;
+    let [am, sn, cn, dn] = modulus.jacobi(u);
+    let d = modulus.d(am)?;
     let p = prim(u, d, sn, cn, dn);
     let y = 2.0 * (sn * sn - sn0 * sn0) / (dn + dn0);
     let q = assemble(s * k / sigma, &p0, &p, p[0] - p0[0], y);

@@ -6,7 +6,7 @@ use crate::common::Rng;
 use oddswim_core::synthesis::cartan::{geodesic, Covector, Stratum};
 use oddswim_core::synthesis::exponential::{
     closed_form, closed_form_is_accurate, exponential, exponential_many, integrated, jacobi,
-    legendre_f_d, MIN_PHASE,
+    legendre_f_d, Modulus, MIN_PHASE,
 };
 
 fn cov(theta0: f64, c0: f64, alpha: f64, beta: f64) -> Covector {
@@ -246,4 +246,18 @@ fn legendre_integrals_keep_their_digits_near_the_corner() {
     let (f2, d2) = legendre_f_d(0.4 + std::f64::consts::PI, 0.3, 0.7).unwrap();
     let (k, dk) = legendre_f_d(std::f64::consts::FRAC_PI_2, 0.3, 0.7).unwrap();
     assert!((f2 - f1 - 2.0 * k).abs() < 1e-14 && (d2 - d1 - 2.0 * dk).abs() < 1e-14);
+}
+
+/// The complete integrals from the AGM against Carlson's: K = R_F(0, mc, 1) and
+/// D(pi/2) = R_D(0, mc, 1) / 3, from m = 0 to m near 1 (the AGM's sum avoids (K - E) / m).
+#[test]
+fn complete_integrals_from_the_agm_are_carlsons() {
+    for m in [0.0, 1e-12, 1e-6, 0.01, 0.3, 0.7, 0.99, 1.0 - 1e-9] {
+        let mc = 1.0 - m;
+        let (k, dk) = Modulus::new(m, mc).complete();
+        let rf = ellip::elliprf(0.0, mc, 1.0).unwrap();
+        let rd = ellip::elliprd(0.0, mc, 1.0).unwrap() / 3.0;
+        assert!((k - rf).abs() < 4e-16 * rf, "m {m}: K {k} vs {rf}");
+        assert!((dk - rd).abs() < 4e-15 * rd, "m {m}: D(pi/2) {dk} vs {rd}");
+    }
 }
