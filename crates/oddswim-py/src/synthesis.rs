@@ -5,7 +5,7 @@ use crate::args::{inverse_weight, rows};
 use crate::errors::{interruptible, CoreResult};
 use crate::swimmer::PySwimmer;
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use oddswim_core::synthesis::cartan::{self, Covector, Stratum};
 use oddswim_core::synthesis::exponential;
 use oddswim_core::synthesis::maxwell::{self, MaxwellFunction, Outcome};
@@ -36,16 +36,36 @@ fn cartan_exponential<'py>(
     covectors: PyReadonlyArray2<'py, f64>,
     times: PyReadonlyArray1<'py, f64>,
 ) -> CoreResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<bool>>)> {
-    let covs = rows::<4>(&covectors, "columns of covectors (theta0, c0, alpha, beta)")?
-        .into_iter()
-        .map(|r| Covector::new(r[0], r[1], r[2], r[3]))
-        .collect::<oddswim_core::Result<Vec<_>>>()?;
-    let ts = times.as_array().to_vec();
-    let out = interruptible(py, move || exponential::exponential_many(&covs, &ts))?;
-    Ok((
-        Array2::from_shape_fn((out.len(), 7), |(i, j)| out[i].0[j]).into_pyarray(py),
-        out.iter().map(|o| o.1).collect::<Vec<_>>().into_pyarray(py),
-    ))
+    let (covs, ts) = (covectors.as_array(), times.as_array());
+    if covs.ncols() != 4 {
+        return Err(oddswim_core::Error::BadLength {
+            what: "columns of covectors (theta0, c0, alpha, beta)",
+            got: covs.ncols(),
+            expected: 4,
+        }
+        .into());
+    }
+    // Contiguous inputs (what the Python layer passes) are read in place.
+    let (covs, ts) = (covs.as_standard_layout(), ts.as_standard_layout());
+    let (Some(covs), Some(ts)) = (covs.as_slice(), ts.as_slice()) else {
+        return Err(not_contiguous());
+    };
+    let n = ts.len();
+    let states = PyArray2::<f64>::zeros(py, [n, 7], false);
+    let closed = PyArray1::<bool>::zeros(py, n, false);
+    {
+        let (mut s, mut c) = (states.readwrite(), closed.readwrite());
+        let (Ok(s), Ok(c)) = (s.as_slice_mut(), c.as_slice_mut()) else {
+            return Err(not_contiguous());
+        };
+        interruptible(py, move || exponential::exponential_into(covs, ts, s, c))?;
+    }
+    Ok((states, closed))
+}
+
+/// An array in standard layout, or one just made, is contiguous: this is not reached.
+fn not_contiguous() -> crate::errors::CoreError {
+    oddswim_core::Error::Numerical("an array in standard layout is not contiguous".into()).into()
 }
 
 /// The first Maxwell times of z and V, the first conjugate time (inf where none lies within

@@ -461,26 +461,65 @@ pub fn integrated(cov: &Covector, t: f64) -> Result<[f64; 7]> {
 /// The exponential map at one (covector, time): the closed form where it is accurate, else the
 /// integrated flow.
 pub fn exponential(cov: &Covector, t: f64) -> Result<[f64; 7]> {
+    exponential_with_method(cov, t).map(|(q, _)| q)
+}
+
+/// [`exponential`], and whether the closed form gave it.
+pub fn exponential_with_method(cov: &Covector, t: f64) -> Result<([f64; 7], bool)> {
     if closed_form_is_accurate(cov, check_time(t)?) {
-        closed_form(cov, t)
+        Ok((closed_form(cov, t)?, true))
     } else {
-        integrated(cov, t)
+        Ok((integrated(cov, t)?, false))
     }
 }
 
 /// The exponential map of many (covector, time) pairs, in parallel, each with whether the closed
 /// form gave it; the same answers on any number of threads (each pair is computed alone).
 pub fn exponential_many(covs: &[Covector], times: &[f64]) -> Result<Vec<([f64; 7], bool)>> {
-    if covs.len() != times.len() {
-        return Err(Error::BadLength {
-            what: "times",
-            got: times.len(),
-            expected: covs.len(),
-        });
-    }
+    check_length("times", times.len(), covs.len())?;
     covs.par_iter()
         .zip(times.par_iter())
         .with_min_len(256)
-        .map(|(cov, &t)| Ok((exponential(cov, t)?, closed_form_is_accurate(cov, t))))
+        .map(|(cov, &t)| exponential_with_method(cov, t))
         .collect()
+}
+
+/// [`exponential_many`] on flat buffers, as NumPy holds them: covector rows (theta0, c0, alpha,
+/// beta) of 4 numbers and one time a pair, into `states` (7 numbers a pair) and `closed`.
+/// Nothing is copied on the way in or out; at 10^6 pairs the copies cost about as much as the
+/// closed form itself.
+pub fn exponential_into(
+    covectors: &[f64],
+    times: &[f64],
+    states: &mut [f64],
+    closed: &mut [bool],
+) -> Result<()> {
+    let n = times.len();
+    check_length("covector entries (4 a time)", covectors.len(), 4 * n)?;
+    check_length("state entries (7 a time)", states.len(), 7 * n)?;
+    check_length("method flags (1 a time)", closed.len(), n)?;
+    states
+        .par_chunks_mut(7)
+        .zip(closed.par_iter_mut())
+        .zip(covectors.par_chunks(4).zip(times.par_iter()))
+        .with_min_len(256)
+        .try_for_each(|((state, flag), (row, &t))| {
+            let cov = Covector::new(row[0], row[1], row[2], row[3])?;
+            let (q, by_closed_form) = exponential_with_method(&cov, t)?;
+            state.copy_from_slice(&q);
+            *flag = by_closed_form;
+            Ok(())
+        })
+}
+
+fn check_length(what: &'static str, got: usize, expected: usize) -> Result<()> {
+    if got == expected {
+        Ok(())
+    } else {
+        Err(Error::BadLength {
+            what,
+            got,
+            expected,
+        })
+    }
 }

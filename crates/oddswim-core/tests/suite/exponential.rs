@@ -224,6 +224,7 @@ fn bad_input_is_an_error() {
 /// F and D through Carlson's integrals against mpmath at 30 digits (mpmath.ellipf and
 /// mpmath.ellipe, D = (F - E) / m), near the singular corner m -> 1, phi -> pi/2 and past it.
 #[test]
+#[allow(clippy::excessive_precision)] // mpmath's values, as it printed them
 fn legendre_integrals_keep_their_digits_near_the_corner() {
     let m = 0.9998714678297558f64;
     let cases = [
