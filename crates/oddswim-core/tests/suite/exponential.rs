@@ -5,8 +5,8 @@
 use crate::common::Rng;
 use oddswim_core::synthesis::cartan::{geodesic, Covector, Stratum};
 use oddswim_core::synthesis::exponential::{
-    closed_form, closed_form_is_accurate, exponential, exponential_many, integrated, jacobi,
-    legendre_f_d, Modulus, MIN_PHASE,
+    closed_form, closed_form_is_accurate, exponential, exponential_into, exponential_many,
+    integrated, jacobi, legendre_f_d, Modulus, MIN_PHASE,
 };
 
 fn cov(theta0: f64, c0: f64, alpha: f64, beta: f64) -> Covector {
@@ -191,6 +191,17 @@ fn the_exponential_map_is_accurate_everywhere() {
             "the batch differs from one call"
         );
     }
+    // The flat form, as the binding calls it, gives the same bits.
+    let rows: Vec<f64> = covs
+        .iter()
+        .flat_map(|c| [c.theta0, c.c0, c.alpha, c.beta])
+        .collect();
+    let (mut states, mut flags) = (vec![0.0; 7 * covs.len()], vec![false; covs.len()]);
+    exponential_into(&rows, &times, &mut states, &mut flags).unwrap();
+    for (k, (q, by_closed_form)) in many.iter().enumerate() {
+        assert_eq!(states[7 * k..7 * k + 7], q[..]);
+        assert_eq!(flags[k], *by_closed_form);
+    }
     println!("{closed} of 1000 in closed form, worst gap {worst:.2e}");
     assert!(
         closed > 500 && closed < 1000,
@@ -219,6 +230,13 @@ fn bad_input_is_an_error() {
     assert!(closed_form(&c, f64::NAN).is_err());
     assert!(exponential(&c, -1e-3).is_err() && integrated(&c, -1.0).is_err());
     assert!(exponential_many(&[c], &[1.0, 2.0]).is_err());
+    let (mut q, mut f) = ([0.0; 7], [false]);
+    let row = [c.theta0, c.c0, c.alpha, c.beta];
+    assert!(exponential_into(&row, &[1.0, 2.0], &mut q, &mut f).is_err());
+    assert!(exponential_into(&row[..3], &[1.0], &mut q, &mut f).is_err());
+    assert!(exponential_into(&[0.3, 0.5, -1.0, 0.0], &[1.0], &mut q, &mut f).is_err());
+    assert!(exponential_into(&[0.3, f64::NAN, 1.0, 0.0], &[1.0], &mut q, &mut f).is_err());
+    assert!(exponential_into(&row, &[-1.0], &mut q, &mut f).is_err());
     assert_eq!(closed_form(&c, 0.0).unwrap()[2..], [0.0; 5]);
 }
 /// F and D through Carlson's integrals against mpmath at 30 digits (mpmath.ellipf and
