@@ -27,8 +27,6 @@ use nalgebra::Matrix5;
 /// Z = (Y, Pi) and dZ/dP (10 x 5, row by row).
 pub const N: usize = 60;
 
-type Dd10 = [[DD; 10]; 10];
-
 fn mat_mul<const A: usize, const B: usize, const C: usize>(
     x: &[[DD; B]; A],
     y: &[[DD; C]; B],
@@ -71,11 +69,15 @@ fn inverse_dd(l: &[[f64; 5]; 5]) -> Result<[[DD; 5]; 5]> {
 /// part, so in f64 the rounding of q, of the fields and of S^-1 would reach the dilated flow at
 /// about 1e-13 / eps^2: above any tight tolerance for eps below 1e-2, where the integrator then
 /// stalls on the noise. In double-double that floor is about 1e-29 / eps^2.
+///
+/// S is block-diagonal, q = L E Y and p = L^-T D Pi, so only its two 5 x 5 blocks are kept.
 pub struct Dilation {
-    s: Dd10,
-    s_inv: Dd10,
+    s: [Dd5; 2],
+    s_inv: [Dd5; 2],
     eps: DD,
 }
+
+type Dd5 = [[DD; 5]; 5];
 
 impl Dilation {
     /// From the adapted frame L at q_e (its columns f1, f2, [f1, f2] and the two brackets of
@@ -94,17 +96,17 @@ impl Dilation {
             }
             x
         };
-        let mut s = [[DD::ZERO; 10]; 10];
-        let mut s_inv = [[DD::ZERO; 10]; 10];
+        let mut s = [[[DD::ZERO; 5]; 5]; 2];
+        let mut s_inv = [[[DD::ZERO; 5]; 5]; 2];
         for r in 0..5 {
             for c in 0..5 {
                 let w = i32::from(WEIGHTS[c]);
                 // q = L E Y, p = L^-T D Pi; Y = E^-1 L^-1 q, Pi = D^-1 L^T p
-                s[r][c] = DD::from_f64(l[r][c]) * pow(w);
-                s[5 + r][5 + c] = l_inv[c][r] * pow(1 - w);
+                s[0][r][c] = DD::from_f64(l[r][c]) * pow(w);
+                s[1][r][c] = l_inv[c][r] * pow(1 - w);
                 let wr = i32::from(WEIGHTS[r]);
-                s_inv[r][c] = pow(-wr) * l_inv[r][c];
-                s_inv[5 + r][5 + c] = pow(wr - 1) * DD::from_f64(l[c][r]);
+                s_inv[0][r][c] = pow(-wr) * l_inv[r][c];
+                s_inv[1][r][c] = pow(wr - 1) * DD::from_f64(l[c][r]);
             }
         }
         Ok(Dilation { s, s_inv, eps: e })
@@ -113,9 +115,10 @@ impl Dilation {
     /// (q, p) of (Y, Pi).
     pub fn to_swimmer(&self, z: &[f64; 10]) -> [DD; 10] {
         std::array::from_fn(|i| {
+            let (b, r) = (i / 5, i % 5);
             let mut acc = DD::ZERO;
-            for k in 0..10 {
-                acc += self.s[i][k] * DD::from_f64(z[k]);
+            for k in 0..5 {
+                acc += self.s[b][r][k] * DD::from_f64(z[5 * b + k]);
             }
             acc
         })
@@ -123,12 +126,17 @@ impl Dilation {
 
     /// (Y, Pi) of (q, p).
     pub fn to_dilated(&self, y: &[DD; 10]) -> [f64; 10] {
+        self.to_dilated_dd(y).map(|v| v.to_f64())
+    }
+
+    fn to_dilated_dd(&self, y: &[DD; 10]) -> [DD; 10] {
         std::array::from_fn(|i| {
+            let (b, r) = (i / 5, i % 5);
             let mut acc = DD::ZERO;
-            for k in 0..10 {
-                acc += self.s_inv[i][k] * y[k];
+            for k in 0..5 {
+                acc += self.s_inv[b][r][k] * y[5 * b + k];
             }
-            acc.to_f64()
+            acc
         })
     }
 
@@ -139,24 +147,40 @@ impl Dilation {
         let ham = hamiltonian_jet(ps, &y, winv)?;
         let grad = ham.gradient();
         let hess: [[DD; 10]; 10] = std::array::from_fn(|i| ham.deriv(i).gradient());
-        let flow: [[DD; 1]; 10] =
-            std::array::from_fn(|i| [if i < 5 { grad[5 + i] } else { -grad[i - 5] }]);
-        let a: Dd10 = std::array::from_fn(|i| {
-            std::array::from_fn(|j| {
-                if i < 5 {
-                    hess[5 + i][j]
-                } else {
-                    -hess[i - 5][j]
-                }
+        let flow: [DD; 10] =
+            std::array::from_fn(|i| if i < 5 { grad[5 + i] } else { -grad[i - 5] });
+        // Js Hess H* by blocks: (q, p) rows are (Hess_pq, Hess_pp) and -(Hess_qq, Hess_qp).
+        let block = |bi: usize, bj: usize| -> Dd5 {
+            std::array::from_fn(|r| {
+                std::array::from_fn(|c| {
+                    let v = hess[5 * (1 - bi) + r][5 * bj + c];
+                    if bi == 0 {
+                        v
+                    } else {
+                        -v
+                    }
+                })
             })
-        });
-        let dz = mat_mul(&self.s_inv, &flow);
-        // The dilated Jacobian is of order one: the derivatives dZ/dP need no double-double.
-        let a: [[f64; 10]; 10] = mat_mul(&mat_mul(&self.s_inv, &a), &self.s)
-            .map(|row| row.map(|v| (v * self.eps).to_f64()));
+        };
         let mut out = [0.0; N];
+        let dz = self.to_dilated_dd(&flow);
+        // The dilated Jacobian is of order one: the derivatives dZ/dP need no double-double.
+        let mut a = [[0.0; 10]; 10];
+        for bi in 0..2 {
+            out[5 * bi..5 * bi + 5]
+                .iter_mut()
+                .zip(&dz[5 * bi..5 * bi + 5])
+                .for_each(|(o, v)| *o = (*v * self.eps).to_f64());
+            for bj in 0..2 {
+                let m = mat_mul(&mat_mul(&self.s_inv[bi], &block(bi, bj)), &self.s[bj]);
+                for r in 0..5 {
+                    for c in 0..5 {
+                        a[5 * bi + r][5 * bj + c] = (m[r][c] * self.eps).to_f64();
+                    }
+                }
+            }
+        }
         for i in 0..10 {
-            out[i] = (dz[i][0] * self.eps).to_f64();
             for j in 0..5 {
                 out[10 + 5 * i + j] = (0..10).map(|k| a[i][k] * z[10 + 5 * k + j]).sum();
             }

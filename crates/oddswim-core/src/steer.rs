@@ -11,6 +11,7 @@
 use crate::cancel::par_map;
 use crate::error::{check_finite, check_positive, Error, Result};
 use crate::fields::field_jets_of;
+use crate::jet::tables::{embedding, monomial_index};
 use crate::jet::Jet;
 use crate::ode::{solve, Integrator};
 use crate::params::{FromF64, Params, ParamsS};
@@ -193,12 +194,16 @@ pub fn extremal(
     }
     check_positive("t_end", t_end)?;
     type J = Jet<f64, 5, 1, 6>;
+    // The fields depend on the shape alone (see `hamiltonian_jet`).
+    type J2 = Jet<f64, 2, 1, 3>;
+    const TABLE: [usize; 3] = embedding::<2, 3, 5, 6>(1, [3, 4]);
     let ps = p.to_scalar::<f64>();
     let rhs = |_t: f64, y: &[f64; 10]| -> Result<[f64; 10]> {
         let q: [J; 5] = std::array::from_fn(|k| J::variable(k, y[k]));
         let costate = &y[5..];
         // F(q) as jets in q; u* = W^{-1} F^T p uses the values.
-        let g = field_jets_of(&ps, &q[3], &q[4])?;
+        let g2 = field_jets_of(&ps, &J2::variable(0, y[3]), &J2::variable(1, y[4]))?;
+        let g = g2.map(|f| f.map(|e| e.embed::<5, 6>(&TABLE)));
         let (s, c) = q[2].sin_cos()?;
         let rotate = |f: &[J; 5]| -> [J; 5] {
             [
@@ -256,29 +261,74 @@ pub(crate) fn hamiltonian_jet<S: Scalar + FromF64>(
     winv: &[[f64; 2]; 2],
 ) -> Result<Jet<S, 10, 2, 66>> {
     type J<S> = Jet<S, 10, 2, 66>;
-    let v: [J<S>; 10] = std::array::from_fn(|k| J::variable(k, y[k].clone()));
-    let g = field_jets_of(p, &v[3], &v[4])?;
-    let (s, c) = v[2].sin_cos()?;
+    type J3<S> = Jet<S, 3, 2, 10>;
+    type J2<S> = Jet<S, 2, 2, 6>;
+    // H* depends on q through (theta, alpha) alone and on p through h_i = p . F_i, linearly. So
+    // the fields are jets in those 3 variables (the body-frame ones in the shape's 2), and h_i
+    // is assembled in all 10 from them: a fraction of the products of the same work in 10.
+    const SHAPE_IN_3: [usize; 6] = embedding::<2, 6, 3, 10>(2, [1, 2]);
+    const ANGLES_IN_10: [usize; 10] = embedding::<3, 10, 10, 66>(2, [2, 3, 4]);
+    // The monomials dp_k and dp_k dx_j, for the 3 angles x_j = (theta, alpha_m1, alpha_p1).
+    const DP: [[usize; 4]; 5] = {
+        let mut t = [[0; 4]; 5];
+        let mut k = 0;
+        while k < 5 {
+            let mut j = 0;
+            while j < 4 {
+                let mut e = [0u8; 10];
+                e[5 + k] = 1;
+                if j > 0 {
+                    e[1 + j] = 1;
+                }
+                t[k][j] = monomial_index::<10, 66>(e, 2);
+                j += 1;
+            }
+            k += 1;
+        }
+        t
+    };
+    let g = field_jets_of(
+        p,
+        &J2::variable(0, y[3].clone()),
+        &J2::variable(1, y[4].clone()),
+    )?;
+    let (s, c) = J3::<S>::variable(0, y[2].clone()).sin_cos()?;
     // h_i = p . (T(theta) g_i): the switching functions.
     let h: [J<S>; 2] = std::array::from_fn(|i| {
-        let f = &g[i];
-        let fx = c.mul_jet(&f[0]) - s.mul_jet(&f[1]);
-        let fy = s.mul_jet(&f[0]) + c.mul_jet(&f[1]);
-        v[5].mul_jet(&fx)
-            + v[6].mul_jet(&fy)
-            + v[7].mul_jet(&f[2])
-            + v[8].mul_jet(&f[3])
-            + v[9].mul_jet(&f[4])
+        let f = g[i].clone().map(|e| e.embed::<3, 10>(&SHAPE_IN_3));
+        let world = [
+            c.mul_jet(&f[0]) - s.mul_jet(&f[1]),
+            s.mul_jet(&f[0]) + c.mul_jet(&f[1]),
+            f[2].clone(),
+            f[3].clone(),
+            f[4].clone(),
+        ];
+        let mut at_p = J3::zero();
+        for (fk, pk) in world.iter().zip(&y[5..]) {
+            at_p = at_p + fk.scale(pk);
+        }
+        let mut hi = at_p.embed::<10, 66>(&ANGLES_IN_10);
+        // dp_k F_ik to order 2: F_ik's value and its gradient in the angles.
+        for (fk, dp) in world.iter().zip(&DP) {
+            for (m, &to) in dp.iter().enumerate() {
+                hi.c[to] = fk.c[m].clone();
+            }
+        }
+        hi
     });
+    let v: [J<S>; 2] = std::array::from_fn(|i| J::variable(3 + i, y[3 + i].clone()));
+    let cross = h[0].mul_jet(&h[1]);
     let mut ham = J::zero();
     for i in 0..2 {
         for j in 0..2 {
-            ham = ham
-                + h[i]
-                    .mul_jet(&h[j])
-                    .scale(&S::from_f64_exact(0.5 * winv[i][j]));
+            let hh = if i == j {
+                h[i].mul_jet(&h[i])
+            } else {
+                cross.clone()
+            };
+            ham = ham + hh.scale(&S::from_f64_exact(0.5 * winv[i][j]));
         }
-        ham = ham - h[i].mul_jet(&v[3 + i]);
+        ham = ham - h[i].mul_jet(&v[i]);
     }
     Ok(ham)
 }

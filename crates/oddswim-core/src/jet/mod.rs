@@ -216,6 +216,19 @@ impl<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize> Jet<S, NV, 
         out
     }
 
+    /// This jet as one in MV variables, through a table of [`tables::embedding`]: exact, and
+    /// much cheaper than computing in MV variables what depends on NV of them only.
+    pub fn embed<const MV: usize, const MLEN: usize>(
+        &self,
+        table: &[usize; LEN],
+    ) -> Jet<S, MV, ORD, MLEN> {
+        let mut out = Jet::<S, MV, ORD, MLEN>::zero();
+        for (m, &to) in table.iter().enumerate() {
+            out.c[to] = self.c[m].clone();
+        }
+        out
+    }
+
     /// The gradient: coefficients of the degree-1 monomials.
     pub fn gradient(&self) -> [S; NV] {
         std::array::from_fn(|v| {

@@ -130,6 +130,56 @@ pub const fn degrees<const NV: usize, const LEN: usize>(table: &[[u8; NV]; LEN])
     out
 }
 
+/// The index of the monomial with exponents `e` in the layout of NV variables up to `ord`.
+pub const fn monomial_index<const NV: usize, const LEN: usize>(e: [u8; NV], ord: usize) -> usize {
+    let table = exponents::<NV, LEN>(ord);
+    let mut wide = [0u16; NV];
+    let mut v = 0;
+    while v < NV {
+        wide[v] = e[v] as u16;
+        v += 1;
+    }
+    let k = index_of(&table, &wide, ord);
+    assert!(k != NONE, "monomial_index: the degree is above the order");
+    k as usize
+}
+
+/// Where each monomial of a jet in NV variables sits in the layout of MV variables of the
+/// same order, variable v becoming variable `vars[v]`: the table of `Jet::embed`. Evaluated
+/// at compile time where it is a constant, so that bad `vars` fail the build.
+pub const fn embedding<const NV: usize, const LEN: usize, const MV: usize, const MLEN: usize>(
+    ord: usize,
+    vars: [usize; NV],
+) -> [usize; LEN] {
+    let mut v = 0;
+    while v < NV {
+        assert!(vars[v] < MV, "embedding: a variable beyond MV");
+        let mut w = 0;
+        while w < v {
+            assert!(
+                vars[w] != vars[v],
+                "embedding: the variables must be distinct"
+            );
+            w += 1;
+        }
+        v += 1;
+    }
+    let from = exponents::<NV, LEN>(ord);
+    let mut out = [0usize; LEN];
+    let mut m = 0;
+    while m < LEN {
+        let mut e = [0u8; MV];
+        let mut v = 0;
+        while v < NV {
+            e[vars[v]] = from[m][v];
+            v += 1;
+        }
+        out[m] = monomial_index::<MV, MLEN>(e, ord);
+        m += 1;
+    }
+    out
+}
+
 /// The index of the product of monomials i and j (NONE beyond the order).
 const fn product_index<const NV: usize, const LEN: usize>(
     table: &[[u8; NV]; LEN],

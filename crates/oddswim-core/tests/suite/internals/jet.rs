@@ -96,3 +96,45 @@ fn derivative_lowers_degree() {
     assert_eq!(d.c[index([1, 1])], 2.0);
     assert_eq!(d.c.iter().filter(|v| **v != 0.0).count(), 1);
 }
+
+/// f(a, b) = sin(a) b^2 + 1 / (2 + a b): products, a sine and a reciprocal.
+fn f<const NV: usize, const LEN: usize>(
+    a: &Jet<f64, NV, 2, LEN>,
+    b: &Jet<f64, NV, 2, LEN>,
+) -> Result<Jet<f64, NV, 2, LEN>> {
+    let (s, _) = a.sin_cos()?;
+    let two = Jet::constant(2.0);
+    Ok(s.mul_jet(b).mul_jet(b) + (two + a.mul_jet(b)).recip())
+}
+
+#[test]
+fn a_jet_embedded_in_more_variables_is_the_same_function_computed_there() -> Result<()> {
+    // Independent method: the same f computed on jets in all 5 variables, with a and b as
+    // variables 3 and 1 of them.
+    type J2 = Jet<f64, 2, 2, 6>;
+    type J5 = Jet<f64, 5, 2, 21>;
+    let (a, b) = (0.3, -0.7);
+    const TABLE: [usize; 6] = tables::embedding::<2, 6, 5, 21>(2, [3, 1]);
+    let small: J5 = f(&J2::variable(0, a), &J2::variable(1, b))?.embed(&TABLE);
+    let direct = f(&J5::variable(3, a), &J5::variable(1, b))?;
+    for (m, (x, y)) in small.c.iter().zip(&direct.c).enumerate() {
+        assert!(
+            (x - y).abs() <= 1e-15,
+            "monomial {:?}: {x} vs {y}",
+            J5::EXPONENTS[m]
+        );
+    }
+    // Monomials in the other three variables are absent, not merely small.
+    assert!(direct
+        .c
+        .iter()
+        .zip(&J5::EXPONENTS)
+        .all(|(c, e)| { e[0] + e[2] + e[4] == 0 || *c == 0.0 }));
+    Ok(())
+}
+
+#[test]
+#[should_panic(expected = "distinct")]
+fn an_embedding_with_a_repeated_variable_is_refused() {
+    let _ = tables::embedding::<2, 6, 5, 21>(2, [3, 3]);
+}
