@@ -29,13 +29,23 @@ fn qdot_jets<const NV: usize, const ORD: usize, const LEN: usize>(
     let loc: [Jet<f64, NV, ORD, LEN>; 5] =
         std::array::from_fn(|c| g[0][c].mul_jet(&v[0]) + g[1][c].mul_jet(&v[1]));
     let (s, c) = q[2].sin_cos()?;
-    Ok([
-        c.mul_jet(&loc[0]) - s.mul_jet(&loc[1]),
-        s.mul_jet(&loc[0]) + c.mul_jet(&loc[1]),
-        loc[2].clone(),
-        loc[3].clone(),
-        loc[4].clone(),
-    ])
+    Ok(to_world(&s, &c, &loc))
+}
+
+/// A body-frame rate (x, y, theta, alpha) in the world frame: its (x, y) part turned by theta,
+/// given sin and cos theta.
+fn to_world<S: Scalar, const NV: usize, const ORD: usize, const LEN: usize>(
+    s: &Jet<S, NV, ORD, LEN>,
+    c: &Jet<S, NV, ORD, LEN>,
+    f: &[Jet<S, NV, ORD, LEN>; 5],
+) -> [Jet<S, NV, ORD, LEN>; 5] {
+    [
+        c.mul_jet(&f[0]) - s.mul_jet(&f[1]),
+        s.mul_jet(&f[0]) + c.mul_jet(&f[1]),
+        f[2].clone(),
+        f[3].clone(),
+        f[4].clone(),
+    ]
 }
 
 fn check_segment(q0: &[f64; 5], ua: &[f64; 2], ub: &[f64; 2], h: f64) -> Result<()> {
@@ -205,16 +215,7 @@ pub fn extremal(
         let g2 = field_jets_of(&ps, &J2::variable(0, y[3]), &J2::variable(1, y[4]))?;
         let g = g2.map(|f| f.map(|e| e.embed::<5, 6>(&TABLE)));
         let (s, c) = q[2].sin_cos()?;
-        let rotate = |f: &[J; 5]| -> [J; 5] {
-            [
-                c.mul_jet(&f[0]) - s.mul_jet(&f[1]),
-                s.mul_jet(&f[0]) + c.mul_jet(&f[1]),
-                f[2].clone(),
-                f[3].clone(),
-                f[4].clone(),
-            ]
-        };
-        let fields = [rotate(&g[0]), rotate(&g[1])];
+        let fields = [to_world(&s, &c, &g[0]), to_world(&s, &c, &g[1])];
         let h: [f64; 2] =
             std::array::from_fn(|i| (0..5).map(|k| costate[k] * fields[i][k].c[0]).sum());
         let u = [
@@ -295,14 +296,7 @@ pub(crate) fn hamiltonian_jet<S: Scalar + FromF64>(
     let (s, c) = J3::<S>::variable(0, y[2].clone()).sin_cos()?;
     // h_i = p . (T(theta) g_i): the switching functions.
     let h: [J<S>; 2] = std::array::from_fn(|i| {
-        let f = g[i].clone().map(|e| e.embed::<3, 10>(&SHAPE_IN_3));
-        let world = [
-            c.mul_jet(&f[0]) - s.mul_jet(&f[1]),
-            s.mul_jet(&f[0]) + c.mul_jet(&f[1]),
-            f[2].clone(),
-            f[3].clone(),
-            f[4].clone(),
-        ];
+        let world = to_world(&s, &c, &g[i].clone().map(|e| e.embed::<3, 10>(&SHAPE_IN_3)));
         let mut at_p = J3::zero();
         for (fk, pk) in world.iter().zip(&y[5..]) {
             at_p = at_p + fk.scale(pk);
