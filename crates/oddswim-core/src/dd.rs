@@ -83,20 +83,22 @@ impl DD {
         let h = r.ldexp(0.25);
         let h2 = h * h;
         let (mut s, mut c) = (DD::ZERO, DD::ZERO);
-        // Horner evaluation of the odd and even Taylor series, 14 terms each (|h| < 0.2).
-        let mut k = 27i32;
-        while k >= 1 {
+        // Horner evaluation of the odd and even Taylor series, 11 terms each: |h| <= pi/16, so
+        // the first term left out is below 1e-40 of the sum. Multiplying by the reciprocals
+        // instead of dividing by (k + 1)(k + 2) halves the cost.
+        let recip = series_reciprocals();
+        let mut k = 21usize;
+        loop {
             // s <- h^1/1! ... using s = h * (1 - h2/(2*3) (1 - h2/(4*5) (...)))
-            let denom = DD::from_f64(((k + 1) * (k + 2)) as f64);
-            s = DD::ONE - h2 * s / denom;
+            s = DD::ONE - h2 * s * recip[k];
+            if k == 1 {
+                break;
+            }
             k -= 2;
         }
         let mut sin_h = h * s;
-        let mut k = 26i32;
-        while k >= 0 {
-            let denom = DD::from_f64(((k + 1) * (k + 2)) as f64);
-            c = DD::ONE - h2 * c / denom;
-            k -= 2;
+        for k in (0..=20).rev().step_by(2) {
+            c = DD::ONE - h2 * c * recip[k];
         }
         let mut cos_h = c;
         for _ in 0..2 {
@@ -113,6 +115,14 @@ impl DD {
             _ => (-c, s),
         }
     }
+}
+
+/// 1 / ((k + 1)(k + 2)) in double-double, k = 0..=21: the ratios of the sine and cosine
+/// series' terms.
+fn series_reciprocals() -> &'static [DD; 22] {
+    static TABLE: std::sync::OnceLock<[DD; 22]> = std::sync::OnceLock::new();
+    TABLE
+        .get_or_init(|| std::array::from_fn(|k| DD::ONE / DD::from_f64(((k + 1) * (k + 2)) as f64)))
 }
 
 impl fmt::Display for DD {
