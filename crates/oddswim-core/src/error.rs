@@ -59,6 +59,19 @@ pub fn check_positive(name: &'static str, value: f64) -> Result<f64> {
     }
 }
 
+/// Reject a buffer or list whose length is not the one expected, naming it.
+pub fn check_length(what: &'static str, got: usize, expected: usize) -> Result<()> {
+    if got == expected {
+        Ok(())
+    } else {
+        Err(Error::BadLength {
+            what,
+            got,
+            expected,
+        })
+    }
+}
+
 /// Reject anything but a non-negative finite number, naming the value.
 pub fn check_non_negative(name: &'static str, value: f64) -> Result<f64> {
     check_finite(name, value)?;

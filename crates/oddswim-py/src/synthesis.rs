@@ -6,6 +6,7 @@ use crate::errors::{interruptible, CoreResult};
 use crate::swimmer::PySwimmer;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
+use oddswim_core::error::check_length;
 use oddswim_core::synthesis::cartan::{self, Covector, Stratum};
 use oddswim_core::synthesis::exponential;
 use oddswim_core::synthesis::maxwell::{self, MaxwellFunction, Outcome};
@@ -37,14 +38,11 @@ fn cartan_exponential<'py>(
     times: PyReadonlyArray1<'py, f64>,
 ) -> CoreResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<bool>>)> {
     let (covs, ts) = (covectors.as_array(), times.as_array());
-    if covs.ncols() != 4 {
-        return Err(oddswim_core::Error::BadLength {
-            what: "columns of covectors (theta0, c0, alpha, beta)",
-            got: covs.ncols(),
-            expected: 4,
-        }
-        .into());
-    }
+    check_length(
+        "columns of covectors (theta0, c0, alpha, beta)",
+        covs.ncols(),
+        4,
+    )?;
     // Contiguous inputs (what the Python layer passes) are read in place.
     let (covs, ts) = (covs.as_standard_layout(), ts.as_standard_layout());
     let (Some(covs), Some(ts)) = (covs.as_slice(), ts.as_slice()) else {

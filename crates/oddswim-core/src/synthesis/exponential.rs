@@ -22,7 +22,7 @@
 //! so [`jacobi`] computes them by the arithmetic-geometric mean, as Cephes and scipy do.
 
 use super::cartan::{self, Covector};
-use crate::error::{check_non_negative, Error, Result};
+use crate::error::{check_length, check_non_negative, Error, Result};
 use crate::ode::dopri;
 use rayon::prelude::*;
 
@@ -510,16 +510,4 @@ pub fn exponential_into(
             *flag = by_closed_form;
             Ok(())
         })
-}
-
-fn check_length(what: &'static str, got: usize, expected: usize) -> Result<()> {
-    if got == expected {
-        Ok(())
-    } else {
-        Err(Error::BadLength {
-            what,
-            got,
-            expected,
-        })
-    }
 }
