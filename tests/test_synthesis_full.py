@@ -90,6 +90,20 @@ def test_bad_input_is_a_clear_error():
         S.deformation(2, 1, 0, P, [0.01, -0.01])
     with pytest.raises(ValueError, match="straight line"):
         S.deformation(2, 1, 0, [1.0, 0.0, 0.0, 0.0, 0.0], [0.005, 0.0025])
+    with pytest.raises(ValueError, match="'quad'"):
+        S.full_conjugate_times(2, 1, 0, np.ones(5), t_max=0.1, precision="quad")
+    with pytest.raises(ValueError, match="precision"):
+        S.deformation(2, 1, 0, P, [0.01, 0.005], precision="single")
+
+
+def test_f64_and_double_double_give_one_time_at_finite_amplitude():
+    # The default takes f64 at this amplitude (eps / rho(P) = 0.036); double-double, which the
+    # core uses below 0.01, must give the same time to the integration's accuracy.
+    L = frame(2, 1, "3/5")
+    p0 = covector(L, EPS)
+    t = [float(S.full_conjugate_times(2, 1, "3/5", p0, t_max=T_MAX, precision=prec))
+         for prec in ("auto", "double", "double-double")]
+    assert np.isfinite(t).all() and t[0] == t[1] and abs(t[1] - t[2]) < 1e-11 * t[2], t
 
 
 SMALL = [4e-4, 2e-4, 1e-4]

@@ -285,4 +285,5 @@ def full_conjugate_times(
     l: npt.NDArray[np.float64],
     tau_min: float,
     tau_max: float,
+    precision: str = "auto",
 ) -> npt.NDArray[np.float64]: ...

@@ -18,7 +18,8 @@ use crate::cancel::par_map;
 use crate::dd::DD;
 use crate::error::{check_finite, check_positive, Error, Result};
 use crate::linalg::{signed_determinant, unit_columns, unit_rows};
-use crate::params::{Params, ParamsS};
+use crate::params::{FromF64, Params, ParamsS};
+use crate::scalar::Scalar;
 use crate::steer::hamiltonian_jet;
 use crate::structure::WEIGHTS;
 use crate::synthesis::cartan::Trajectory;
@@ -27,20 +28,24 @@ use nalgebra::Matrix5;
 /// Z = (Y, Pi) and dZ/dP (10 x 5, row by row).
 pub const N: usize = 60;
 
-fn mat_mul<const A: usize, const B: usize, const C: usize>(
-    x: &[[DD; B]; A],
-    y: &[[DD; C]; B],
-) -> [[DD; C]; A] {
+fn mat_mul<S: Working, const A: usize, const B: usize, const C: usize>(
+    x: &[[S; B]; A],
+    y: &[[S; C]; B],
+) -> [[S; C]; A] {
     std::array::from_fn(|i| {
         std::array::from_fn(|j| {
-            let mut acc = DD::ZERO;
+            let mut acc = S::zero();
             for k in 0..B {
-                acc += x[i][k] * y[k][j];
+                acc = acc + x[i][k] * y[k][j];
             }
             acc
         })
     })
 }
+
+/// The arithmetic of the dilated right-hand side: f64 or double-double.
+pub trait Working: Scalar + FromF64 + Copy {}
+impl<T: Scalar + FromF64 + Copy> Working for T {}
 
 /// L^-1 in double-double for the f64 matrix L: the f64 inverse, then two Newton steps
 /// X <- X (2 I - L X), each of which squares the relative error.
@@ -64,22 +69,23 @@ fn inverse_dd(l: &[[f64; 5]; 5]) -> Result<[[DD; 5]; 5]> {
     Ok(x)
 }
 
-/// The change of variables (q, p) = S (Y, Pi) at amplitude eps and its inverse, in
-/// double-double. The swimmer's q holds the weight-3 part of Y only eps^2 below its weight-1
-/// part, so in f64 the rounding of q, of the fields and of S^-1 would reach the dilated flow at
-/// about 1e-13 / eps^2: above any tight tolerance for eps below 1e-2, where the integrator then
-/// stalls on the noise. In double-double that floor is about 1e-29 / eps^2.
+/// The change of variables (q, p) = S (Y, Pi) at amplitude eps and its inverse, in the working
+/// arithmetic S: double-double (`Dilation::new`) or f64 ([`Dilation::to_double`]). The swimmer's
+/// q holds the weight-3 part of Y only eps^2 below its weight-1 part, so in f64 the rounding of
+/// q, of the fields and of S^-1 would reach the dilated flow at about 1e-13 / eps^2: above any
+/// tight tolerance for eps below 1e-2, where the integrator then stalls on the noise. In
+/// double-double that floor is about 1e-29 / eps^2. See [`Precision`] for the choice.
 ///
 /// S is block-diagonal, q = L E Y and p = L^-T D Pi, so only its two 5 x 5 blocks are kept.
-pub struct Dilation {
-    s: [Dd5; 2],
-    s_inv: [Dd5; 2],
-    eps: DD,
+pub struct Dilation<S = DD> {
+    s: [Block<S>; 2],
+    s_inv: [Block<S>; 2],
+    eps: S,
 }
 
-type Dd5 = [[DD; 5]; 5];
+type Block<S> = [[S; 5]; 5];
 
-impl Dilation {
+impl Dilation<DD> {
     /// From the adapted frame L at q_e (its columns f1, f2, [f1, f2] and the two brackets of
     /// length 3) and the amplitude eps > 0.
     pub fn new(l: &[[f64; 5]; 5], eps: f64) -> Result<Self> {
@@ -112,29 +118,41 @@ impl Dilation {
         Ok(Dilation { s, s_inv, eps: e })
     }
 
+    /// The same change of variables rounded to f64, for the f64 right-hand side.
+    pub fn to_double(&self) -> Dilation<f64> {
+        let round = |b: &[Block<DD>; 2]| b.map(|m| m.map(|row| row.map(|v| v.to_f64())));
+        Dilation {
+            s: round(&self.s),
+            s_inv: round(&self.s_inv),
+            eps: self.eps.to_f64(),
+        }
+    }
+}
+
+impl<S: Working> Dilation<S> {
     /// (q, p) of (Y, Pi).
-    pub fn to_swimmer(&self, z: &[f64; 10]) -> [DD; 10] {
+    pub fn to_swimmer(&self, z: &[f64; 10]) -> [S; 10] {
         std::array::from_fn(|i| {
             let (b, r) = (i / 5, i % 5);
-            let mut acc = DD::ZERO;
+            let mut acc = S::zero();
             for k in 0..5 {
-                acc += self.s[b][r][k] * DD::from_f64(z[5 * b + k]);
+                acc = acc + self.s[b][r][k] * S::from_f64_exact(z[5 * b + k]);
             }
             acc
         })
     }
 
     /// (Y, Pi) of (q, p).
-    pub fn to_dilated(&self, y: &[DD; 10]) -> [f64; 10] {
-        self.to_dilated_dd(y).map(|v| v.to_f64())
+    pub fn to_dilated(&self, y: &[S; 10]) -> [f64; 10] {
+        self.to_dilated_exact(y).map(|v| v.to_f64())
     }
 
-    fn to_dilated_dd(&self, y: &[DD; 10]) -> [DD; 10] {
+    fn to_dilated_exact(&self, y: &[S; 10]) -> [S; 10] {
         std::array::from_fn(|i| {
             let (b, r) = (i / 5, i % 5);
-            let mut acc = DD::ZERO;
+            let mut acc = S::zero();
             for k in 0..5 {
-                acc += self.s_inv[b][r][k] * y[5 * b + k];
+                acc = acc + self.s_inv[b][r][k] * y[5 * b + k];
             }
             acc
         })
@@ -142,15 +160,14 @@ impl Dilation {
 
     /// dZ/dtau = eps S^-1 (Js grad H*) and its Jacobian eps S^-1 (Js Hess H*) S, with the
     /// derivatives dZ/dP carried along.
-    fn rhs(&self, ps: &ParamsS<DD>, winv: &[[f64; 2]; 2], z: &[f64; N]) -> Result<[f64; N]> {
+    fn rhs(&self, ps: &ParamsS<S>, winv: &[[f64; 2]; 2], z: &[f64; N]) -> Result<[f64; N]> {
         let y = self.to_swimmer(&std::array::from_fn(|k| z[k]));
         let ham = hamiltonian_jet(ps, &y, winv)?;
         let grad = ham.gradient();
-        let hess: [[DD; 10]; 10] = std::array::from_fn(|i| ham.deriv(i).gradient());
-        let flow: [DD; 10] =
-            std::array::from_fn(|i| if i < 5 { grad[5 + i] } else { -grad[i - 5] });
+        let hess: [[S; 10]; 10] = std::array::from_fn(|i| ham.deriv(i).gradient());
+        let flow: [S; 10] = std::array::from_fn(|i| if i < 5 { grad[5 + i] } else { -grad[i - 5] });
         // Js Hess H* by blocks: (q, p) rows are (Hess_pq, Hess_pp) and -(Hess_qq, Hess_qp).
-        let block = |bi: usize, bj: usize| -> Dd5 {
+        let block = |bi: usize, bj: usize| -> Block<S> {
             std::array::from_fn(|r| {
                 std::array::from_fn(|c| {
                     let v = hess[5 * (1 - bi) + r][5 * bj + c];
@@ -163,7 +180,7 @@ impl Dilation {
             })
         };
         let mut out = [0.0; N];
-        let dz = self.to_dilated_dd(&flow);
+        let dz = self.to_dilated_exact(&flow);
         // The dilated Jacobian is of order one: the derivatives dZ/dP need no double-double.
         let mut a = [[0.0; 10]; 10];
         for bi in 0..2 {
@@ -201,11 +218,53 @@ pub fn scaled_determinant(z: &[f64; N]) -> (f64, bool) {
     signed_determinant(&a)
 }
 
+/// The arithmetic of the right-hand side. f64 rounding reaches the dilated flow at about
+/// 1e-13 / eps^2 (see [`Dilation`]): as the extremal shrinks the integrator stalls on that noise
+/// (the steps multiply) long before the time moves. [`Precision::for_extremal`] chooses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Precision {
+    Double,
+    DoubleDouble,
+}
+
+/// The smallest amplitude ([`amplitude`]) integrated in f64 by default. On 60 extremals of
+/// random covectors at nu = 2, chi = 0.6, those from 0.01 up had the double-double time to
+/// 7e-12, six times faster; below, f64 differed by up to 2e-10 and slowed as the integrator met
+/// its rounding (docs/synthesis.md).
+pub const DOUBLE_FROM: f64 = 0.01;
+
+/// The extremal's amplitude eps / rho(P), with rho = max(|P3| / s, (|P4| / s)^(1/2),
+/// (|P5| / s)^(1/2)) and s = |(P1, P2)|: the length over which it turns (on the Cartan group,
+/// c0 and alpha^(1/2) of its pendulum). It is the same for every description (P, eps) of one
+/// extremal, since the dilation that rescales eps rescales P3 by its inverse and P4, P5 by its
+/// inverse square, and under P -> lam P, which only reparametrises time. Zero where s = 0.
+pub fn amplitude(cov: &[f64; 5], eps: f64) -> f64 {
+    let s = cov[0].hypot(cov[1]);
+    if s == 0.0 {
+        return 0.0;
+    }
+    let rho = (cov[2].abs() / s)
+        .max((cov[3].abs() / s).sqrt())
+        .max((cov[4].abs() / s).sqrt());
+    eps / rho
+}
+
+impl Precision {
+    /// f64 from the amplitude [`DOUBLE_FROM`] up, double-double below.
+    pub fn for_extremal(cov: &[f64; 5], eps: f64) -> Self {
+        if amplitude(cov, eps) >= DOUBLE_FROM {
+            Precision::Double
+        } else {
+            Precision::DoubleDouble
+        }
+    }
+}
+
 /// The first conjugate time, in tau = t / eps, of the normal extremal from q_e with the
 /// covector p0 = L^-T diag(eps^(1 - w)) P, in (tau_min, tau_max], or None. Below tau_min no zero
 /// is sought (t = 0 is a zero of the unscaled determinant). With eps = 1, P = L^T p0 is the
-/// covector in the adapted coordinates and tau = t. `winv` is W^-1 of the cost.
-#[allow(clippy::too_many_arguments)]
+/// covector in the adapted coordinates and tau = t. `winv` is W^-1 of the cost. The arithmetic
+/// is [`Precision::for_extremal`]'s.
 pub fn conjugate_time(
     p: &Params,
     cov: [f64; 5],
@@ -214,6 +273,20 @@ pub fn conjugate_time(
     l: &[[f64; 5]; 5],
     tau_min: f64,
     tau_max: f64,
+) -> Result<Option<f64>> {
+    let precision = Precision::for_extremal(&cov, eps);
+    conjugate_time_in(p, cov, eps, winv, l, (tau_min, tau_max), precision)
+}
+
+/// [`conjugate_time`] in the given arithmetic, over the window (tau_min, tau_max].
+pub fn conjugate_time_in(
+    p: &Params,
+    cov: [f64; 5],
+    eps: f64,
+    winv: [[f64; 2]; 2],
+    l: &[[f64; 5]; 5],
+    (tau_min, tau_max): (f64, f64),
+    precision: Precision,
 ) -> Result<Option<f64>> {
     for v in cov.iter().chain(winv.iter().flatten()) {
         check_finite("extremal input", *v)?;
@@ -228,7 +301,21 @@ pub fn conjugate_time(
         });
     }
     let dil = Dilation::new(l, eps)?;
-    let ps = p.to_scalar::<DD>();
+    match precision {
+        Precision::DoubleDouble => first_zero(&dil, p, cov, winv, tau_min, tau_max),
+        Precision::Double => first_zero(&dil.to_double(), p, cov, winv, tau_min, tau_max),
+    }
+}
+
+fn first_zero<S: Working>(
+    dil: &Dilation<S>,
+    p: &Params,
+    cov: [f64; 5],
+    winv: [[f64; 2]; 2],
+    tau_min: f64,
+    tau_max: f64,
+) -> Result<Option<f64>> {
+    let ps = p.to_scalar::<S>();
     let mut z0 = [0.0; N];
     z0[5..10].copy_from_slice(&cov);
     for j in 0..5 {
@@ -239,20 +326,23 @@ pub fn conjugate_time(
     Ok(zeros.first().copied())
 }
 
-/// [`conjugate_time`] for many (P, eps), in parallel. Each is integrated alone, so the result
-/// does not depend on the number of threads.
+/// [`conjugate_time`] for many (P, eps), in parallel, in the given arithmetic or (None) each in
+/// [`Precision::for_extremal`]'s. Each is integrated alone, so the result does not depend on
+/// the number of threads.
 pub fn conjugate_times(
     p: &Params,
     covs: &[([f64; 5], f64)],
     winv: [[f64; 2]; 2],
     l: &[[f64; 5]; 5],
-    tau_min: f64,
-    tau_max: f64,
+    (tau_min, tau_max): (f64, f64),
+    precision: Option<Precision>,
 ) -> Result<Vec<Option<f64>>> {
     if covs.is_empty() {
         return Err(Error::Empty("the covectors"));
     }
     par_map(covs.len(), |i| {
-        conjugate_time(p, covs[i].0, covs[i].1, winv, l, tau_min, tau_max)
+        let (cov, eps) = covs[i];
+        let prec = precision.unwrap_or_else(|| Precision::for_extremal(&cov, eps));
+        conjugate_time_in(p, cov, eps, winv, l, (tau_min, tau_max), prec)
     })
 }

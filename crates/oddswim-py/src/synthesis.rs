@@ -145,7 +145,9 @@ fn cartan_stratum(
 /// The first conjugate time, in tau = t / eps, in (tau_min, tau_max] of the normal extremal from
 /// the straight shape at rest with the covector p0 = L^-T diag(eps^(1 - w)) P, for each row P of
 /// covectors (N, 5) and amplitude eps of eps (N,), in parallel: inf where none lies there.
+/// `precision` is "auto" (by each extremal's amplitude), "double" or "double-double".
 #[pyfunction]
+#[pyo3(signature = (sw, covectors, eps, winv, l, tau_min, tau_max, precision = "auto"))]
 #[allow(clippy::too_many_arguments)]
 fn full_conjugate_times<'py>(
     py: Python<'py>,
@@ -156,7 +158,22 @@ fn full_conjugate_times<'py>(
     l: PyReadonlyArray2<'py, f64>,
     tau_min: f64,
     tau_max: f64,
+    precision: &str,
 ) -> CoreResult<Bound<'py, PyArray1<f64>>> {
+    use oddswim_core::jacobi::Precision;
+    let precision = match precision {
+        "auto" => None,
+        "double" => Some(Precision::Double),
+        "double-double" => Some(Precision::DoubleDouble),
+        other => {
+            return Err(oddswim_core::Error::InvalidParameter {
+                name: "precision",
+                requirement: "one of 'auto', 'double', 'double-double'",
+                value: format!("{other:?}"),
+            }
+            .into())
+        }
+    };
     let covs = rows::<5>(&covectors, "columns of covectors")?;
     let eps = eps.as_array().to_vec();
     if eps.len() != covs.len() {
@@ -179,7 +196,14 @@ fn full_conjugate_times<'py>(
     let pairs: Vec<([f64; 5], f64)> = covs.into_iter().zip(eps).collect();
     let (winv, params) = (inverse_weight(&winv)?, sw.inner.params);
     let out = interruptible(py, move || {
-        oddswim_core::jacobi::conjugate_times(&params, &pairs, winv, &l, tau_min, tau_max)
+        oddswim_core::jacobi::conjugate_times(
+            &params,
+            &pairs,
+            winv,
+            &l,
+            (tau_min, tau_max),
+            precision,
+        )
     })?;
     Ok(none_as_inf(py, out.into_iter()))
 }

@@ -225,4 +225,5 @@ def full_model_conjugate_time_tends_to_the_cartan_value() -> Claim:
                  "the three small amplitudes within 1e-2 with a first-order coefficient above 1",
                  beyond(shrinks and abs(dev[3]) < 5e-4 and residual < 1e-2 and d.first_order > 1),
                  "oddswim.synthesis.deformation: the extremal with its variational equation in the dilated "
-                 "variables, right-hand side in double-double; docs/synthesis.md")
+                 "variables, right-hand side in double-double below the amplitude 0.01 (here at the three small "
+                 "eps) and in f64 above it (eps = 0.02); docs/synthesis.md")

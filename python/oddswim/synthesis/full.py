@@ -49,8 +49,18 @@ def _model(nu: RationalLike, k: RationalLike, ko: RationalLike) -> Tuple[Tuple[F
     return (nu_f, k_f, ko_f), Swimmer(float(nu_f), float(k_f), float(ko_f)), np.array(n.L, dtype=float)
 
 
+#: The arithmetics of the core's right-hand side: by each extremal's amplitude, or one for all.
+PRECISIONS = ("auto", "double", "double-double")
+
+
+def _precision(precision: str) -> str:
+    if precision not in PRECISIONS:
+        raise ValueError(f"precision must be one of {PRECISIONS}, got {precision!r}")
+    return precision
+
+
 def full_conjugate_times(nu: RationalLike, k: RationalLike, ko: RationalLike, p0, t_max: float,
-                         t_min: Optional[float] = None) -> np.ndarray:
+                         t_min: Optional[float] = None, precision: str = "auto") -> np.ndarray:
     """The first conjugate times of the full model's normal extremals from the straight shape at
     rest, with the drift, for the energy cost with W = I.
 
@@ -70,6 +80,10 @@ def full_conjugate_times(nu: RationalLike, k: RationalLike, ko: RationalLike, p0
     t_min : float, optional
         No zero is sought below it (default t_max / 20): at t -> 0 the Jacobi fields of weight 3
         are of the order of the integrator's tolerance.
+    precision : {"auto", "double", "double-double"}, optional
+        The arithmetic of the right-hand side. "auto" (default) takes f64 for extremals of
+        amplitude eps / rho(P) >= 0.01 and double-double below, where f64 rounding reaches the
+        dilated flow (docs/synthesis.md); the two agree to about 1e-11 from 0.01 up.
 
     Returns
     -------
@@ -79,8 +93,8 @@ def full_conjugate_times(nu: RationalLike, k: RationalLike, ko: RationalLike, p0
     Raises
     ------
     ValueError
-        For inexact or invalid parameters, covectors that are not finite rows of 5, or
-        t_min >= t_max.
+        For inexact or invalid parameters, covectors that are not finite rows of 5,
+        t_min >= t_max, or an unknown precision.
 
     Examples
     --------
@@ -94,6 +108,7 @@ def full_conjugate_times(nu: RationalLike, k: RationalLike, ko: RationalLike, p0
     True
     """
     _, s, L = _model(nu, k, ko)
+    precision = _precision(precision)
     pts = _floats("p0", p0)
     if pts.shape[-1:] != (5,) or pts.ndim > 2 or not np.all(np.isfinite(pts)):
         raise ValueError(f"p0 must be finite covectors of shape (5,) or (n, 5), got shape {pts.shape}")
@@ -104,7 +119,7 @@ def full_conjugate_times(nu: RationalLike, k: RationalLike, ko: RationalLike, p0
     if not 0 < lo < hi:
         raise ValueError(f"need 0 < t_min < t_max, got t_min = {lo}, t_max = {hi}")
     P = np.atleast_2d(pts) @ L  # the covectors in the adapted coordinates, P = L^T p0
-    out = _core.full_conjugate_times(s._core, P, np.ones(len(P)), np.eye(2), L, lo, hi)
+    out = _core.full_conjugate_times(s._core, P, np.ones(len(P)), np.eye(2), L, lo, hi, precision)
     return out.reshape(pts.shape[:-1])
 
 
@@ -138,7 +153,7 @@ class Deformation:
 
 
 def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons: Sequence[float],
-                fit_below: float = 0.005, horizon: float = 1.5) -> Deformation:
+                fit_below: float = 0.005, horizon: float = 1.5, precision: str = "auto") -> Deformation:
     """The full model's first conjugate time in the dilation's scaling, against the amplitude.
 
     Parameters
@@ -157,6 +172,8 @@ def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons
         The conjugate time is sought in (0.1, horizon] times the Cartan value (horizon > 0.1).
         The integration's cost grows with it; times up to 1.18 times the Cartan value are
         documented (docs/synthesis.md).
+    precision : {"auto", "double", "double-double"}, optional
+        The arithmetic, as in :func:`full_conjugate_times`.
 
     Returns
     -------
@@ -165,8 +182,9 @@ def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons
     Raises
     ------
     ValueError
-        For invalid parameters or amplitudes, fewer than two amplitudes to fit, or a covector
-        whose extremal has no conjugate time within ``horizon`` times the Cartan value.
+        For invalid parameters or amplitudes, fewer than two amplitudes to fit, a covector
+        whose extremal has no conjugate time within ``horizon`` times the Cartan value, or an
+        unknown precision.
 
     Examples
     --------
@@ -175,6 +193,7 @@ def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons
     (15.880566, [0.000509, 0.000227])
     """
     params, s, L = _model(nu, k, ko)
+    precision = _precision(precision)
     eps = _floats("epsilons", epsilons).ravel()
     if eps.size == 0 or not np.all(np.isfinite(eps)) or not np.all(eps > 0):
         raise ValueError(f"epsilons must be positive and finite, got {epsilons!r}")
@@ -193,7 +212,7 @@ def deformation(nu: RationalLike, k: RationalLike, ko: RationalLike, P, epsilons
     if not math.isfinite(tau):
         raise ValueError(f"P = {list(P_a)} is a straight line of the Cartan group: no conjugate time")
     scaled = _core.full_conjugate_times(s._core, np.tile(P_a, (eps.size, 1)), eps, np.eye(2), L, 0.1 * tau,
-                                        horizon * tau)
+                                        horizon * tau, precision)
     if not np.all(np.isfinite(scaled)):
         bad = eps[~np.isfinite(scaled)]
         raise ValueError(f"no conjugate time within horizon = {horizon} times the Cartan value at eps = "

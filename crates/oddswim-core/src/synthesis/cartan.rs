@@ -211,6 +211,9 @@ pub fn initial_state(cov: &Covector) -> [f64; 7] {
     [cov.theta0, cov.c0, 0.0, 0.0, 0.0, 0.0, 0.0]
 }
 
+/// The memory a [`Trajectory`] may keep for its steps: 1 GiB.
+pub const MAX_STORED_BYTES: usize = 1 << 30;
+
 /// A trajectory over [0, t_end] as its accepted steps with dense output, so that a function of
 /// the state can be followed and its zeros refined by exact integration inside a step.
 pub struct Trajectory<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> {
@@ -219,14 +222,23 @@ pub struct Trajectory<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> {
 }
 
 impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
-    /// Integrate y' = rhs(y) from y0 over [0, t_end], checking for Ctrl-C.
+    /// Integrate y' = rhs(y) from y0 over [0, t_end], checking for Ctrl-C. The steps are kept,
+    /// so their number is bounded by [`MAX_STORED_BYTES`]: an integration that needs more is an
+    /// error, not an allocation failure that would abort the process.
     pub fn new(rhs: F, y0: [f64; N], t_end: f64) -> Result<Self> {
+        let cap = (MAX_STORED_BYTES / std::mem::size_of::<DenseStep<N>>()).max(1);
+        Self::with_max_steps(rhs, y0, t_end, cap)
+    }
+
+    /// [`Trajectory::new`] with at most `cap` steps.
+    pub fn with_max_steps(rhs: F, y0: [f64; N], t_end: f64, cap: usize) -> Result<Self> {
         let cancel = crate::cancel::current();
         let mut error = None;
         let mut steps = Vec::new();
+        let full = std::cell::Cell::new(false);
         {
             let mut f = |_t: f64, y: &[f64; N]| {
-                if error.is_some() {
+                if error.is_some() || full.get() {
                     return [f64::NAN; N];
                 }
                 match cancel.check().and_then(|()| rhs(y)) {
@@ -238,10 +250,20 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
                 }
             };
             let out = dopri(&mut f, 0.0, y0, t_end, RTOL, ATOL, &mut |s| {
-                steps.push(s.clone())
+                steps.push(s.clone());
+                if steps.len() >= cap {
+                    full.set(true);
+                }
             });
             if let Some(e) = error {
                 return Err(e);
+            }
+            if full.get() {
+                let t = steps.last().map_or(0.0, |s| s.t1);
+                return Err(Error::Numerical(format!(
+                    "the integration kept {cap} steps and reached only t = {t:e} of {t_end:e}: \
+                     the right-hand side varies too fast, or its rounding is above the tolerance"
+                )));
             }
             out?;
         }

@@ -2,7 +2,7 @@
 //! amplitudes, and the dilation against its inverse. The exact symmetries (reflection, mirror,
 //! K-scaling) are tested from Python, tests/test_synthesis_full.py.
 
-use oddswim_core::jacobi::{conjugate_time, Dilation};
+use oddswim_core::jacobi::{amplitude, conjugate_time, conjugate_time_in, Dilation, Precision};
 use oddswim_core::structure::WEIGHTS;
 use oddswim_core::{Params, Result};
 
@@ -22,15 +22,23 @@ const ID: [[f64; 2]; 2] = [[1.0, 0.0], [0.0, 1.0]];
 #[test]
 fn one_extremal_at_two_amplitudes_has_one_conjugate_time() -> Result<()> {
     // p0 = L^-T diag(eps^(1 - w)) P at eps, or with eps = 1 and the covector diag(eps^(1 - w)) P:
-    // the same extremal, so tau_c(eps) eps = t_c.
+    // the same extremal, so tau_c(eps) eps = t_c. The first in double-double, the second in f64.
     let p = Params::new(2.0, 1.0, 0.6)?;
     let cov = [0.6, 0.8, 0.5, 0.3, -0.2];
     let eps = 0.02;
-    let tau = conjugate_time(&p, cov, eps, ID, &L, 0.5, 40.0)?.expect("a conjugate time");
+    let tau = conjugate_time_in(&p, cov, eps, ID, &L, (0.5, 40.0), Precision::DoubleDouble)?
+        .expect("a conjugate time");
     let scaled: [f64; 5] = std::array::from_fn(|k| cov[k] * eps.powi(1 - i32::from(WEIGHTS[k])));
-    let t =
-        conjugate_time(&p, scaled, 1.0, ID, &L, 0.5 * eps, 40.0 * eps)?.expect("a conjugate time");
+    let window = (0.5 * eps, 40.0 * eps);
+    let t = conjugate_time_in(&p, scaled, 1.0, ID, &L, window, Precision::Double)?
+        .expect("a conjugate time");
     assert!((tau * eps - t).abs() < 1e-8 * t, "{} vs {t}", tau * eps);
+    // The default arithmetic is chosen from the extremal, not from its description.
+    let (a, b) = (amplitude(&cov, eps), amplitude(&scaled, 1.0));
+    assert!((a - b).abs() < 1e-15 * a, "{a} vs {b}");
+    assert_eq!(Precision::for_extremal(&cov, eps), Precision::Double);
+    let auto = conjugate_time(&p, cov, eps, ID, &L, 0.5, 40.0)?.expect("a conjugate time");
+    assert!((auto - tau).abs() < 1e-8 * tau, "{auto} vs {tau}");
     Ok(())
 }
 
@@ -45,6 +53,37 @@ fn the_dilation_and_its_inverse_are_inverse() -> Result<()> {
             "{k}: {} vs {}",
             back[k],
             z[k]
+        );
+    }
+    Ok(())
+}
+
+#[test]
+fn f64_and_double_double_give_one_time_at_finite_amplitude() -> Result<()> {
+    // Two arithmetics of one formula: from the amplitude where the default is f64 (0.01) they
+    // must agree to the accuracy of the integration; far below it f64 is not used by default.
+    let p = Params::new(2.0, 1.0, 0.6)?;
+    for cov in [
+        [0.6, 0.8, 0.5, 0.3, -0.2],
+        [-0.952, 0.306, -0.805, 0.872, 0.547],
+    ] {
+        for eps in [0.01, 0.03] {
+            assert_eq!(Precision::for_extremal(&cov, eps), Precision::Double);
+            let t: Vec<f64> = [Precision::Double, Precision::DoubleDouble]
+                .into_iter()
+                .map(|prec| {
+                    conjugate_time_in(&p, cov, eps, ID, &L, (0.5, 25.0), prec)?
+                        .ok_or(oddswim_core::Error::Numerical("no conjugate time".into()))
+                })
+                .collect::<Result<_>>()?;
+            assert!(
+                (t[0] - t[1]).abs() < 1e-11 * t[1],
+                "{cov:?} at {eps}: {t:?}"
+            );
+        }
+        assert_eq!(
+            Precision::for_extremal(&cov, 0.002),
+            Precision::DoubleDouble
         );
     }
     Ok(())

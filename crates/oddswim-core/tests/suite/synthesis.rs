@@ -2,7 +2,7 @@
 //! method or an exact symmetry of the problem.
 
 use oddswim_core::ode::dopri;
-use oddswim_core::synthesis::cartan::{geodesic, hamiltonian_rhs, Covector, Stratum};
+use oddswim_core::synthesis::cartan::{geodesic, hamiltonian_rhs, Covector, Stratum, Trajectory};
 use oddswim_core::synthesis::conjugate::{endpoint_differential, jacobi_trajectory};
 use oddswim_core::synthesis::maxwell::{
     candidates, end_gap, reflect, times, MaxwellFunction, Outcome,
@@ -162,4 +162,19 @@ fn straight_lines_have_no_cut() {
             "{c:?}"
         );
     }
+}
+
+/// A trajectory that needs more steps than it may keep is an error naming the count, not an
+/// allocation that aborts the process; with room it integrates y'' = -w^2 y to cos(w t).
+#[test]
+fn a_trajectory_past_its_step_budget_is_an_error() {
+    let w = 40.0;
+    let rhs = |y: &[f64; 2]| -> oddswim_core::Result<[f64; 2]> { Ok([y[1], -w * w * y[0]]) };
+    let err = Trajectory::with_max_steps(rhs, [1.0, 0.0], 10.0, 100)
+        .err()
+        .expect("100 steps cannot cover 64 periods at rtol 1e-12");
+    assert!(err.to_string().contains("kept 100 steps"), "{err}");
+    let traj = Trajectory::with_max_steps(rhs, [1.0, 0.0], 10.0, 1_000_000).unwrap();
+    let end = traj.steps.last().unwrap().y1[0];
+    assert!((end - (w * 10.0f64).cos()).abs() < 1e-8, "{end}");
 }

@@ -11,6 +11,8 @@ fn pythagoras_to_double_double_precision() {
     }
 }
 
+// The expected words are mpmath's, printed as f64; some round to the f64 of pi/4 or 1/sqrt(2).
+#[allow(clippy::approx_constant)]
 #[test]
 fn sin_cos_match_mpmath_in_both_words() {
     // (x, sin hi, sin lo, cos hi, cos lo): mpmath at 50 digits, split into two f64 words.
