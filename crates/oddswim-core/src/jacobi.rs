@@ -18,6 +18,7 @@ use crate::cancel::par_map;
 use crate::dd::DD;
 use crate::error::{check_finite, check_positive, Error, Result};
 use crate::linalg::{signed_determinant, unit_columns, unit_rows};
+use crate::ode::DenseStep;
 use crate::params::{FromF64, Params, ParamsS};
 use crate::scalar::Scalar;
 use crate::steer::hamiltonian_jet;
@@ -275,11 +276,32 @@ pub fn conjugate_time(
     tau_max: f64,
 ) -> Result<Option<f64>> {
     let precision = Precision::for_extremal(&cov, eps);
-    conjugate_time_in(p, cov, eps, winv, l, (tau_min, tau_max), precision)
+    let zeros = determinant_zeros(
+        p,
+        cov,
+        eps,
+        winv,
+        l,
+        (tau_min, tau_max),
+        precision,
+        Zeros::First,
+    )?;
+    Ok(zeros.first().copied())
 }
 
-/// [`conjugate_time`] in the given arithmetic, over the window (tau_min, tau_max].
-pub fn conjugate_time_in(
+/// Which zeros of dq(t)/dp0 [`determinant_zeros`] looks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Zeros {
+    /// The first conjugate time: the integration stops after its sign change.
+    First,
+    /// Every sign change in the window, integrated to its end.
+    All,
+}
+
+/// The tau in the window (tau_min, tau_max] where dq(t)/dp0 changes sign, in order, in the given
+/// arithmetic: the first alone, or all of them (see [`Zeros`]). Arguments as [`conjugate_time`].
+#[allow(clippy::too_many_arguments)]
+pub fn determinant_zeros(
     p: &Params,
     cov: [f64; 5],
     eps: f64,
@@ -287,7 +309,8 @@ pub fn conjugate_time_in(
     l: &[[f64; 5]; 5],
     (tau_min, tau_max): (f64, f64),
     precision: Precision,
-) -> Result<Option<f64>> {
+    which: Zeros,
+) -> Result<Vec<f64>> {
     for v in cov.iter().chain(winv.iter().flatten()) {
         check_finite("extremal input", *v)?;
     }
@@ -301,29 +324,53 @@ pub fn conjugate_time_in(
         });
     }
     let dil = Dilation::new(l, eps)?;
+    let window = (tau_min, tau_max);
     match precision {
-        Precision::DoubleDouble => first_zero(&dil, p, cov, winv, tau_min, tau_max),
-        Precision::Double => first_zero(&dil.to_double(), p, cov, winv, tau_min, tau_max),
+        Precision::DoubleDouble => zeros_along(&dil, p, cov, winv, window, which),
+        Precision::Double => zeros_along(&dil.to_double(), p, cov, winv, window, which),
     }
 }
 
-fn first_zero<S: Working>(
+/// Z at tau = 0: Y = 0, Pi = P, and dZ/dP = (0, I).
+fn initial_state(cov: &[f64; 5]) -> [f64; N] {
+    let mut z0 = [0.0; N];
+    z0[5..10].copy_from_slice(cov);
+    for j in 0..5 {
+        z0[10 + 5 * (5 + j) + j] = 1.0;
+    }
+    z0
+}
+
+fn zeros_along<S: Working>(
     dil: &Dilation<S>,
     p: &Params,
     cov: [f64; 5],
     winv: [[f64; 2]; 2],
-    tau_min: f64,
-    tau_max: f64,
-) -> Result<Option<f64>> {
+    (tau_min, tau_max): (f64, f64),
+    which: Zeros,
+) -> Result<Vec<f64>> {
     let ps = p.to_scalar::<S>();
-    let mut z0 = [0.0; N];
-    z0[5..10].copy_from_slice(&cov);
-    for j in 0..5 {
-        z0[10 + 5 * (5 + j) + j] = 1.0;
-    }
-    let traj = Trajectory::new(|z: &[f64; N]| dil.rhs(&ps, &winv, z), z0, tau_max)?;
-    let zeros = traj.zeros(&|_t, z: &[f64; N]| scaled_determinant(z), tau_min, 8)?;
-    Ok(zeros.first().copied())
+    let z0 = initial_state(&cov);
+    // For the first zero alone, stop at the first step end past tau_min whose trusted sign
+    // differs from the first such end's: the zero search then has a sign change among its own
+    // samples (it samples every step end too), and the steps before are those of the whole
+    // window, so it finds the same first zero.
+    let mut first_sign = None;
+    let stop = |s: &DenseStep<N>| {
+        // the step end as `Trajectory::zeros` computes it
+        let end = s.t0 + (s.t1 - s.t0);
+        if which == Zeros::All || end <= tau_min {
+            return false;
+        }
+        let (det, trusted) = scaled_determinant(&s.eval(end));
+        if !trusted {
+            return false;
+        }
+        let sign = det < 0.0;
+        *first_sign.get_or_insert(sign) != sign
+    };
+    let traj = Trajectory::until(|z: &[f64; N]| dil.rhs(&ps, &winv, z), z0, tau_max, stop)?;
+    traj.zeros(&|_t, z: &[f64; N]| scaled_determinant(z), tau_min, 8)
 }
 
 /// [`conjugate_time`] for many (P, eps), in parallel, in the given arithmetic or (None) each in
@@ -343,6 +390,8 @@ pub fn conjugate_times(
     par_map(covs.len(), |i| {
         let (cov, eps) = covs[i];
         let prec = precision.unwrap_or_else(|| Precision::for_extremal(&cov, eps));
-        conjugate_time_in(p, cov, eps, winv, l, (tau_min, tau_max), prec)
+        let zeros =
+            determinant_zeros(p, cov, eps, winv, l, (tau_min, tau_max), prec, Zeros::First)?;
+        Ok(zeros.first().copied())
     })
 }

@@ -236,7 +236,9 @@ pub fn dopri_step<const N: usize>(
 }
 
 /// Adaptive Dormand-Prince 5(4) from t0 to t1 (t1 > t0), with FSAL; `observe` sees every
-/// accepted step, with its dense output.
+/// accepted step, with its dense output, and stops the integration there by returning true
+/// (the state returned is then that step's end). The steps before a stop are those of the
+/// whole integration, since the step sizes depend only on the past.
 pub fn dopri<const N: usize>(
     f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
     t0: f64,
@@ -244,7 +246,7 @@ pub fn dopri<const N: usize>(
     t1: f64,
     rtol: f64,
     atol: f64,
-    observe: &mut impl FnMut(&DenseStep<N>),
+    observe: &mut impl FnMut(&DenseStep<N>) -> bool,
 ) -> Result<[f64; N]> {
     let span = t1 - t0;
     let (mut t, mut y) = (t0, y0);
@@ -275,11 +277,14 @@ pub fn dopri<const N: usize>(
             if t + h >= t1 {
                 step.t1 = t1; // land exactly on the end despite rounding in t + h
             }
-            observe(&step);
+            let stop = observe(&step);
             t = step.t1;
             y = step.y1;
             k1 = k7;
             n_steps += 1;
+            if stop {
+                return Ok(y);
+            }
         }
         h *= if err == 0.0 {
             5.0
@@ -323,7 +328,7 @@ pub fn solve<const N: usize>(
     };
     let y = match method {
         Integrator::Rk4 { steps } => Ok(rk4(&mut f, 0.0, y0, t1, steps, &mut |_, _| {})),
-        Integrator::Dopri { rtol, atol } => dopri(&mut f, 0.0, y0, t1, rtol, atol, &mut |_| {}),
+        Integrator::Dopri { rtol, atol } => dopri(&mut f, 0.0, y0, t1, rtol, atol, &mut |_| false),
     };
     if let Some(e) = error {
         return Err(e);

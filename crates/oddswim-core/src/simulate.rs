@@ -145,7 +145,8 @@ fn integrate<const N: usize>(
             observe(t, y, None)
         })),
         Integrator::Dopri { rtol, atol } => dopri(&mut f, t0, y0, t1, rtol, atol, &mut |s| {
-            observe(s.t1, &s.y1, Some(s))
+            observe(s.t1, &s.y1, Some(s));
+            false
         }),
     };
     let y = out?;

@@ -6,6 +6,7 @@ use crate::errors::{CoreError, CoreResult};
 use num_rational::BigRational;
 use numpy::ndarray::Array2;
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
+use oddswim_core::error::check_length;
 use oddswim_core::gait::Gait;
 use oddswim_core::ode::Integrator;
 use oddswim_core::ParamsS;
@@ -16,14 +17,7 @@ pub(crate) fn fixed<const N: usize>(
     a: &PyReadonlyArray1<'_, f64>,
 ) -> CoreResult<[f64; N]> {
     let v = a.as_array();
-    if v.len() != N {
-        return Err(oddswim_core::Error::BadLength {
-            what,
-            got: v.len(),
-            expected: N,
-        }
-        .into());
-    }
+    check_length(what, v.len(), N)?;
     Ok(std::array::from_fn(|i| v[i]))
 }
 
@@ -33,14 +27,7 @@ pub(crate) fn rows<const C: usize>(
     what: &'static str,
 ) -> CoreResult<Vec<[f64; C]>> {
     let a = a.as_array();
-    if a.ncols() != C {
-        return Err(oddswim_core::Error::BadLength {
-            what,
-            got: a.ncols(),
-            expected: C,
-        }
-        .into());
-    }
+    check_length(what, a.ncols(), C)?;
     Ok((0..a.nrows())
         .map(|i| std::array::from_fn(|j| a[(i, j)]))
         .collect())
@@ -132,12 +119,9 @@ pub(crate) fn rational_params(nu: &str, k: &str, ko: &str) -> CoreResult<ParamsS
 pub(crate) fn inverse_weight(w: &PyReadonlyArray2<'_, f64>) -> CoreResult<[[f64; 2]; 2]> {
     let w = w.as_array();
     if w.shape() != [2, 2] {
-        return Err(oddswim_core::Error::BadLength {
-            what: "W^-1 entries",
-            got: w.len(),
-            expected: 4,
-        }
-        .into());
+        // the count first; a (1, 4) or (4, 1) array has it right and its rows wrong
+        check_length("W^-1 entries", w.len(), 4)?;
+        check_length("W^-1 rows", w.nrows(), 2)?;
     }
     Ok([[w[(0, 0)], w[(0, 1)]], [w[(1, 0)], w[(1, 1)]]])
 }

@@ -176,14 +176,7 @@ fn full_conjugate_times<'py>(
     };
     let covs = rows::<5>(&covectors, "columns of covectors")?;
     let eps = eps.as_array().to_vec();
-    if eps.len() != covs.len() {
-        return Err(oddswim_core::Error::BadLength {
-            what: "amplitudes eps (one per covector)",
-            got: eps.len(),
-            expected: covs.len(),
-        }
-        .into());
-    }
+    check_length("amplitudes eps (one per covector)", eps.len(), covs.len())?;
     let frame = rows::<5>(&l, "columns of L")?;
     let l: [[f64; 5]; 5] =
         frame

@@ -226,12 +226,32 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
     /// so their number is bounded by [`MAX_STORED_BYTES`]: an integration that needs more is an
     /// error, not an allocation failure that would abort the process.
     pub fn new(rhs: F, y0: [f64; N], t_end: f64) -> Result<Self> {
+        Self::until(rhs, y0, t_end, |_| false)
+    }
+
+    /// [`Trajectory::new`] that ends early, after the first step for which `stop` is true.
+    pub fn until(
+        rhs: F,
+        y0: [f64; N],
+        t_end: f64,
+        stop: impl FnMut(&DenseStep<N>) -> bool,
+    ) -> Result<Self> {
         let cap = (MAX_STORED_BYTES / std::mem::size_of::<DenseStep<N>>()).max(1);
-        Self::with_max_steps(rhs, y0, t_end, cap)
+        Self::build(rhs, y0, t_end, cap, stop)
     }
 
     /// [`Trajectory::new`] with at most `cap` steps.
     pub fn with_max_steps(rhs: F, y0: [f64; N], t_end: f64, cap: usize) -> Result<Self> {
+        Self::build(rhs, y0, t_end, cap, |_| false)
+    }
+
+    fn build(
+        rhs: F,
+        y0: [f64; N],
+        t_end: f64,
+        cap: usize,
+        mut stop: impl FnMut(&DenseStep<N>) -> bool,
+    ) -> Result<Self> {
         let cancel = crate::cancel::current();
         let mut error = None;
         let mut steps = Vec::new();
@@ -254,6 +274,7 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
                 if steps.len() >= cap {
                     full.set(true);
                 }
+                stop(s)
             });
             if let Some(e) = error {
                 return Err(e);

@@ -445,7 +445,7 @@ pub fn integrated(cov: &Covector, t: f64) -> Result<[f64; 7]> {
         1.0,
         cartan::RTOL,
         cartan::ATOL,
-        &mut |_| {},
+        &mut |_| false,
     )?;
     Ok([
         q[0],

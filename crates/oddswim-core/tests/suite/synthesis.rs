@@ -33,7 +33,7 @@ fn reduced_flow_is_the_hamiltonian_flow() {
             t,
             1e-12,
             1e-13,
-            &mut |_| {},
+            &mut |_| false,
         )
         .unwrap();
         for i in 0..5 {

@@ -26,7 +26,10 @@ fn dopri_meets_its_tolerance() -> Result<()> {
         10.0,
         1e-10,
         1e-12,
-        &mut |_| n += 1,
+        &mut |_| {
+            n += 1;
+            false
+        },
     )?;
     assert!((y[0] - 10f64.sin()).abs() < 1e-8);
     assert!(n > 10);
