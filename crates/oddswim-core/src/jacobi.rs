@@ -230,8 +230,9 @@ pub enum Precision {
 
 /// The smallest amplitude ([`amplitude`]) integrated in f64 by default. On 60 extremals of
 /// random covectors at nu = 2, chi = 0.6, those from 0.01 up had the double-double time to
-/// 7e-12, six times faster; below, f64 differed by up to 2e-10 and slowed as the integrator met
-/// its rounding (docs/synthesis.md).
+/// 7e-12, six times faster; at amplitude 0.011 and five other (nu, k_o), to 7e-11. Below 0.01,
+/// f64 differed by up to 2e-10 and slowed as the integrator met its rounding
+/// (docs/synthesis.md).
 pub const DOUBLE_FROM: f64 = 0.01;
 
 /// The extremal's amplitude eps / rho(P), with rho = max(|P3| / s, (|P4| / s)^(1/2),

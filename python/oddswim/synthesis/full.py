@@ -83,7 +83,8 @@ def full_conjugate_times(nu: RationalLike, k: RationalLike, ko: RationalLike, p0
     precision : {"auto", "double", "double-double"}, optional
         The arithmetic of the right-hand side. "auto" (default) takes f64 for extremals of
         amplitude eps / rho(P) >= 0.01 and double-double below, where f64 rounding reaches the
-        dilated flow (docs/synthesis.md); the two agree to about 1e-11 from 0.01 up.
+        dilated flow (docs/synthesis.md); from 0.01 up the two gave the same times to 7e-11
+        or better in the samples measured.
 
     Returns
     -------
