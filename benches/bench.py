@@ -363,3 +363,11 @@ def main():
 
 if __name__ == "__main__":
     main()
+
+
+def amplitude(P, eps):
+    """eps / rho(P) for the rows P (n, 5) of nilpotent covectors, as the core's jacobi::amplitude:
+    the amplitude that chooses the arithmetic of the full model's extremals."""
+    s = np.hypot(P[:, 0], P[:, 1])
+    rho = np.maximum.reduce([np.abs(P[:, 2]) / s, np.sqrt(np.abs(P[:, 3]) / s), np.sqrt(np.abs(P[:, 4]) / s)])
+    return eps / rho

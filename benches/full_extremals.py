@@ -23,7 +23,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
-from bench import best_of, machine  # noqa: E402
+from bench import amplitude, best_of, machine  # noqa: E402
 from oddswim import structure  # noqa: E402
 from oddswim.synthesis import deformation, full_conjugate_times, unit_speed_covectors  # noqa: E402
 
@@ -31,13 +31,6 @@ P = np.array([0.6, 0.8, 0.5, 0.3, -0.2])
 PAIRS = ([0.02, 0.005], [0.0025, 0.00125], [4e-4, 1e-4])
 #: The finite amplitude and the window in tau = t / eps of the second part.
 EPS, TAU_MIN, TAU_MAX = 0.05, 0.5, 20.0
-
-
-def amplitude(P, eps):
-    """eps / rho(P), as the core's jacobi::amplitude."""
-    s = np.hypot(P[:, 0], P[:, 1])
-    rho = np.maximum.reduce([np.abs(P[:, 2]) / s, np.sqrt(np.abs(P[:, 3]) / s), np.sqrt(np.abs(P[:, 4]) / s)])
-    return eps / rho
 
 
 def finite_amplitude(n, repeat):

@@ -18,7 +18,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
-from bench import machine  # noqa: E402
+from bench import amplitude, machine  # noqa: E402
 from oddswim import structure  # noqa: E402
 from oddswim.synthesis import full_conjugate_times, unit_speed_covectors  # noqa: E402
 
@@ -32,9 +32,7 @@ def main():
     print(machine())
     W = np.array(structure.WEIGHTS, float)
     P = unit_speed_covectors(10, seed=7)
-    s = np.hypot(P[:, 0], P[:, 1])
-    rho = np.maximum.reduce([np.abs(P[:, 2]) / s, np.sqrt(np.abs(P[:, 3]) / s), np.sqrt(np.abs(P[:, 4]) / s)])
-    eps = a.amplitude * rho
+    eps = a.amplitude / amplitude(P, 1.0)  # eps / rho(P) = A for every row
     for nu, ko in PARAMS:
         L = np.array(structure.nilpotent(nu, 1, ko).L, float)
         times = {"double": [], "double-double": []}

@@ -277,16 +277,20 @@ pub fn conjugate_time(
     tau_max: f64,
 ) -> Result<Option<f64>> {
     let precision = Precision::for_extremal(&cov, eps);
-    let zeros = determinant_zeros(
-        p,
-        cov,
-        eps,
-        winv,
-        l,
-        (tau_min, tau_max),
-        precision,
-        Zeros::First,
-    )?;
+    conjugate_time_in(p, cov, eps, winv, l, (tau_min, tau_max), precision)
+}
+
+/// [`conjugate_time`] in the given arithmetic: the first of [`determinant_zeros`].
+pub fn conjugate_time_in(
+    p: &Params,
+    cov: [f64; 5],
+    eps: f64,
+    winv: [[f64; 2]; 2],
+    l: &[[f64; 5]; 5],
+    window: (f64, f64),
+    precision: Precision,
+) -> Result<Option<f64>> {
+    let zeros = determinant_zeros(p, cov, eps, winv, l, window, precision, Zeros::First)?;
     Ok(zeros.first().copied())
 }
 
@@ -391,8 +395,6 @@ pub fn conjugate_times(
     par_map(covs.len(), |i| {
         let (cov, eps) = covs[i];
         let prec = precision.unwrap_or_else(|| Precision::for_extremal(&cov, eps));
-        let zeros =
-            determinant_zeros(p, cov, eps, winv, l, (tau_min, tau_max), prec, Zeros::First)?;
-        Ok(zeros.first().copied())
+        conjugate_time_in(p, cov, eps, winv, l, (tau_min, tau_max), prec)
     })
 }

@@ -255,10 +255,10 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
         let cancel = crate::cancel::current();
         let mut error = None;
         let mut steps = Vec::new();
-        let full = std::cell::Cell::new(false);
+        let mut full = false;
         {
             let mut f = |_t: f64, y: &[f64; N]| {
-                if error.is_some() || full.get() {
+                if error.is_some() {
                     return [f64::NAN; N];
                 }
                 match cancel.check().and_then(|()| rhs(y)) {
@@ -271,15 +271,14 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
             };
             let out = dopri(&mut f, 0.0, y0, t_end, RTOL, ATOL, &mut |s| {
                 steps.push(s.clone());
-                if steps.len() >= cap {
-                    full.set(true);
-                }
-                stop(s)
+                // the budget ends the integration as a stop does; the error follows below
+                full = steps.len() >= cap && s.t1 < t_end;
+                full || stop(s)
             });
             if let Some(e) = error {
                 return Err(e);
             }
-            if full.get() {
+            if full {
                 let t = steps.last().map_or(0.0, |s| s.t1);
                 return Err(Error::Numerical(format!(
                     "the integration kept {cap} steps and reached only t = {t:e} of {t_end:e}: \

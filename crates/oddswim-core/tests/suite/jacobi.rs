@@ -3,7 +3,7 @@
 //! K-scaling) are tested from Python, tests/test_synthesis_full.py.
 
 use oddswim_core::jacobi::{
-    amplitude, conjugate_time, determinant_zeros, Dilation, Precision, Zeros,
+    amplitude, conjugate_time, conjugate_time_in, determinant_zeros, Dilation, Precision, Zeros,
 };
 use oddswim_core::structure::WEIGHTS;
 use oddswim_core::{Params, Result};
@@ -21,18 +21,6 @@ const L: [[f64; 5]; 5] = [
 ];
 const ID: [[f64; 2]; 2] = [[1.0, 0.0], [0.0, 1.0]];
 
-/// The first conjugate time in the window, in the given arithmetic.
-fn conjugate_time_in(
-    p: &Params,
-    cov: [f64; 5],
-    eps: f64,
-    window: (f64, f64),
-    prec: Precision,
-) -> Result<Option<f64>> {
-    let zeros = determinant_zeros(p, cov, eps, ID, &L, window, prec, Zeros::First)?;
-    Ok(zeros.first().copied())
-}
-
 #[test]
 fn one_extremal_at_two_amplitudes_has_one_conjugate_time() -> Result<()> {
     // p0 = L^-T diag(eps^(1 - w)) P at eps, or with eps = 1 and the covector diag(eps^(1 - w)) P:
@@ -40,12 +28,12 @@ fn one_extremal_at_two_amplitudes_has_one_conjugate_time() -> Result<()> {
     let p = Params::new(2.0, 1.0, 0.6)?;
     let cov = [0.6, 0.8, 0.5, 0.3, -0.2];
     let eps = 0.02;
-    let tau = conjugate_time_in(&p, cov, eps, (0.5, 40.0), Precision::DoubleDouble)?
+    let tau = conjugate_time_in(&p, cov, eps, ID, &L, (0.5, 40.0), Precision::DoubleDouble)?
         .expect("a conjugate time");
     let scaled: [f64; 5] = std::array::from_fn(|k| cov[k] * eps.powi(1 - i32::from(WEIGHTS[k])));
     let window = (0.5 * eps, 40.0 * eps);
-    let t =
-        conjugate_time_in(&p, scaled, 1.0, window, Precision::Double)?.expect("a conjugate time");
+    let t = conjugate_time_in(&p, scaled, 1.0, ID, &L, window, Precision::Double)?
+        .expect("a conjugate time");
     assert!((tau * eps - t).abs() < 1e-8 * t, "{} vs {t}", tau * eps);
     // The default arithmetic is chosen from the extremal, not from its description.
     let (a, b) = (amplitude(&cov, eps), amplitude(&scaled, 1.0));
@@ -86,7 +74,7 @@ fn f64_and_double_double_give_one_time_at_finite_amplitude() -> Result<()> {
             let t: Vec<f64> = [Precision::Double, Precision::DoubleDouble]
                 .into_iter()
                 .map(|prec| {
-                    conjugate_time_in(&p, cov, eps, (0.5, 25.0), prec)?
+                    conjugate_time_in(&p, cov, eps, ID, &L, (0.5, 25.0), prec)?
                         .ok_or(oddswim_core::Error::Numerical("no conjugate time".into()))
                 })
                 .collect::<Result<_>>()?;
@@ -120,7 +108,7 @@ fn stopping_at_the_first_zero_finds_the_zero_of_the_whole_window() -> Result<()>
     ];
     for (cov, eps, prec) in cases {
         let window = (0.5, 30.0);
-        let first = conjugate_time_in(&p, cov, eps, window, prec)?;
+        let first = conjugate_time_in(&p, cov, eps, ID, &L, window, prec)?;
         let all = determinant_zeros(&p, cov, eps, ID, &L, window, prec, Zeros::All)?;
         assert!(all.len() > 1, "{cov:?} at {eps}: {all:?}");
         assert_eq!(first, Some(all[0]), "{cov:?} at {eps}");
