@@ -1,4 +1,4 @@
-//! `cargo bench`: the engine's hot paths. Baselines (NumPy, mpmath) are in benches/bench.py.
+//! `cargo bench -p oddswim-bench`: the engine's hot paths. Baselines (NumPy, mpmath) are in benches/bench.py.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use oddswim_core::centroid::Frame;

@@ -175,13 +175,20 @@ def _features(*args):
 
 @pytest.mark.skipif(shutil.which("cargo") is None, reason="needs cargo")
 def test_the_rust_tests_resolve_the_engine_as_the_wheel_does():
-    # Command 2's `cargo test --profile wheel --workspace` reuses command 1's compiled engine
-    # only if every crate the engine is built from has the same features in both resolutions
-    # (a dev-dependency of a benchmark once turned on a feature of `either`, so the engine was
-    # compiled twice, for about 5 minutes).
+    # Command 2's `cargo test --profile wheel --workspace --exclude oddswim-bench` reuses command
+    # 1's compiled engine and CLI only if every crate the wheel shares with the tests has the
+    # same features in both resolutions (a dev-dependency of a benchmark once turned on a
+    # feature of `either`, so the engine was compiled twice, for about 5 minutes; criterion's
+    # serde features recompiled serde_json and the CLI). The benchmarks' package is left out of
+    # the tests' resolution for that reason, and must stay out of the wheel's.
     engine = _features("-p", "oddswim-core", "-e", "normal,build")
     wheel = _features("-p", "oddswim-py", "-e", "normal,build")
-    tests = _features("--workspace", "-e", "normal,build,dev")
+    tests = _features("--workspace", "--exclude", "oddswim-bench", "-e", "normal,build,dev")
     assert len(engine) > 20 and set(engine) <= set(wheel) & set(tests)
-    differ = {p: (wheel[p], tests[p]) for p in engine if wheel[p] != tests[p]}
+    names = lambda r: {p.split(" ")[0] for p in r}  # noqa: E731
+    assert {"oddswim-cli", "serde_json"} <= names(wheel) & names(tests)
+    assert not {"oddswim-bench", "criterion"} & (names(wheel) | names(tests))
+    differ = {p: (wheel[p], tests[p]) for p in set(wheel) & set(tests) if wheel[p] != tests[p]}
     assert differ == {}, f"features of the wheel's build and of the tests' differ: {differ}"
+    # Nothing but the benchmarks may be left out of the tests.
+    assert "cargo test --profile wheel --workspace --exclude oddswim-bench " in (ROOT / "README.md").read_text()

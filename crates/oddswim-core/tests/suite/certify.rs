@@ -629,12 +629,13 @@ fn claims_of(cert: &oddswim_core::certify::Certificate, step: usize) -> Vec<Clai
 
 #[test]
 fn a_thin_slab_certifies_and_its_claims_fail_on_a_wider_one() {
-    // nu in [2, 2 + 1/256]: the whole torus, checked again box by box (a sample, in the
-    // reference arithmetic); the same claims over [2, 3] must not all hold (det L changes
-    // sign across the slab near Sigma, which moves with nu).
+    // nu in [2, 2 + 1/256], over the quarter of the torus (its images cover the rest), checked
+    // again box by box (a sample, in the reference arithmetic); the same claims over [2, 3]
+    // must not all hold (det L changes sign across the slab near Sigma, which moves with nu).
     let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
     let (lo, hi) = (q(2, 1), q(513, 256));
-    let options = oddswim_core::certify::RangeOptions::default();
+    let mut options = oddswim_core::certify::RangeOptions::default();
+    options.boxes.symmetry = Symmetry::ReflectionAndSwap;
     let range =
         oddswim_core::certify::certify_range(&lo, &hi, &q(1, 1), &q(0, 1), &options, &|_| {})
             .expect("runs");
@@ -646,14 +647,21 @@ fn a_thin_slab_certifies_and_its_claims_fail_on_a_wider_one() {
         &p,
         &claims,
         Arithmetic::Reference,
-        Symmetry::None,
+        Symmetry::ReflectionAndSwap,
         Frame::Body,
     )
     .expect("runs");
     assert_eq!(again.undecided().count(), 0);
     let wide = oddswim_core::certify::enclose_slab(&lo, &q(3, 1), &q(1, 1), &q(0, 1));
     let all = claims_of(&range.slabs[0].certificate, 1);
-    let widened = verify(&wide, &all, Arithmetic::Fast, Symmetry::None, Frame::Body).expect("runs");
+    let widened = verify(
+        &wide,
+        &all,
+        Arithmetic::Fast,
+        Symmetry::ReflectionAndSwap,
+        Frame::Body,
+    )
+    .expect("runs");
     assert!(widened.undecided().count() > 0);
 }
 
@@ -741,24 +749,36 @@ fn det_l_keeps_its_value_under_both_maps() {
 
 #[test]
 fn a_symmetric_certificate_covers_the_torus_with_a_quarter_of_the_boxes() {
-    // nu = 2: the full search against one over a quarter of the torus. Both must certify, the
-    // quarter's boxes and their images must cover the torus, and the check must accept it
-    // with its symmetry and reject it without.
+    // nu = 2 over a quarter of the torus: it must certify, its boxes must lie in the quarter
+    // |alpha_+1| <= alpha_-1 (up to the boxes that straddle its edges) and fill about a quarter
+    // of the torus, their images must cover the rest, and the check must accept the claims with
+    // the symmetry and reject them without it. (Without the symmetry the same search needs about
+    // four times the boxes: 4690 against about 1200, docs/certificate.md.)
     let p = rational_params(2, 1);
-    let full = Options {
+    let quarter = Options {
         max_level: 10,
+        symmetry: Symmetry::ReflectionAndSwap,
         ..Options::default()
     };
-    let quarter = Options {
-        symmetry: Symmetry::ReflectionAndSwap,
-        ..full
-    };
-    let whole = oddswim_core::certify::certify(&p, &full, &|_| {}).expect("runs");
     let part = oddswim_core::certify::certify(&p, &quarter, &|_| {}).expect("runs");
-    assert!(whole.certified && part.certified);
+    assert!(part.certified);
     assert!(part.certified_area == BigRational::from_integer(1.into()));
-    let (n, m) = (whole.boxes.len() as f64, part.boxes.len() as f64);
-    assert!(m < 0.3 * n && m > 0.2 * n, "{m} boxes against {n}");
+    // The cell (i, j) of level l is (2i - n, 2i + 2 - n) x (2j - n, 2j + 2 - n) in units of
+    // pi / n, n = 2^l: its centre in those units is (2i + 1 - n, 2j + 1 - n), its half-side 1.
+    let mut area = 0.0;
+    for b in &part.boxes {
+        let n = (1u64 << b.cell.level) as f64;
+        let (m1, p1) = (
+            2.0 * b.cell.i as f64 + 1.0 - n,
+            2.0 * b.cell.j as f64 + 1.0 - n,
+        );
+        assert!(p1.abs() <= m1 + 2.0, "{:?} is outside the quarter", b.cell);
+        area += 1.0 / (n * n);
+    }
+    assert!(
+        (0.25..0.3).contains(&area),
+        "the boxes fill {area} of the torus"
+    );
     let claims = claims_of(&part, 1);
     let again = verify(
         &p,
