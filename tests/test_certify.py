@@ -174,13 +174,15 @@ def test_bad_files_and_cli_input(tmp_path):
 
 
 def test_a_symmetric_certificate_covers_the_torus_through_its_images(tmp_path):
-    # nu = 2 over the quarter |alpha_p1| <= alpha_m1: about a quarter of the full search's 4690
-    # boxes (docs/certificate.md), and the reference check must accept the file. Its claims
-    # alone, read without the symmetry or with the reflection only, leave gaps.
+    # nu = 2 over the quarter |alpha_p1| <= alpha_m1: its boxes fill a quarter of the torus and
+    # a little more (the cells on the quarter's edges come in whole), and the reference check
+    # must accept the file. Its claims alone, read without the symmetry or with the reflection
+    # only, leave gaps.
     p = tmp_path / "quarter.json"
     c = certify.certify(2, symmetry="reflection-and-swap", out=str(p), progress=False)
     assert c.certified and c.certified_area == 1 and c.symmetry == "reflection-and-swap"
-    assert 0.2 * 4690 < c.n_boxes < 0.3 * 4690
+    sides = np.diff(c.bounds(), axis=2)[:, :, 0]
+    assert 0.25 <= float(np.prod(sides, axis=1).sum()) / (2 * np.pi) ** 2 < 0.3
     centres = c.bounds().mean(axis=2)
     assert (np.abs(centres[:, 1]) <= centres[:, 0] + 2 * np.pi / 2.0 ** c.level).all()
     assert c.images().shape == (3 * c.n_boxes, 3)
