@@ -18,7 +18,7 @@ use crate::cancel::par_map;
 use crate::dd::DD;
 use crate::error::{check_finite, check_positive, Error, Result};
 use crate::linalg::{signed_determinant, unit_columns, unit_rows};
-use crate::ode::DenseStep;
+use crate::ode::{Pair, Step};
 use crate::params::{FromF64, Params, ParamsS};
 use crate::scalar::Scalar;
 use crate::steer::hamiltonian_jet;
@@ -331,8 +331,10 @@ pub fn determinant_zeros(
     let dil = Dilation::new(l, eps)?;
     let window = (tau_min, tau_max);
     match precision {
-        Precision::DoubleDouble => zeros_along(&dil, p, cov, winv, window, which),
-        Precision::Double => zeros_along(&dil.to_double(), p, cov, winv, window, which),
+        Precision::DoubleDouble => zeros_along(&dil, Pair::Dop853, p, cov, winv, window, which),
+        Precision::Double => {
+            zeros_along(&dil.to_double(), Pair::Dopri5, p, cov, winv, window, which)
+        }
     }
 }
 
@@ -346,8 +348,14 @@ fn initial_state(cov: &[f64; 5]) -> [f64; N] {
     z0
 }
 
+/// The pair: DOP853 in double-double, whose right-hand side is smooth to far below the
+/// tolerance; Dormand-Prince 5(4) in f64, whose rounding (about 1e-13 / eps^2 in the flow, more
+/// in the Hessian's block d^2H*/dp^2, which the dilation multiplies by eps^-4) DOP853's larger
+/// weights amplify: at amplitude 0.011 to 0.02 it kept the double-double times only to 1e-10
+/// against 1e-11 for the 5(4) pair (docs/synthesis.md).
 fn zeros_along<S: Working>(
     dil: &Dilation<S>,
+    pair: Pair,
     p: &Params,
     cov: [f64; 5],
     winv: [[f64; 2]; 2],
@@ -361,9 +369,9 @@ fn zeros_along<S: Working>(
     // samples (it samples every step end too), and the steps before are those of the whole
     // window, so it finds the same first zero.
     let mut first_sign = None;
-    let stop = |s: &DenseStep<N>| {
+    let stop = |s: &Step<N>| {
         // the step end as `Trajectory::zeros` computes it
-        let end = s.t0 + (s.t1 - s.t0);
+        let end = s.t0() + (s.t1() - s.t0());
         if which == Zeros::All || end <= tau_min {
             return false;
         }
@@ -374,7 +382,13 @@ fn zeros_along<S: Working>(
         let sign = det < 0.0;
         *first_sign.get_or_insert(sign) != sign
     };
-    let traj = Trajectory::until(|z: &[f64; N]| dil.rhs(&ps, &winv, z), z0, tau_max, stop)?;
+    let traj = Trajectory::until(
+        pair,
+        |z: &[f64; N]| dil.rhs(&ps, &winv, z),
+        z0,
+        tau_max,
+        stop,
+    )?;
     traj.zeros(&|_t, z: &[f64; N]| scaled_determinant(z), tau_min, 8)
 }
 

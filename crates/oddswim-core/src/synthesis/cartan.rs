@@ -16,7 +16,7 @@
 //! other.
 
 use crate::error::{check_finite, Error, Result};
-use crate::ode::{dopri, dopri_step, DenseStep};
+use crate::ode::{integrate, single_step, Pair, Step};
 use crate::scalar::Scalar;
 
 /// The integrator's tolerances for every Cartan geodesic: near f64's limit, so that times found
@@ -217,40 +217,47 @@ pub const MAX_STORED_BYTES: usize = 1 << 30;
 /// A trajectory over [0, t_end] as its accepted steps with dense output, so that a function of
 /// the state can be followed and its zeros refined by exact integration inside a step.
 pub struct Trajectory<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> {
-    pub steps: Vec<DenseStep<N>>,
+    pub steps: Vec<Step<N>>,
+    pair: Pair,
     rhs: F,
 }
 
 impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
     /// Integrate y' = rhs(y) from y0 over [0, t_end], checking for Ctrl-C. The steps are kept,
     /// so their number is bounded by [`MAX_STORED_BYTES`]: an integration that needs more is an
-    /// error, not an allocation failure that would abort the process.
+    /// error, not an allocation failure that would abort the process. The pair is
+    /// Dormand-Prince 5(4): with DOP853's longer steps two tests of the Cartan code failed
+    /// (a Maxwell zero found far too early on the nilpotent sphere, and one covector of 1000
+    /// whose conjugate time came before its cut time), which is not yet understood.
     pub fn new(rhs: F, y0: [f64; N], t_end: f64) -> Result<Self> {
-        Self::until(rhs, y0, t_end, |_| false)
+        Self::until(Pair::Dopri5, rhs, y0, t_end, |_| false)
     }
 
-    /// [`Trajectory::new`] that ends early, after the first step for which `stop` is true.
+    /// [`Trajectory::new`] with the given pair, that ends early, after the first step for
+    /// which `stop` is true.
     pub fn until(
+        pair: Pair,
         rhs: F,
         y0: [f64; N],
         t_end: f64,
-        stop: impl FnMut(&DenseStep<N>) -> bool,
+        stop: impl FnMut(&Step<N>) -> bool,
     ) -> Result<Self> {
-        let cap = (MAX_STORED_BYTES / std::mem::size_of::<DenseStep<N>>()).max(1);
-        Self::build(rhs, y0, t_end, cap, stop)
+        let cap = (MAX_STORED_BYTES / std::mem::size_of::<Step<N>>()).max(1);
+        Self::build(pair, rhs, y0, t_end, cap, stop)
     }
 
     /// [`Trajectory::new`] with at most `cap` steps.
     pub fn with_max_steps(rhs: F, y0: [f64; N], t_end: f64, cap: usize) -> Result<Self> {
-        Self::build(rhs, y0, t_end, cap, |_| false)
+        Self::build(Pair::Dopri5, rhs, y0, t_end, cap, |_| false)
     }
 
     fn build(
+        pair: Pair,
         rhs: F,
         y0: [f64; N],
         t_end: f64,
         cap: usize,
-        mut stop: impl FnMut(&DenseStep<N>) -> bool,
+        mut stop: impl FnMut(&Step<N>) -> bool,
     ) -> Result<Self> {
         let cancel = crate::cancel::current();
         let mut error = None;
@@ -269,17 +276,18 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
                     }
                 }
             };
-            let out = dopri(&mut f, 0.0, y0, t_end, RTOL, ATOL, &mut |s| {
-                steps.push(s.clone());
+            let out = integrate(pair, &mut f, 0.0, y0, t_end, RTOL, ATOL, &mut |s| {
                 // the budget ends the integration as a stop does; the error follows below
-                full = steps.len() >= cap && s.t1 < t_end;
-                full || stop(s)
+                full = steps.len() + 1 >= cap && s.t1() < t_end;
+                let end = full || stop(&s);
+                steps.push(s);
+                end
             });
             if let Some(e) = error {
                 return Err(e);
             }
             if full {
-                let t = steps.last().map_or(0.0, |s| s.t1);
+                let t = steps.last().map_or(0.0, |s| s.t1());
                 return Err(Error::Numerical(format!(
                     "the integration kept {cap} steps and reached only t = {t:e} of {t_end:e}: \
                      the right-hand side varies too fast, or its rounding is above the tolerance"
@@ -287,15 +295,17 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
             }
             out?;
         }
-        Ok(Trajectory { steps, rhs })
+        Ok(Trajectory { steps, pair, rhs })
     }
 
-    /// The state at t in the step `i`, by one Dormand-Prince step from its start: as accurate
-    /// as the integration, unlike the order-4 dense output.
+    /// The state at t in the step `i`, by one step of the trajectory's pair from its start: as
+    /// accurate as the integration, unlike the dense output (of order 4 for Dormand-Prince
+    /// 5(4), 7 for DOP853).
     pub fn exact_in(&self, i: usize, t: f64) -> Result<[f64; N]> {
         let s = &self.steps[i];
-        let y0 = s.eval(s.t0);
-        if t <= s.t0 {
+        let t0 = s.t0();
+        let y0 = s.eval(t0);
+        if t <= t0 {
             return Ok(y0);
         }
         let mut err = None;
@@ -306,11 +316,11 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
                 [f64::NAN; N]
             }
         };
-        let k1 = f(s.t0, &y0);
-        let (step, _, _) = dopri_step(&mut f, s.t0, &y0, &k1, t - s.t0);
+        let k1 = f(t0, &y0);
+        let y = single_step(self.pair, &mut f, t0, &y0, &k1, t - t0);
         match err {
             Some(e) => Err(e),
-            None => Ok(step.y1),
+            None => Ok(y),
         }
     }
 
@@ -330,7 +340,7 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
         let mut prev: Option<(f64, usize, f64)> = None;
         for (i, s) in self.steps.iter().enumerate() {
             for j in 1..=per_step {
-                let t = s.t0 + (s.t1 - s.t0) * j as f64 / per_step as f64;
+                let t = s.t0() + (s.t1() - s.t0()) * j as f64 / per_step as f64;
                 if t <= t_min {
                     continue;
                 }
@@ -340,7 +350,7 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
                 }
                 if let Some((ta, ia, va)) = prev {
                     if (va < 0.0) != (val < 0.0) {
-                        out.push(self.bracketed(g, (ta, ia, va), (t, i))?);
+                        out.extend(self.bracketed(g, (ta, ia, va), (t, i))?);
                     }
                 }
                 prev = Some((t, i, val));
@@ -350,17 +360,18 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
     }
 
     /// The zero between a trusted point (ta in step ia, value va) and t in step i: the step
-    /// where the sign changes is found from the exact states at the step ends in between.
+    /// where the sign changes is found from the exact states at the step ends in between. None
+    /// where the exact states do not confirm the sign change of the dense output.
     fn bracketed(
         &self,
         g: &impl Fn(f64, &[f64; N]) -> (f64, bool),
         (ta, ia, va): (f64, usize, f64),
         (t, i): (f64, usize),
-    ) -> Result<f64> {
+    ) -> Result<Option<f64>> {
         let (mut a, mut fa) = (ta, va);
         for k in ia..i {
-            let end = self.steps[k].t1;
-            let fe = g(end, &self.steps[k].y1).0;
+            let end = self.steps[k].t1();
+            let fe = g(end, self.steps[k].y1()).0;
             if (fe < 0.0) != (fa < 0.0) {
                 return self.refine(k, g, a, end);
             }
@@ -370,18 +381,20 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
     }
 
     /// Illinois regula falsi on g along exact states inside step i, from a bracket [a, b].
+    /// None where g has one sign at the exact states at a and b: the dense output's sign
+    /// change there is its own error (it is less accurate than the steps), not a zero, and a
+    /// guess inside the bracket would be a time with nothing behind it.
     fn refine(
         &self,
         i: usize,
         g: &impl Fn(f64, &[f64; N]) -> (f64, bool),
         mut a: f64,
         mut b: f64,
-    ) -> Result<f64> {
+    ) -> Result<Option<f64>> {
         let mut fa = g(a, &self.exact_in(i, a)?).0;
         let mut fb = g(b, &self.exact_in(i, b)?).0;
         if (fa < 0.0) == (fb < 0.0) {
-            // the dense output bracketed a sign change the exact states do not show
-            return Ok(0.5 * (a + b));
+            return Ok(None);
         }
         let mut side = 0i8;
         for _ in 0..200 {
@@ -389,7 +402,7 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
             let m = if m > a && m < b { m } else { 0.5 * (a + b) };
             let fm = g(m, &self.exact_in(i, m)?).0;
             if fm == 0.0 || (b - a) <= 4.0 * f64::EPSILON * b.abs().max(1.0) {
-                return Ok(m);
+                return Ok(Some(m));
             }
             if (fm < 0.0) == (fa < 0.0) {
                 a = m;
@@ -407,7 +420,8 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
                 side = 1;
             }
         }
-        Ok(0.5 * (a + b))
+        // Illinois converges long before 200 iterations; this is the bracket's middle then
+        Ok(Some(0.5 * (a + b)))
     }
 }
 
@@ -433,7 +447,7 @@ pub fn geodesic(cov: &Covector, times: &[f64]) -> Result<Vec<[f64; 7]>> {
     let mut out = Vec::with_capacity(times.len());
     let mut i = 0;
     for &t in times {
-        while i + 1 < traj.steps.len() && traj.steps[i].t1 < t {
+        while i + 1 < traj.steps.len() && traj.steps[i].t1() < t {
             i += 1;
         }
         out.push(if t == 0.0 { y0 } else { traj.exact_in(i, t)? });

@@ -56,7 +56,7 @@ fn jacobi_fields_match_finite_differences() {
     let t = 6.0;
     let traj = jacobi_trajectory(&c, t).unwrap();
     let last = traj.steps.last().unwrap();
-    let m = endpoint_differential(&last.y1);
+    let m = endpoint_differential(last.y1());
     let base = c.coordinates();
     let end = |x: [f64; 4]| {
         let (alpha, beta) = (x[2].hypot(x[3]), x[2].atan2(-x[3]));
@@ -175,6 +175,53 @@ fn a_trajectory_past_its_step_budget_is_an_error() {
         .expect("100 steps cannot cover 64 periods at rtol 1e-12");
     assert!(err.to_string().contains("kept 100 steps"), "{err}");
     let traj = Trajectory::with_max_steps(rhs, [1.0, 0.0], 10.0, 1_000_000).unwrap();
-    let end = traj.steps.last().unwrap().y1[0];
+    let end = traj.steps.last().unwrap().y1()[0];
     assert!((end - (w * 10.0f64).cos()).abs() < 1e-8, "{end}");
+}
+
+/// A sign change that only the dense output shows is no zero. Along y'' = -y, g = y0 - x(t) + b
+/// with x(t) the exact state at t (one step from the step's start) and b half the largest gap
+/// between the dense output (of order 4 for Dormand-Prince 5(4)) and the exact states: g is b > 0
+/// at every exact state, and the dense output dips below zero. The search must find nothing,
+/// where it once returned the bracket's middle as a zero.
+#[test]
+fn a_sign_change_of_the_dense_output_alone_is_no_zero() {
+    use oddswim_core::ode::Pair;
+    let rhs = |y: &[f64; 2]| -> oddswim_core::Result<[f64; 2]> { Ok([y[1], -y[0]]) };
+    let traj = Trajectory::until(Pair::Dopri5, rhs, [0.0, 1.0], 20.0, |_| false).unwrap();
+    let per_step = 8;
+    let samples: Vec<(usize, f64)> = (0..traj.steps.len())
+        .flat_map(|i| {
+            let s = &traj.steps[i];
+            (1..=per_step)
+                .map(move |j| (i, s.t0() + (s.t1() - s.t0()) * j as f64 / per_step as f64))
+        })
+        .collect();
+    let exact = |t: f64| {
+        let i = traj
+            .steps
+            .partition_point(|s| s.t1() < t)
+            .min(traj.steps.len() - 1);
+        traj.exact_in(i, t).unwrap()[0]
+    };
+    let gap = samples
+        .iter()
+        .map(|&(i, t)| (traj.steps[i].eval(t)[0] - exact(t)).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        gap > 1e-13,
+        "the dense output is as accurate as the steps: {gap:e}"
+    );
+    let b = 0.5 * gap;
+    let g = |t: f64, y: &[f64; 2]| (y[0] - exact(t) + b, true);
+    let dips = samples
+        .iter()
+        .filter(|&&(i, t)| g(t, &traj.steps[i].eval(t)).0 < 0.0)
+        .count();
+    assert!(dips > 0);
+    let zeros = traj.zeros(&g, 0.0, per_step).unwrap();
+    assert!(
+        zeros.is_empty(),
+        "zeros {zeros:?} where the exact states keep one sign ({dips} dips)"
+    );
 }

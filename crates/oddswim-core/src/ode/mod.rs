@@ -1,7 +1,11 @@
-//! Integrators on fixed-size states: classical RK4 with a fixed step, and the Dormand-Prince 5(4)
-//! pair with error control.
+//! Integrators on fixed-size states: classical RK4 with a fixed step, the Dormand-Prince 5(4)
+//! pair with error control, and (in [`dop853`]) the pair of order 8 for tolerances near f64's
+//! limit.
 
 use crate::error::{Error, Result};
+
+mod dop853;
+pub use dop853::{dop853, dop853_dense_step, dop853_step, DenseStep8};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
@@ -235,6 +239,20 @@ pub fn dopri_step<const N: usize>(
     )
 }
 
+fn too_many_steps(t: f64) -> Error {
+    Error::Numerical(format!(
+        "Dormand-Prince took more than 1e7 steps at t = {t}: the right-hand side varies too fast \
+         (check the gait's amplitude and omega, and the tolerances)"
+    ))
+}
+
+fn step_size_underflow(t: f64) -> Error {
+    Error::Numerical(format!(
+        "Dormand-Prince step size underflow at t = {t:e}: the right-hand side varies too fast \
+         (check the gait's amplitude and omega, and the tolerances)"
+    ))
+}
+
 /// Adaptive Dormand-Prince 5(4) from t0 to t1 (t1 > t0), with FSAL; `observe` sees every
 /// accepted step, with its dense output, and stops the integration there by returning true
 /// (the state returned is then that step's end). The steps before a stop are those of the
@@ -255,10 +273,7 @@ pub fn dopri<const N: usize>(
     let mut n_steps = 0usize;
     while t < t1 {
         if n_steps > 10_000_000 {
-            return Err(Error::Numerical(format!(
-                "Dormand-Prince took more than 1e7 steps at t = {t}: the right-hand side varies too fast \
-                 (check the gait's amplitude and omega, and the tolerances)"
-            )));
+            return Err(too_many_steps(t));
         }
         if t + h > t1 {
             h = t1 - t;
@@ -292,13 +307,99 @@ pub fn dopri<const N: usize>(
             (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
         };
         if h < 1e-14 * span.abs().max(1.0) {
-            return Err(Error::Numerical(format!(
-                "Dormand-Prince step size underflow at t = {t:e}: the right-hand side varies too fast \
-                 (check the gait's amplitude and omega, and the tolerances)"
-            )));
+            return Err(step_size_underflow(t));
         }
     }
     Ok(y)
+}
+
+/// The embedded pair of an integration that keeps its steps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pair {
+    /// Dormand-Prince 5(4), [`dopri`]: the most robust to a right-hand side whose rounding is
+    /// near the tolerance, since its weights are small.
+    Dopri5,
+    /// DOP853, [`dop853`]: far fewer evaluations at tight tolerances on a smooth right-hand
+    /// side, but its larger weights amplify the right-hand side's rounding more.
+    Dop853,
+}
+
+/// An accepted step of either pair, with its dense output.
+#[derive(Clone, Debug)]
+pub enum Step<const N: usize> {
+    Dopri5(DenseStep<N>),
+    Dop853(DenseStep8<N>),
+}
+
+impl<const N: usize> Step<N> {
+    pub fn t0(&self) -> f64 {
+        match self {
+            Step::Dopri5(s) => s.t0,
+            Step::Dop853(s) => s.t0,
+        }
+    }
+
+    pub fn t1(&self) -> f64 {
+        match self {
+            Step::Dopri5(s) => s.t1,
+            Step::Dop853(s) => s.t1,
+        }
+    }
+
+    /// The state at the step's end, as the integration computed it.
+    pub fn y1(&self) -> &[f64; N] {
+        match self {
+            Step::Dopri5(s) => &s.y1,
+            Step::Dop853(s) => &s.y1,
+        }
+    }
+
+    /// The dense output at t in [t0, t1].
+    pub fn eval(&self, t: f64) -> [f64; N] {
+        match self {
+            Step::Dopri5(s) => s.eval(t),
+            Step::Dop853(s) => s.eval(t),
+        }
+    }
+}
+
+/// Adaptive integration from t0 to t1 with the given pair; `observe` sees every accepted step
+/// and stops the integration by returning true, as in [`dopri`].
+#[allow(clippy::too_many_arguments)]
+pub fn integrate<const N: usize>(
+    pair: Pair,
+    f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    rtol: f64,
+    atol: f64,
+    observe: &mut impl FnMut(Step<N>) -> bool,
+) -> Result<[f64; N]> {
+    match pair {
+        Pair::Dopri5 => dopri(f, t0, y0, t1, rtol, atol, &mut |s| {
+            observe(Step::Dopri5(s.clone()))
+        }),
+        Pair::Dop853 => dop853(f, t0, y0, t1, rtol, atol, &mut |s| {
+            observe(Step::Dop853(s.clone()))
+        }),
+    }
+}
+
+/// One step of the pair of size h from (t, y) with k1 = f(t, y), without error control: the
+/// state at t + h.
+pub fn single_step<const N: usize>(
+    pair: Pair,
+    f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t: f64,
+    y: &[f64; N],
+    k1: &[f64; N],
+    h: f64,
+) -> [f64; N] {
+    match pair {
+        Pair::Dopri5 => dopri_step(f, t, y, k1, h).0.y1,
+        Pair::Dop853 => dop853_step(f, t, y, k1, h),
+    }
 }
 
 /// Integrate a fallible right-hand side from 0 to t1 with either method, checking for Ctrl-C at
