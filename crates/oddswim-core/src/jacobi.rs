@@ -389,7 +389,7 @@ fn zeros_along<S: Working>(
         tau_max,
         stop,
     )?;
-    traj.zeros(&|_t, z: &[f64; N]| scaled_determinant(z), tau_min, 8)
+    traj.zeros(&|_t, z: &[f64; N]| scaled_determinant(z), tau_min)
 }
 
 /// [`conjugate_time`] for many (P, eps), in parallel, in the given arithmetic or (None) each in

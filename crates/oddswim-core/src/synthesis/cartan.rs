@@ -226,9 +226,11 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
     /// Integrate y' = rhs(y) from y0 over [0, t_end], checking for Ctrl-C. The steps are kept,
     /// so their number is bounded by [`MAX_STORED_BYTES`]: an integration that needs more is an
     /// error, not an allocation failure that would abort the process. The pair is
-    /// Dormand-Prince 5(4): with DOP853's longer steps two tests of the Cartan code failed
-    /// (a Maxwell zero found far too early on the nilpotent sphere, and one covector of 1000
-    /// whose conjugate time came before its cut time), which is not yet understood.
+    /// Dormand-Prince 5(4). DOP853 does not pay on the Cartan geodesics: their right-hand side
+    /// is cheap, so the 64 samples a step it needs (see [`Trajectory::per_step`]) cost about
+    /// what its fewer steps save (1000 geodesics' times: 5.7 s against 6.9 s); and with 8
+    /// samples a step and ATOL = 1e-13 a Maxwell zero of the nilpotent sphere of radius 0.05
+    /// came out at 0.008 instead of 0.05 (not at ATOL = 1e-16).
     pub fn new(rhs: F, y0: [f64; N], t_end: f64) -> Result<Self> {
         Self::until(Pair::Dopri5, rhs, y0, t_end, |_| false)
     }
@@ -298,6 +300,17 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
         Ok(Trajectory { steps, pair, rhs })
     }
 
+    /// The samples per step of [`Trajectory::zeros`]: 8 for Dormand-Prince 5(4), 64 for
+    /// DOP853, whose steps are about ten times longer, for about the same density in time. At
+    /// 8 a step, DOP853 missed pairs of zeros 0.001 to 0.009 apart on Cartan geodesics (a
+    /// trivial zero of the Maxwell function beside the Maxwell time) that the 5(4) pair found.
+    pub fn per_step(&self) -> usize {
+        match self.pair {
+            Pair::Dopri5 => 8,
+            Pair::Dop853 => 64,
+        }
+    }
+
     /// The state at t in the step `i`, by one step of the trajectory's pair from its start: as
     /// accurate as the integration, unlike the dense output (of order 4 for Dormand-Prince
     /// 5(4), 7 for DOP853).
@@ -325,16 +338,17 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
     }
 
     /// Every t in (t_min, t_end] where g changes sign, in order, each refined to the
-    /// integration's accuracy. g is sampled on the dense output at `per_step` points of every
-    /// step to find brackets. g returns its value and whether its sign is above rounding;
-    /// points below rounding neither open nor close a bracket (so that noise about an
-    /// identically small g makes no zeros), but the refinement uses every value.
+    /// integration's accuracy. g is sampled on the dense output at [`Trajectory::per_step`]
+    /// points of every step to find brackets (two zeros between neighbouring samples show no
+    /// sign change). g returns its value and whether its sign is above rounding; points below
+    /// rounding neither open nor close a bracket (so that noise about an identically small g
+    /// makes no zeros), but the refinement uses every value.
     pub fn zeros(
         &self,
         g: &impl Fn(f64, &[f64; N]) -> (f64, bool),
         t_min: f64,
-        per_step: usize,
     ) -> Result<Vec<f64>> {
+        let per_step = self.per_step();
         let mut out = Vec::new();
         // the last time with a trusted sign, its step and its value
         let mut prev: Option<(f64, usize, f64)> = None;

@@ -98,6 +98,6 @@ pub fn conjugate_time(cov: &Covector, t_max: f64) -> Result<Option<f64>> {
         return Ok(None);
     }
     let traj = jacobi_trajectory(cov, t_max)?;
-    let zeros = traj.zeros(&scaled_determinant, time_floor(cov), 8)?;
+    let zeros = traj.zeros(&scaled_determinant, time_floor(cov))?;
     Ok(zeros.first().copied())
 }

@@ -165,7 +165,7 @@ pub fn candidates(cov: &Covector, t_max: f64, first_only: bool) -> Result<Vec<Ca
     }
     for (f, g) in functions {
         let g = |_t: f64, y: &[f64; 7]| g(y);
-        zeros.extend(traj.zeros(&g, floor, 8)?.into_iter().map(|t| (t, f)));
+        zeros.extend(traj.zeros(&g, floor)?.into_iter().map(|t| (t, f)));
     }
     zeros.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut out = Vec::with_capacity(zeros.len());

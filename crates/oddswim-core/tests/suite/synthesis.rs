@@ -189,7 +189,7 @@ fn a_sign_change_of_the_dense_output_alone_is_no_zero() {
     use oddswim_core::ode::Pair;
     let rhs = |y: &[f64; 2]| -> oddswim_core::Result<[f64; 2]> { Ok([y[1], -y[0]]) };
     let traj = Trajectory::until(Pair::Dopri5, rhs, [0.0, 1.0], 20.0, |_| false).unwrap();
-    let per_step = 8;
+    let per_step = traj.per_step();
     let samples: Vec<(usize, f64)> = (0..traj.steps.len())
         .flat_map(|i| {
             let s = &traj.steps[i];
@@ -219,7 +219,7 @@ fn a_sign_change_of_the_dense_output_alone_is_no_zero() {
         .filter(|&&(i, t)| g(t, &traj.steps[i].eval(t)).0 < 0.0)
         .count();
     assert!(dips > 0);
-    let zeros = traj.zeros(&g, 0.0, per_step).unwrap();
+    let zeros = traj.zeros(&g, 0.0).unwrap();
     assert!(
         zeros.is_empty(),
         "zeros {zeros:?} where the exact states keep one sign ({dips} dips)"
