@@ -10,8 +10,8 @@
 //! about ten times longer than one of order 5, for 12 evaluations instead of 6 (3 more for the
 //! dense output of an accepted step).
 
-use super::{step_size_underflow, too_many_steps};
-use crate::error::{Error, Result};
+use super::{non_finite_state, step_size_underflow, too_many_steps};
+use crate::error::Result;
 
 const C8: [f64; 16] = [
     0.0,
@@ -455,9 +455,7 @@ pub fn dop853<const N: usize>(
         let y1 = attempt(f, t, &y, h, &mut k);
         let err = error(&y, &y1, &k, h, rtol, atol);
         if !err.is_finite() {
-            return Err(Error::Numerical(format!(
-                "non-finite state at t = {t} (check the inputs' magnitudes and the parameters)"
-            )));
+            return Err(non_finite_state(t));
         }
         let fac = if err == 0.0 {
             6.0

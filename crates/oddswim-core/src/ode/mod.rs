@@ -246,6 +246,13 @@ fn too_many_steps(t: f64) -> Error {
     ))
 }
 
+fn non_finite_state(t: f64) -> Error {
+    Error::Numerical(format!(
+        "non-finite state at t = {t} (check the inputs' magnitudes and the parameters; for a \
+         gait, its amplitude and omega)"
+    ))
+}
+
 fn step_size_underflow(t: f64) -> Error {
     Error::Numerical(format!(
         "Dormand-Prince step size underflow at t = {t:e}: the right-hand side varies too fast \
@@ -284,9 +291,7 @@ pub fn dopri<const N: usize>(
             err = err.max((e[i] / (atol + rtol * y[i].abs().max(step.y1[i].abs()))).abs());
         }
         if !err.is_finite() {
-            return Err(Error::Numerical(format!(
-                "non-finite state at t = {t} (check the gait's amplitude and omega, and the parameters)"
-            )));
+            return Err(non_finite_state(t));
         }
         if err <= 1.0 {
             if t + h >= t1 {
@@ -324,14 +329,24 @@ pub enum Pair {
     Dop853,
 }
 
-/// An accepted step of either pair, with its dense output.
+/// An accepted step of either pair, with its dense output. The larger DOP853 step is boxed, so
+/// that a 5(4) step is kept at its own size.
 #[derive(Clone, Debug)]
 pub enum Step<const N: usize> {
     Dopri5(DenseStep<N>),
-    Dop853(DenseStep8<N>),
+    Dop853(Box<DenseStep8<N>>),
 }
 
 impl<const N: usize> Step<N> {
+    /// The memory one step of the pair takes when kept.
+    pub fn bytes(pair: Pair) -> usize {
+        std::mem::size_of::<Self>()
+            + match pair {
+                Pair::Dopri5 => 0,
+                Pair::Dop853 => std::mem::size_of::<DenseStep8<N>>(),
+            }
+    }
+
     pub fn t0(&self) -> f64 {
         match self {
             Step::Dopri5(s) => s.t0,
@@ -381,7 +396,7 @@ pub fn integrate<const N: usize>(
             observe(Step::Dopri5(s.clone()))
         }),
         Pair::Dop853 => dop853(f, t0, y0, t1, rtol, atol, &mut |s| {
-            observe(Step::Dop853(s.clone()))
+            observe(Step::Dop853(Box::new(s.clone())))
         }),
     }
 }

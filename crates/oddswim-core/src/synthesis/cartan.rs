@@ -244,7 +244,7 @@ impl<const N: usize, F: Fn(&[f64; N]) -> Result<[f64; N]>> Trajectory<N, F> {
         t_end: f64,
         stop: impl FnMut(&Step<N>) -> bool,
     ) -> Result<Self> {
-        let cap = (MAX_STORED_BYTES / std::mem::size_of::<Step<N>>()).max(1);
+        let cap = (MAX_STORED_BYTES / Step::<N>::bytes(pair)).max(1);
         Self::build(pair, rhs, y0, t_end, cap, stop)
     }
 
